@@ -1,0 +1,1 @@
+//! The egui app (feature `app`).

@@ -1,0 +1,57 @@
+//! `uam-comfort`: the command-line interface (native only). Thin: parsing and printing here, all
+//! numerics in the library. Bad input exits with code 2 and a message on stderr.
+
+#[cfg(not(target_arch = "wasm32"))]
+mod iso;
+
+#[cfg(not(target_arch = "wasm32"))]
+use clap::{Parser, Subcommand};
+
+/// Ride-comfort prediction for urban air mobility vehicles.
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Parser)]
+#[command(name = "uam-comfort", version, about)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Subcommand)]
+enum Command {
+    /// Evaluate an ISO 2631-1 frequency weighting at given frequencies.
+    Weighting(iso::WeightingArgs),
+}
+
+/// An error meant for the user: printed on stderr, exit code 2.
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Debug)]
+pub struct UserError(pub String);
+
+#[cfg(not(target_arch = "wasm32"))]
+impl<E: std::fmt::Display> From<E> for UserError {
+    fn from(e: E) -> Self {
+        UserError(e.to_string())
+    }
+}
+
+#[cfg(not(target_arch = "wasm32"))]
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Weighting(args) => iso::weighting(&args),
+    };
+    match result {
+        Ok(text) => {
+            println!("{text}");
+            std::process::ExitCode::SUCCESS
+        }
+        Err(UserError(msg)) => {
+            eprintln!("error: {msg}");
+            std::process::ExitCode::from(2)
+        }
+    }
+}
+
+#[cfg(target_arch = "wasm32")]
+fn main() {}

@@ -1,0 +1,1 @@
+//! Web start and the test hook (wasm32, feature `app`).

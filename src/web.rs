@@ -1,1 +1,98 @@
 //! Web start and the test hook (wasm32, feature `app`).
+
+use crate::app::hook::AppStateReport;
+use eframe::egui_wgpu::{self, wgpu};
+use std::cell::RefCell;
+use wasm_bindgen::prelude::*;
+
+thread_local! {
+    static STATE_JSON: RefCell<String> = const { RefCell::new(String::new()) };
+}
+
+/// The app's latest state as JSON (`{"ready": false}` before the first frame).
+#[wasm_bindgen]
+pub fn app_state_json() -> String {
+    STATE_JSON.with(|s| {
+        let s = s.borrow();
+        if s.is_empty() {
+            r#"{"ready":false}"#.to_owned()
+        } else {
+            s.clone()
+        }
+    })
+}
+
+/// Stores the report for [`app_state_json`] and mirrors it into `<pre id="app-state">` when it
+/// changed (the frame counter is left out of the DOM copy so the DOM is not written every frame).
+pub(crate) fn publish_state(report: &AppStateReport) {
+    let Ok(json) = serde_json::to_string(report) else {
+        return;
+    };
+    STATE_JSON.with(|s| *s.borrow_mut() = json);
+    let mut dom = report.clone();
+    dom.frame = 0;
+    let Ok(dom_json) = serde_json::to_string(&dom) else {
+        return;
+    };
+    if let Some(el) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("app-state"))
+        && el.text_content().as_deref() != Some(dom_json.as_str())
+    {
+        el.set_text_content(Some(&dom_json));
+    }
+}
+
+/// `?backend=webgl` forces WebGL2; otherwise eframe tries WebGPU first, then WebGL2.
+fn wgpu_setup_from_url() -> Option<egui_wgpu::WgpuSetup> {
+    let search = web_sys::window()?.location().search().ok()?;
+    let params = web_sys::UrlSearchParams::new_with_str(&search).ok()?;
+    let backends = match params.get("backend")?.as_str() {
+        "webgl" | "webgl2" | "gl" => wgpu::Backends::GL,
+        "webgpu" => wgpu::Backends::BROWSER_WEBGPU,
+        _ => return None,
+    };
+    let mut create = egui_wgpu::WgpuSetupCreateNew::without_display_handle();
+    create.instance_descriptor.backends = backends;
+    Some(egui_wgpu::WgpuSetup::CreateNew(create))
+}
+
+fn show_fatal(message: &str) {
+    if let Some(el) = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("fatal"))
+    {
+        el.set_text_content(Some(message));
+        let _ = el.set_attribute("style", "display:block");
+    }
+}
+
+/// Starts the app on the canvas `#the_canvas_id`.
+pub fn start() {
+    console_error_panic_hook::set_once();
+    let mut web_options = eframe::WebOptions::default();
+    if let Some(setup) = wgpu_setup_from_url() {
+        web_options.wgpu_options.wgpu_setup = setup;
+    }
+    wasm_bindgen_futures::spawn_local(async move {
+        let Some(canvas) = web_sys::window()
+            .and_then(|w| w.document())
+            .and_then(|d| d.get_element_by_id("the_canvas_id"))
+            .and_then(|e| e.dyn_into::<web_sys::HtmlCanvasElement>().ok())
+        else {
+            show_fatal("uam-comfort: no <canvas id=\"the_canvas_id\"> on the page");
+            return;
+        };
+        let result = eframe::WebRunner::new()
+            .start(
+                canvas,
+                web_options,
+                Box::new(|cc| Ok(Box::new(crate::app::UamComfortApp::new(cc)))),
+            )
+            .await;
+        if let Err(e) = result {
+            show_fatal(&format!("uam-comfort failed to start: {e:?}"));
+            web_sys::console::error_1(&e);
+        }
+    });
+}

@@ -1,0 +1,64 @@
+//! The results hook: the app's state as JSON for tests and scripts.
+//!
+//! On the web the latest JSON is readable through the `#[wasm_bindgen]` export
+//! `app_state_json()` (trunk exposes it as `window.wasmBindings.app_state_json()`) and as the text
+//! of the hidden element `<pre id="app-state">`. Natively, tests read [`AppStateReport`] directly.
+
+use serde::Serialize;
+use std::collections::BTreeMap;
+
+/// A widget's rectangle in egui points (CSS pixels at zoom 1: multiply by
+/// `pixels_per_point / devicePixelRatio`), relative to the canvas' top-left corner.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+pub struct WidgetRect {
+    /// Left edge.
+    pub x: f32,
+    /// Top edge.
+    pub y: f32,
+    /// Width.
+    pub w: f32,
+    /// Height.
+    pub h: f32,
+}
+
+impl From<eframe::egui::Rect> for WidgetRect {
+    fn from(r: eframe::egui::Rect) -> Self {
+        Self {
+            x: r.min.x,
+            y: r.min.y,
+            w: r.width(),
+            h: r.height(),
+        }
+    }
+}
+
+/// What the app publishes each frame.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct AppStateReport {
+    /// The app has drawn at least one frame.
+    pub ready: bool,
+    /// Frames drawn so far.
+    pub frame: u64,
+    /// Graphics backend ("webgpu", "webgl2", "vulkan", "gl").
+    pub backend: String,
+    /// Whether the wgpu mode-view pipeline exists.
+    pub view_ready: bool,
+    /// Selected weighting ("Wk").
+    pub weighting: String,
+    /// Evaluation frequency, Hz.
+    pub freq_hz: f64,
+    /// `|W(j 2π f)|` computed by the core at `freq_hz`.
+    pub weighting_magnitude: f64,
+    /// egui points → physical pixels.
+    pub pixels_per_point: f32,
+    /// Rectangles of clickable widgets and of the wgpu view, by name.
+    pub widgets: BTreeMap<String, WidgetRect>,
+}
+
+/// Publishes the report (web: the export and the hidden element; native: nothing).
+pub fn publish(report: &AppStateReport) {
+    #[cfg(target_arch = "wasm32")]
+    crate::web::publish_state(report);
+    #[cfg(not(target_arch = "wasm32"))]
+    let _ = report;
+}

@@ -1,0 +1,141 @@
+//! Render the mode view into an off-screen texture and read the pixels back (RGBA8, row-major,
+//! top row first). Used by the native GPU tests and for screenshots without a window.
+
+use super::geometry::Vertex;
+use super::mode_view::{ModeViewRenderer, Uniforms};
+use eframe::egui_wgpu::wgpu;
+
+/// Why an off-screen render failed.
+#[derive(Debug, thiserror::Error)]
+pub enum OffscreenError {
+    /// No adapter (e.g. no Vulkan/GL driver such as Mesa lavapipe installed).
+    #[error("no wgpu adapter available: {0}")]
+    NoAdapter(String),
+    /// The adapter refused to create a device.
+    #[error("wgpu device request failed: {0}")]
+    Device(String),
+    /// Mapping the read-back buffer failed.
+    #[error("read-back failed: {0}")]
+    Readback(String),
+}
+
+/// A headless device (any backend wgpu finds; software adapters welcome).
+pub fn headless_device() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), OffscreenError> {
+    let instance =
+        wgpu::Instance::new(wgpu::InstanceDescriptor::new_without_display_handle_from_env());
+    let adapter = pollster::block_on(instance.request_adapter(&wgpu::RequestAdapterOptions {
+        power_preference: wgpu::PowerPreference::LowPower,
+        force_fallback_adapter: false,
+        compatible_surface: None,
+        apply_limit_buckets: false,
+    }))
+    .map_err(|e| OffscreenError::NoAdapter(e.to_string()))?;
+    let (device, queue) = pollster::block_on(adapter.request_device(&wgpu::DeviceDescriptor {
+        label: Some("uam-comfort offscreen"),
+        required_limits: wgpu::Limits::downlevel_webgl2_defaults(),
+        ..Default::default()
+    }))
+    .map_err(|e| OffscreenError::Device(e.to_string()))?;
+    Ok((adapter, device, queue))
+}
+
+/// Renders `vertices` on a `background` RGBA clear colour into a `width × height` texture and
+/// returns its pixels (`width · height · 4` bytes).
+pub fn render_rgba(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    width: u32,
+    height: u32,
+    background: [f64; 4],
+    vertices: &[Vertex],
+) -> Result<Vec<u8>, OffscreenError> {
+    let format = wgpu::TextureFormat::Rgba8Unorm;
+    let texture = device.create_texture(&wgpu::TextureDescriptor {
+        label: Some("offscreen target"),
+        size: wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+        mip_level_count: 1,
+        sample_count: 1,
+        dimension: wgpu::TextureDimension::D2,
+        format,
+        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
+        view_formats: &[],
+    });
+    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
+    let mut renderer = ModeViewRenderer::new(device, format, 1);
+    renderer.prepare(
+        device,
+        queue,
+        vertices,
+        &Uniforms::for_viewport(width as f32, height as f32),
+    );
+    // Rows of a texture-to-buffer copy are padded to 256 bytes.
+    let unpadded = width * 4;
+    let padded =
+        unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("offscreen readback"),
+        size: u64::from(padded) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+    {
+        let [r, g, b, a] = background;
+        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
+            label: Some("offscreen pass"),
+            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
+                view: &view,
+                depth_slice: None,
+                resolve_target: None,
+                ops: wgpu::Operations {
+                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
+                    store: wgpu::StoreOp::Store,
+                },
+            })],
+            depth_stencil_attachment: None,
+            timestamp_writes: None,
+            occlusion_query_set: None,
+            multiview_mask: None,
+        });
+        renderer.paint(&mut pass);
+    }
+    encoder.copy_texture_to_buffer(
+        wgpu::TexelCopyTextureInfo {
+            texture: &texture,
+            mip_level: 0,
+            origin: wgpu::Origin3d::ZERO,
+            aspect: wgpu::TextureAspect::All,
+        },
+        wgpu::TexelCopyBufferInfo {
+            buffer: &buffer,
+            layout: wgpu::TexelCopyBufferLayout {
+                offset: 0,
+                bytes_per_row: Some(padded),
+                rows_per_image: Some(height),
+            },
+        },
+        wgpu::Extent3d {
+            width,
+            height,
+            depth_or_array_layers: 1,
+        },
+    );
+    queue.submit([encoder.finish()]);
+    let slice = buffer.slice(..);
+    slice.map_async(wgpu::MapMode::Read, |_| {});
+    device
+        .poll(wgpu::PollType::wait_indefinitely())
+        .map_err(|e| OffscreenError::Readback(e.to_string()))?;
+    let data = slice
+        .get_mapped_range()
+        .map_err(|e| OffscreenError::Readback(e.to_string()))?;
+    let mut out = Vec::with_capacity((unpadded * height) as usize);
+    for row in data.chunks(padded as usize).take(height as usize) {
+        out.extend_from_slice(&row[..unpadded as usize]);
+    }
+    Ok(out)
+}

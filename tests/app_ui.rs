@@ -1,0 +1,68 @@
+//! Native UI tests of the app with egui_kittest on a real wgpu renderer (Mesa lavapipe here).
+#![cfg(feature = "app")]
+
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use uam_comfort::app::UamComfortApp;
+use uam_comfort::iso2631::Weighting;
+
+fn harness() -> Harness<'static, UamComfortApp> {
+    Harness::builder()
+        .with_size([1000.0, 700.0])
+        .wgpu()
+        .build_eframe(|cc| UamComfortApp::new(cc))
+}
+
+/// Clicking the "Wd" weighting button selects Wd, and the published core value follows the
+/// filter (independently: Wd at 4 Hz is 0.512 in ISO 2631-1 Table 3).
+#[test]
+fn clicking_a_weighting_changes_the_state_and_the_core_value() {
+    let mut h = harness();
+    h.run_steps(2);
+    assert_eq!(h.state().weighting, Weighting::Wk);
+    assert!(h.state().view_ready, "wgpu render state missing in kittest");
+    h.get_by_label("Wd").click();
+    h.run_steps(2);
+    assert_eq!(h.state().weighting, Weighting::Wd);
+    let report = h.state().report(1.0);
+    assert_eq!(report.weighting, "Wd");
+    assert!((report.freq_hz - 4.0).abs() < 1e-12);
+    assert!((report.weighting_magnitude - 0.512).abs() < 0.0006);
+    assert!(report.widgets.contains_key("mode_view"));
+}
+
+/// The rendered frame shows the wgpu view: inside its rectangle, a good share of pixels differ
+/// from the view's background (the ribbon is drawn by our own pipeline, not by egui).
+#[test]
+fn wgpu_view_is_drawn_in_the_frame() {
+    let mut h = harness();
+    h.run_steps(3);
+    let image = match h.render() {
+        Ok(image) => image,
+        Err(e) => panic!("kittest render failed: {e}"),
+    };
+    let rect = h.state().report(1.0).widgets["mode_view"];
+    let ppp = image.width() as f32 / 1000.0;
+    let (x0, y0) = ((rect.x * ppp) as u32, (rect.y * ppp) as u32);
+    let (x1, y1) = (
+        ((rect.x + rect.w) * ppp) as u32,
+        ((rect.y + rect.h) * ppp) as u32,
+    );
+    let bg = image.get_pixel(x0 + 2, y0 + 2).0;
+    let mut differing = 0usize;
+    let mut total = 0usize;
+    for y in y0..y1.min(image.height()) {
+        for x in x0..x1.min(image.width()) {
+            total += 1;
+            let p = image.get_pixel(x, y).0;
+            if (0..3).any(|c| p[c].abs_diff(bg[c]) > 24) {
+                differing += 1;
+            }
+        }
+    }
+    let share = differing as f64 / total.max(1) as f64;
+    assert!(
+        share > 0.01,
+        "only {differing} of {total} pixels differ from the background"
+    );
+}

@@ -233,7 +233,9 @@ mod tests {
     use super::*;
 
     /// ISO 2631-1 Table 3 spot values (factor × 1000 at nominal band frequencies), from
-    /// `REFERENCE.md` §1; the table is printed to 3 significant digits, so ±0.6 in the last digit.
+    /// `REFERENCE.md` §1. The table is printed to integers of the ×1000 factor and does not always
+    /// round to nearest (Wk 16 Hz: the filter gives 768.70, the table 768), so ±1 in the last
+    /// printed digit.
     #[test]
     fn wk_and_wd_match_printed_table_spot_values() {
         let cases = [
@@ -251,7 +253,7 @@ mod tests {
         for (w, f, table) in cases {
             let got = 1000.0 * w.magnitude(f);
             assert!(
-                (got - table).abs() <= 0.6,
+                (got - table).abs() <= 1.0,
                 "{w} at {f} Hz: {got:.2} vs table {table}"
             );
         }

@@ -10,6 +10,7 @@
 
 pub mod dynamics;
 pub mod iso2631;
+pub mod model;
 
 #[cfg(feature = "app")]
 pub mod app;

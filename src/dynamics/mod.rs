@@ -3,7 +3,14 @@
 //!
 //! Frame: right-handed, x forward, y left, z up (the ISO 2631-1 basicentric axes of a seated
 //! occupant: x back-to-chest, y right-to-left, z buttocks-to-head). SI units throughout.
+//! Nodal DOFs are ordered `[ux, uy, uz, rx, ry, rz]` (m, rad) in that frame.
 
+pub mod beam;
+pub mod component;
+pub mod craig_bampton;
+pub mod fe;
+pub mod linalg;
+pub mod modal;
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};

@@ -5,12 +5,15 @@
 //! occupant: x back-to-chest, y right-to-left, z buttocks-to-head). SI units throughout.
 //! Nodal DOFs are ordered `[ux, uy, uz, rx, ry, rz]` (m, rad) in that frame.
 
+pub mod assembly;
 pub mod beam;
 pub mod component;
 pub mod craig_bampton;
 pub mod fe;
 pub mod linalg;
+pub mod lumped;
 pub mod modal;
+pub mod occupant;
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};

@@ -47,6 +47,11 @@ pub struct BaseExcitation {
     pub damping_coupling: Mat<f64>,
     /// `n × n_b`.
     pub stiffness_coupling: Mat<f64>,
+    /// One `6 × n_b` matrix per entry of [`SecondOrderSystem::nodes`] (same order): the part of the
+    /// node's absolute motion that comes from the base DOFs, so that
+    /// `u_node = from_coords · x + node_from_base[k] · x_b` (a node on the shaker floor moves with
+    /// the base; added by the assembly engineer).
+    pub node_from_base: Vec<Mat<f64>>,
 }
 
 /// The assembled model.

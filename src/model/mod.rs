@@ -3,3 +3,106 @@
 //! [`crate::dynamics::assembly`].
 
 pub mod components;
+
+use serde::{Deserialize, Serialize};
+
+use components::{BeamSpec, LumpedSpec, ModalSpec, SeatSpec, Vec3};
+
+/// Current scenario format version.
+pub const SCENARIO_VERSION: u32 = 1;
+
+/// One component of a vehicle: a name (used in node references `"<component>/<node>"`) and its
+/// model.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct ComponentEntry {
+    /// Unique component name, e.g. "airframe", "wing_left", "pilot".
+    pub name: String,
+    /// The model.
+    #[serde(flatten)]
+    pub model: ComponentSpec,
+}
+
+/// The component models.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case")]
+pub enum ComponentSpec {
+    /// A 3-D beam (wing), optionally Craig-Bampton reduced.
+    Beam(BeamSpec),
+    /// A modal model (airframe).
+    Modal(ModalSpec),
+    /// A lumped network.
+    Lumped(LumpedSpec),
+    /// Seat + cushion + occupant.
+    Seat(SeatSpec),
+}
+
+/// A connection between nodes of different components (node references `"<component>/<node>"`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum ConnectionSpec {
+    /// The active DOFs of `slave` follow `master` rigidly (with the offset between them). The
+    /// slave must be a physical node (a beam boundary or lumped node), not a modal one.
+    Rigid {
+        /// Master node.
+        master: String,
+        /// Slave node.
+        slave: String,
+    },
+    /// 6-DOF spring-damper, diagonal in the vehicle axes, on the motion of `b` relative to the
+    /// rigid extension of `a`: stiffness `[N/m ×3, N m/rad ×3]`, damping `[N s/m ×3, N m s/rad ×3]`.
+    Spring {
+        /// First node.
+        a: String,
+        /// Second node.
+        b: String,
+        /// Diagonal stiffness.
+        stiffness: [f64; 6],
+        /// Diagonal damping.
+        #[serde(default)]
+        damping: [f64; 6],
+    },
+    /// The node follows the base (prescribed motion, e.g. a shaker) rigidly.
+    Base {
+        /// Base name.
+        base: String,
+        /// Node.
+        node: String,
+    },
+}
+
+/// A base with prescribed motion: six DOFs `"<name>/ux"` … `"<name>/rz"`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct BaseSpec {
+    /// Name.
+    pub name: String,
+    /// Reference point of its rotations, m.
+    pub position_m: Vec3,
+}
+
+/// A whole vehicle (or rig) scenario.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleSpec {
+    /// Format version ([`SCENARIO_VERSION`]).
+    pub version: u32,
+    /// Optional title.
+    #[serde(default)]
+    pub title: String,
+    /// Components.
+    pub components: Vec<ComponentEntry>,
+    /// Connections.
+    #[serde(default)]
+    pub connections: Vec<ConnectionSpec>,
+    /// Bases with prescribed motion.
+    #[serde(default)]
+    pub bases: Vec<BaseSpec>,
+    /// Inputs: `"<base>/<dof>"` (base acceleration, m/s² or rad/s²) or
+    /// `"<component>/<node>/<fx|fy|fz|mx|my|mz>"` (N, N m). Interpreted by the state-space builder.
+    #[serde(default)]
+    pub inputs: Vec<String>,
+    /// Outputs: `"<component>/<node>/<ux|uy|uz|rx|ry|rz>"`, absolute acceleration (m/s², rad/s²)
+    /// unless suffixed `:vel` or `:disp`. Interpreted by the state-space builder.
+    #[serde(default)]
+    pub outputs: Vec<String>,
+}

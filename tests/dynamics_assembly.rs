@@ -1,0 +1,564 @@
+//! Assembly tests: seat/cushion topologies, massless nodes, free-vehicle rigid-body modes and mass
+//! properties, memoisation, scenario files.
+
+use faer::Mat;
+use uam_comfort::dynamics::assembly::{
+    Assembler, AssemblyError, assemble, rigid_body_coordinates, zero_frequency_modes,
+};
+use uam_comfort::dynamics::beam::build_beam;
+use uam_comfort::dynamics::fe::{mass_properties, rigid_transform};
+use uam_comfort::dynamics::linalg::{sym_generalized_eig, undamped_frequencies_hz};
+use uam_comfort::model::components::*;
+use uam_comfort::model::{BaseSpec, ComponentEntry, ComponentSpec, ConnectionSpec, VehicleSpec};
+
+fn seat_rig(topology: CushionTopology, occupant: OccupantSpec) -> VehicleSpec {
+    let mut seat = SeatSpec::paper_default([0.0, 0.0, 0.0]);
+    seat.cushion_topology = topology;
+    seat.occupant = occupant;
+    VehicleSpec {
+        version: 1,
+        title: String::new(),
+        components: vec![ComponentEntry {
+            name: "pilot".into(),
+            model: ComponentSpec::Seat(seat),
+        }],
+        connections: vec![ConnectionSpec::Base {
+            base: "shaker".into(),
+            node: "pilot/floor".into(),
+        }],
+        bases: vec![BaseSpec {
+            name: "shaker".into(),
+            position_m: [0.0; 3],
+        }],
+        inputs: vec![],
+        outputs: vec![],
+    }
+}
+
+fn freqs(spec: &VehicleSpec) -> Vec<f64> {
+    let a = assemble(spec).unwrap();
+    undamped_frequencies_hz(a.system.stiffness.as_ref(), a.system.mass.as_ref()).unwrap()
+}
+
+/// Independent hand-built 5-DOF matrices (seat, pelvis, viscera, chest, head) of the paper's seat
+/// with Wan-Schimmels on a rigid floor; contact stiffness per topology (series: kc k1/(kc + k1),
+/// the massless pad condensed by hand).
+fn hand_ws(contact: f64) -> Vec<f64> {
+    let m = [13.5, 36.0, 5.5, 15.0, 4.17];
+    let mut k = Mat::<f64>::zeros(5, 5);
+    let mut spring = |a: Option<usize>, b: usize, s: f64| {
+        k[(b, b)] += s;
+        if let Some(a) = a {
+            k[(a, a)] += s;
+            k[(a, b)] -= s;
+            k[(b, a)] -= s;
+        }
+    };
+    spring(None, 0, 22_600.0);
+    spring(Some(0), 1, contact);
+    spring(Some(1), 2, 20_000.0);
+    spring(Some(2), 3, 10_000.0);
+    spring(Some(3), 4, 134_400.0);
+    spring(Some(1), 3, 192_000.0);
+    let mm = Mat::from_fn(5, 5, |i, j| if i == j { m[i] } else { 0.0 });
+    let (l, _) = sym_generalized_eig(k.as_ref(), mm.as_ref()).unwrap();
+    l.iter()
+        .map(|x| x.sqrt() / (2.0 * std::f64::consts::PI))
+        .collect()
+}
+
+#[test]
+fn cushion_topologies_give_the_reference_seat_modes_on_a_rigid_floor() {
+    // Fact: REFERENCE.md §3 lowest modes 2.05 / 2.36 / 2.41 Hz, rounded to 0.01 Hz → ±0.006 Hz;
+    // cross-checked against independent hand-built matrices to 1e-9 relative (round-off).
+    let (kc, k1) = (37_700.0, 49_341.6);
+    for (top, expected, contact) in [
+        (CushionTopology::Series, 2.05, kc * k1 / (kc + k1)),
+        (CushionTopology::Replace, 2.36, kc),
+        (CushionTopology::Parallel, 2.41, kc + k1),
+    ] {
+        let f = freqs(&seat_rig(top, OccupantSpec::WanSchimmels));
+        let h = hand_ws(contact);
+        eprintln!("{top:?}: assembled {:.4?} Hz, hand {:.4?} Hz", &f[..5], &h);
+    }
+    for (top, expected, contact) in [
+        (CushionTopology::Series, 2.05, kc * k1 / (kc + k1)),
+        (CushionTopology::Replace, 2.36, kc),
+        (CushionTopology::Parallel, 2.41, kc + k1),
+    ] {
+        let f = freqs(&seat_rig(top, OccupantSpec::WanSchimmels));
+        let h = hand_ws(contact);
+        assert!(
+            (f[0] - expected).abs() <= 0.006,
+            "{top:?}: {} Hz vs {expected}",
+            f[0]
+        );
+        assert_eq!(f.len(), 5, "massless pad must add no mode");
+        for i in 0..5 {
+            assert!((f[i] - h[i]).abs() < 1e-9 * h[i], "{top:?} mode {i}");
+        }
+    }
+}
+
+#[test]
+fn rigid_occupant_matches_the_two_dof_characteristic_polynomial() {
+    // Fact: seat m_s on k_s, body m_b on k_c: m_s m_b λ² − (m_s k_c + m_b (k_s + k_c)) λ + k_s k_c = 0.
+    let (ms, mb, ks, kc) = (13.5, 75.0, 22_600.0, 37_700.0);
+    let f = freqs(&seat_rig(
+        CushionTopology::Series,
+        OccupantSpec::Rigid { mass_kg: mb },
+    ));
+    let (a, b, c) = (ms * mb, -(ms * kc + mb * (ks + kc)), ks * kc);
+    let disc = (b * b - 4.0 * a * c).sqrt();
+    let l = [(-b - disc) / (2.0 * a), (-b + disc) / (2.0 * a)];
+    assert_eq!(f.len(), 2);
+    for i in 0..2 {
+        let e = l[i].sqrt() / (2.0 * std::f64::consts::PI);
+        // closed-form roots vs eigensolver: round-off, 1e-10
+        assert!((f[i] - e).abs() < 1e-10 * e, "{i}: {} vs {e}", f[i]);
+    }
+}
+
+#[test]
+fn occupant_mass_is_conserved_and_parts_sum_to_the_mass_matrix() {
+    // Fact: Wan-Schimmels total 60.67 kg (REFERENCE.md §3); parts sum to M exactly (1e-12).
+    let a = assemble(&seat_rig(
+        CushionTopology::Series,
+        OccupantSpec::WanSchimmels,
+    ))
+    .unwrap();
+    let s = &a.system;
+    let n = s.mass.nrows();
+    let ones = Mat::<f64>::from_fn(n, 1, |_, _| 1.0);
+    let mut body = 0.0;
+    let mut sum = Mat::<f64>::zeros(n, n);
+    for (name, m) in &s.mass_by_part {
+        sum += m;
+        if ["pilot/pelvis", "pilot/viscera", "pilot/chest", "pilot/head"].contains(&name.as_str()) {
+            body += (ones.transpose() * m * &ones)[(0, 0)];
+        }
+    }
+    assert!((body - 60.67).abs() < 1e-12 * 60.67, "{body}");
+    assert!((&sum - &s.mass).norm_max() < 1e-12);
+    // the base couples the floor spring and the rigidly carried x/y masses
+    let base = s.base.as_ref().unwrap();
+    assert_eq!(base.names[2], "shaker/uz");
+    let seat = s
+        .coords
+        .iter()
+        .position(|c| c.description == "seat/uz")
+        .unwrap();
+    assert!((base.stiffness_coupling[(seat, 2)] + 22_600.0).abs() < 1e-9);
+    // the floor node moves with the base
+    let k = s.nodes.iter().position(|nd| nd.node == "floor").unwrap();
+    assert_eq!(base.node_from_base[k][(2, 2)], 1.0);
+}
+
+#[test]
+fn massless_node_in_a_chain_gives_no_spurious_mode() {
+    // Fact: ground –k1– massless node –k2– m is one DOF with k = k1 k2/(k1 + k2).
+    let (k1, k2, m) = (3.0e4, 5.0e4, 12.0);
+    let node = |name: &str, mass_kg: f64| LumpedNodeSpec {
+        name: name.into(),
+        position_m: [0.0; 3],
+        dofs: DofSet::Z,
+        mass_kg,
+        inertia_kg_m2: [[0.0; 3]; 3],
+        carrier: None,
+        part: None,
+    };
+    let spring = |a: &str, b: Option<&str>, k: f64| ElementSpec::Translational {
+        a: a.into(),
+        b: b.map(Into::into),
+        axis: Some([0.0, 0.0, 1.0]),
+        stiffness_n_m: k,
+        damping_n_s_m: 0.0,
+    };
+    let lumped = LumpedSpec {
+        nodes: vec![node("mid", 0.0), node("mass", m)],
+        elements: vec![spring("mid", None, k1), spring("mid", Some("mass"), k2)],
+    };
+    let spec = VehicleSpec {
+        version: 1,
+        title: String::new(),
+        components: vec![ComponentEntry {
+            name: "chain".into(),
+            model: ComponentSpec::Lumped(lumped),
+        }],
+        connections: vec![],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+    };
+    let a = assemble(&spec).unwrap();
+    assert_eq!(
+        a.system.mass[(0, 0)],
+        0.0,
+        "massless node keeps an exact zero mass row"
+    );
+    let f = undamped_frequencies_hz(a.system.stiffness.as_ref(), a.system.mass.as_ref()).unwrap();
+    let e = (k1 * k2 / (k1 + k2) / m).sqrt() / (2.0 * std::f64::consts::PI);
+    assert_eq!(f.len(), 1);
+    assert!((f[0] - e).abs() < 1e-12 * e);
+}
+
+fn wing_spec(root_y: f64, modes: usize) -> BeamSpec {
+    let sec = SectionSpec {
+        ea_n: 2.0e9,
+        ei_flap_n_m2: 10.7e6,
+        ei_chord_n_m2: 32.4e6,
+        gj_n_m2: 8.1e6,
+        mass_per_length_kg_m: 575.0 / 5.3,
+        polar_inertia_per_length_kg_m: 20.0,
+    };
+    BeamSpec {
+        stations: vec![
+            StationSpec {
+                name: "root".into(),
+                position_m: [-2.8, root_y, 1.6],
+            },
+            StationSpec {
+                name: "tip".into(),
+                position_m: [-2.8, root_y + 5.3, 1.6],
+            },
+        ],
+        sections: vec![sec],
+        elements_per_segment: 10,
+        flap_direction: [0.0, 0.0, 1.0],
+        point_masses: vec![PointMassSpec {
+            label: "engine".into(),
+            node: "tip".into(),
+            mass_kg: 100.0,
+            inertia_kg_m2: [[4.0, 0.0, 0.0], [0.0, 6.0, 0.0], [0.0, 0.0, 5.0]],
+            offset_m: [0.4, 0.0, 0.3],
+        }],
+        clamps: vec![],
+        damping: DampingSpec::Rayleigh {
+            alpha_per_s: 0.1,
+            beta_s: 1e-4,
+        },
+        reduction: ReductionSpec::CraigBampton {
+            boundary: vec!["root".into()],
+            modes: Some(modes),
+            cutoff_hz: None,
+        },
+    }
+}
+
+fn airframe() -> ModalSpec {
+    let mut shape1 = std::collections::BTreeMap::new();
+    shape1.insert("wing_root".into(), [0.0, 0.0, 0.02, 0.01, 0.0, 0.0]);
+    shape1.insert("floor_pilot".into(), [0.0, 0.0, -0.03, 0.0, 0.02, 0.0]);
+    let mut shape2 = std::collections::BTreeMap::new();
+    shape2.insert("wing_root".into(), [0.0, 0.01, 0.0, 0.0, 0.0, 0.015]);
+    shape2.insert("floor_pilot".into(), [0.0, -0.02, 0.0, 0.01, 0.0, 0.0]);
+    ModalSpec {
+        free: true,
+        mass_kg: 2200.0,
+        cg_m: [-2.7, 0.0, 0.9],
+        inertia_kg_m2: [
+            [1433.0, 0.0, -660.0],
+            [0.0, 4973.0, 0.0],
+            [-660.0, 0.0, 4099.0],
+        ],
+        reference_point_m: Some([-2.75, 0.0, 1.55]),
+        nodes: vec![
+            ModalNodeSpec {
+                name: "wing_root".into(),
+                position_m: [-2.8, 0.8, 1.5],
+            },
+            ModalNodeSpec {
+                name: "floor_pilot".into(),
+                position_m: [-1.0, 0.33, 0.4],
+            },
+        ],
+        modes: vec![
+            ElasticModeSpec {
+                freq_hz: 8.0,
+                modal_mass_kg: 1.0,
+                damping_ratio: 0.02,
+                shape: shape1,
+            },
+            ElasticModeSpec {
+                freq_hz: 14.0,
+                modal_mass_kg: 1.0,
+                damping_ratio: 0.02,
+                shape: shape2,
+            },
+        ],
+    }
+}
+
+fn vehicle(seat: SeatSpec) -> VehicleSpec {
+    VehicleSpec {
+        version: 1,
+        title: "free vehicle".into(),
+        components: vec![
+            ComponentEntry {
+                name: "airframe".into(),
+                model: ComponentSpec::Modal(airframe()),
+            },
+            ComponentEntry {
+                name: "wing_left".into(),
+                model: ComponentSpec::Beam(wing_spec(1.0, 6)),
+            },
+            ComponentEntry {
+                name: "pilot".into(),
+                model: ComponentSpec::Seat(seat),
+            },
+        ],
+        connections: vec![
+            // wing root 0.2 m outboard and 0.1 m above the airframe node: a rigid offset
+            ConnectionSpec::Rigid {
+                master: "airframe/wing_root".into(),
+                slave: "wing_left/root".into(),
+            },
+            ConnectionSpec::Rigid {
+                master: "airframe/floor_pilot".into(),
+                slave: "pilot/floor".into(),
+            },
+        ],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+    }
+}
+
+/// 6 × 6 rigid-body mass matrix about `p` of a point mass at `x`.
+fn point_rigid_mass(m: f64, x: [f64; 3], p: [f64; 3]) -> Mat<f64> {
+    let g = rigid_transform(x, p);
+    Mat::from_fn(6, 6, |i, j| (0..3).map(|k| m * g[k][i] * g[k][j]).sum())
+}
+
+#[test]
+fn free_vehicle_has_six_rigid_modes_and_the_mass_properties_of_its_parts() {
+    // Facts: rigid motion strains no element (six zero modes; ‖K Φ_r‖ at round-off), and the
+    // assembled rigid-body mass matrix equals the sum of the parts' (exact algebra: 1e-10 relative).
+    let seat = SeatSpec::paper_default([-1.0, 0.33, 0.4]);
+    let spec = vehicle(seat.clone());
+    let a = assemble(&spec).unwrap();
+    let s = &a.system;
+    let f = undamped_frequencies_hz(s.stiffness.as_ref(), s.mass.as_ref()).unwrap();
+    eprintln!("free vehicle: first 10 frequencies {:.4?} Hz", &f[..10]);
+    assert_eq!(zero_frequency_modes(s, 1e-3).unwrap(), 6, "{:?}", &f[..8]);
+    assert!(f[6] > 1.0);
+    let p = [-2.75, 0.0, 1.55];
+    let phi = rigid_body_coordinates(s, p).unwrap();
+    let kphi = &s.stiffness * &phi;
+    assert!(
+        kphi.norm_max() < 1e-9 * s.stiffness.norm_max(),
+        "{}",
+        kphi.norm_max()
+    );
+    let rm = phi.transpose() * &s.mass * &phi;
+    // expected: airframe + wing FE (unreduced, from its own rigid modes) + seat and occupant masses
+    let af = airframe();
+    let mut expected = Mat::<f64>::zeros(6, 6);
+    {
+        let d = [af.cg_m[0] - p[0], af.cg_m[1] - p[1], af.cg_m[2] - p[2]];
+        let g = point_rigid_mass(af.mass_kg, af.cg_m, p);
+        let _ = d;
+        expected += &g;
+        for i in 0..3 {
+            for j in 0..3 {
+                expected[(3 + i, 3 + j)] += af.inertia_kg_m2[i][j];
+            }
+        }
+    }
+    let wing = build_beam(&wing_spec(1.0, 6)).unwrap();
+    let rw = wing.rigid_body_modes(p);
+    expected += rw.transpose() * &wing.mass * &rw;
+    let f0 = seat.floor_position_m;
+    for (m, h) in [
+        (13.5, 0.40),
+        (36.0, 0.55),
+        (5.5, 0.70),
+        (15.0, 0.85),
+        (4.17, 1.15),
+    ] {
+        expected += point_rigid_mass(m, [f0[0], f0[1], f0[2] + h], p);
+    }
+    let (m1, c1, i1) = mass_properties(&expected, p);
+    let (m2, c2, i2) = mass_properties(&rm, p);
+    eprintln!("mass {m2:.6} kg (expected {m1:.6}), cg {c2:.6?} (expected {c1:.6?})");
+    assert!((m1 - m2).abs() < 1e-10 * m1);
+    for i in 0..3 {
+        assert!((c1[i] - c2[i]).abs() < 1e-10 * 10.0);
+        for j in 0..3 {
+            assert!(
+                (i1[i][j] - i2[i][j]).abs() < 1e-10 * i1[1][1],
+                "I[{i}][{j}] {} vs {}",
+                i2[i][j],
+                i1[i][j]
+            );
+        }
+    }
+    // parts sum to the mass matrix; damping is full (non-proportional) and symmetric
+    let n = s.mass.nrows();
+    let mut sum = Mat::<f64>::zeros(n, n);
+    for (_, m) in &s.mass_by_part {
+        sum += m;
+    }
+    assert!((&sum - &s.mass).norm_max() < 1e-12 * s.mass.norm_max());
+    assert!((&s.damping - s.damping.transpose()).norm_max() < 1e-12 * s.damping.norm_max());
+    let names: Vec<&str> = s.mass_by_part.iter().map(|(n, _)| n.as_str()).collect();
+    for want in [
+        "airframe",
+        "wing_left",
+        "wing_left/engine",
+        "pilot/seat",
+        "pilot/head",
+    ] {
+        assert!(names.contains(&want), "{names:?}");
+    }
+    assert_eq!(a.reports.len(), 1);
+    assert_eq!(a.reports[0].1.kept_modes, 6);
+}
+
+#[test]
+fn an_edit_of_the_seat_re_reduces_only_the_seat() {
+    // Fact: memoisation by spec hash: the wing reduction is reused after a seat edit.
+    let mut asm = Assembler::default();
+    let mut seat = SeatSpec::paper_default([-1.0, 0.33, 0.4]);
+    asm.assemble(&vehicle(seat.clone())).unwrap();
+    assert_eq!(asm.reductions_computed, 3);
+    seat.cushion_stiffness_n_m = 40_000.0;
+    let a = asm.assemble(&vehicle(seat.clone())).unwrap();
+    assert_eq!(asm.reductions_computed, 4);
+    // same result as a fresh assembly
+    let b = assemble(&vehicle(seat)).unwrap();
+    assert!((&a.system.stiffness - &b.system.stiffness).norm_max() == 0.0);
+}
+
+#[test]
+fn errors_name_what_is_wrong() {
+    let mut spec = vehicle(SeatSpec::paper_default([-1.0, 0.33, 0.4]));
+    spec.connections[1] = ConnectionSpec::Rigid {
+        master: "airframe/floor_copilot".into(),
+        slave: "pilot/floor".into(),
+    };
+    assert!(
+        matches!(assemble(&spec), Err(AssemblyError::DanglingNode { reference, .. }) if reference == "airframe/floor_copilot")
+    );
+    let mut spec = vehicle(SeatSpec::paper_default([-1.0, 0.33, 0.4]));
+    spec.connections.pop();
+    assert_eq!(
+        assemble(&spec).unwrap_err(),
+        AssemblyError::NotConnected("pilot".into())
+    );
+    let mut seat = SeatSpec::paper_default([-1.0, 0.33, 0.4]);
+    seat.seat_stiffness_n_m = f64::NAN;
+    let e = assemble(&vehicle(seat)).unwrap_err().to_string();
+    assert!(
+        e.contains("pilot") && e.contains("seat_stiffness_n_m"),
+        "{e}"
+    );
+    let mut spec = vehicle(SeatSpec::paper_default([-1.0, 0.33, 0.4]));
+    if let ComponentSpec::Beam(b) = &mut spec.components[1].model {
+        b.sections[0].ei_flap_n_m2 = -1.0;
+    }
+    let e = assemble(&spec).unwrap_err().to_string();
+    assert!(
+        e.contains("wing_left") && e.contains("sections[0].ei_flap_n_m2"),
+        "{e}"
+    );
+}
+
+#[test]
+fn seat_rig_scenario_parses_and_assembles() {
+    // Fact: the shipped scenario is the series topology: lowest mode 2.05 Hz ± 0.006 (REFERENCE §3).
+    let text = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/seat-rig.json"
+    ))
+    .unwrap();
+    let spec: VehicleSpec = serde_json::from_str(&text).unwrap();
+    let f = freqs(&spec);
+    assert!((f[0] - 2.05).abs() <= 0.006, "{}", f[0]);
+    assert_eq!(spec.outputs.len(), 3);
+    // round trip
+    let again: VehicleSpec = serde_json::from_str(&serde_json::to_string(&spec).unwrap()).unwrap();
+    assert_eq!(again, spec);
+    // unknown fields are rejected, naming the field
+    let bad = text.replace("\"seat_mass_kg\"", "\"seat_mass\"");
+    let e = serde_json::from_str::<VehicleSpec>(&bad)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("seat_mass"), "{e}");
+}
+
+/// Damped poles of the assembled seat rig (test-only first-order form: masses keep x, v; each
+/// massless coordinate is a first-order state through its dampers).
+fn damped_poles(spec: &VehicleSpec) -> Vec<(f64, f64)> {
+    let a = assemble(spec).unwrap();
+    let s = &a.system;
+    let n = s.mass.nrows();
+    let zero: Vec<usize> = (0..n).filter(|&i| s.mass[(i, i)] == 0.0).collect();
+    let mass: Vec<usize> = (0..n).filter(|&i| s.mass[(i, i)] != 0.0).collect();
+    let (nm, n0) = (mass.len(), zero.len());
+    let sub = |a: &Mat<f64>, r: &[usize], c: &[usize]| {
+        Mat::from_fn(r.len(), c.len(), |i, j| a[(r[i], c[j])])
+    };
+    let (m, c, k) = (&s.mass, &s.damping, &s.stiffness);
+    let mmi = sub(m, &mass, &mass).partial_piv_lu().inverse();
+    let c00i = sub(c, &zero, &zero).partial_piv_lu().inverse();
+    // ẋ0 = −C00⁻¹ (C0m v + K0m x + K00 x0)
+    let x0_v = -(&c00i * sub(c, &zero, &mass));
+    let x0_x = -(&c00i * sub(k, &zero, &mass));
+    let x0_0 = -(&c00i * sub(k, &zero, &zero));
+    let cm0 = sub(c, &mass, &zero);
+    let v_x = -(&mmi * (sub(k, &mass, &mass) + &cm0 * &x0_x));
+    let v_v = -(&mmi * (sub(c, &mass, &mass) + &cm0 * &x0_v));
+    let v_0 = -(&mmi * (sub(k, &mass, &zero) + &cm0 * &x0_0));
+    let ns = 2 * nm + n0;
+    let mut a_ss = Mat::<f64>::zeros(ns, ns);
+    for i in 0..nm {
+        a_ss[(i, nm + i)] = 1.0;
+        for j in 0..nm {
+            a_ss[(nm + i, j)] = v_x[(i, j)];
+            a_ss[(nm + i, nm + j)] = v_v[(i, j)];
+        }
+        for j in 0..n0 {
+            a_ss[(nm + i, 2 * nm + j)] = v_0[(i, j)];
+        }
+    }
+    for i in 0..n0 {
+        for j in 0..nm {
+            a_ss[(2 * nm + i, j)] = x0_x[(i, j)];
+            a_ss[(2 * nm + i, nm + j)] = x0_v[(i, j)];
+        }
+        for j in 0..n0 {
+            a_ss[(2 * nm + i, 2 * nm + j)] = x0_0[(i, j)];
+        }
+    }
+    let ev = a_ss.eigenvalues().unwrap();
+    let mut out: Vec<(f64, f64)> = ev
+        .iter()
+        .filter(|l| l.im > 0.0)
+        .map(|l| {
+            (
+                l.im / (2.0 * std::f64::consts::PI),
+                (l.re * l.re + l.im * l.im).sqrt() / (2.0 * std::f64::consts::PI),
+            )
+        })
+        .collect();
+    out.sort_by(|a, b| a.0.total_cmp(&b.0));
+    out
+}
+
+#[test]
+fn damped_seat_modes_per_topology() {
+    // Diagnostic figures: damped frequency Im(λ)/2π and |λ|/2π of the lowest pole per topology.
+    for top in [
+        CushionTopology::Series,
+        CushionTopology::Replace,
+        CushionTopology::Parallel,
+    ] {
+        let p = damped_poles(&seat_rig(top, OccupantSpec::WanSchimmels));
+        eprintln!(
+            "{top:?}: damped (f_d, |λ|/2π) Hz {:.4?}",
+            &p[..p.len().min(3)]
+        );
+        assert!(!p.is_empty());
+    }
+}

@@ -612,14 +612,13 @@ impl Assembler {
         let mut ky = Mat::<f64>::zeros(ny, ny);
         let mut cy = Mat::<f64>::zeros(ny, ny);
         let mut parts: Vec<(String, Mat<f64>)> = Vec::new();
-        let mut add_part =
-            |name: String, m: Mat<f64>, parts: &mut Vec<(String, Mat<f64>)>| match parts
-                .iter_mut()
-                .find(|(n, _)| *n == name)
-            {
-                Some((_, acc)) => *acc += &m,
-                None => parts.push((name, m)),
-            };
+        let add_part = |name: String, m: Mat<f64>, parts: &mut Vec<(String, Mat<f64>)>| match parts
+            .iter_mut()
+            .find(|(n, _)| *n == name)
+        {
+            Some((_, acc)) => *acc += &m,
+            None => parts.push((name, m)),
+        };
         let ry: Vec<Vec<Mat<f64>>> = rec
             .iter()
             .map(|v| {
@@ -911,7 +910,7 @@ pub fn rigid_body_coordinates(
     let mut atg = Mat::<f64>::zeros(n, 6);
     for nd in &sys.nodes {
         let g = rigid_transform(nd.position_m, point);
-        for k in 0..6 {
+        for (k, gk) in g.iter().enumerate() {
             if !nd.active[k] {
                 continue;
             }
@@ -924,7 +923,7 @@ pub fn rigid_body_coordinates(
                     ata[(i, j)] += a * nd.from_coords[(k, j)];
                 }
                 for c in 0..6 {
-                    atg[(i, c)] += a * g[k][c];
+                    atg[(i, c)] += a * gk[c];
                 }
             }
         }

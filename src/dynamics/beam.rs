@@ -225,7 +225,7 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
         let e1 = scale(axis, 1.0 / l);
         let f = sub(flap, scale(e1, dot(flap, e1)));
         let fnorm = norm(f);
-        if !(fnorm > 1e-9 * norm(flap).max(1e-300)) || !fnorm.is_finite() {
+        if fnorm.is_nan() || fnorm <= 1e-9 * norm(flap).max(1e-300) || !fnorm.is_finite() {
             return Err(invalid(
                 "flap_direction",
                 format!("parallel to the beam axis in segment {seg} (or zero)"),
@@ -352,6 +352,7 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use crate::dynamics::linalg::undamped_frequencies_hz;
@@ -421,13 +422,13 @@ mod tests {
             }
         }
         let mut out = Vec::new();
-        for j in 0..lam.len() {
+        for (j, lj) in lam.iter().enumerate() {
             let v = phi.col(j);
             let mv = &fe.mass * v;
             let total: f64 = (0..fe.n_dofs()).map(|i| v[i] * mv[i]).sum();
             let part: f64 = (0..fe.n_dofs()).map(|i| sel[(i, i)] * v[i] * mv[i]).sum();
             if part > 0.5 * total {
-                out.push(lam[j].max(0.0).sqrt() / (2.0 * PI));
+                out.push(lj.max(0.0).sqrt() / (2.0 * PI));
             }
         }
         out

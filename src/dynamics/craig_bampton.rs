@@ -206,6 +206,7 @@ pub fn craig_bampton(
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::dynamics::beam::build_beam;

@@ -185,6 +185,7 @@ pub fn skew(d: [f64; 3]) -> [[f64; 3]; 3] {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

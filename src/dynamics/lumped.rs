@@ -151,7 +151,7 @@ pub fn build_lumped(spec: &LumpedSpec) -> Result<ReducedComponent, LumpedError> 
                 let rot = matches!(el, ElementSpec::Rotational { .. });
                 for name in std::iter::once(a).chain(b.iter()) {
                     if !known(name) {
-                        return Err(invalid(format!("{f}"), format!("no node '{name}'")));
+                        return Err(invalid(f.clone(), format!("no node '{name}'")));
                     }
                 }
                 nonneg(*stiffness_n_m, format!("{f}.stiffness"))?;
@@ -172,14 +172,11 @@ pub fn build_lumped(spec: &LumpedSpec) -> Result<ReducedComponent, LumpedError> 
             ElementSpec::Rigid { master, slave } => {
                 for name in [master, slave] {
                     if !known(name) {
-                        return Err(invalid(format!("{f}"), format!("no node '{name}'")));
+                        return Err(invalid(f.clone(), format!("no node '{name}'")));
                     }
                 }
                 if master == slave {
-                    return Err(invalid(
-                        format!("{f}"),
-                        "master and slave are the same node",
-                    ));
+                    return Err(invalid(f.clone(), "master and slave are the same node"));
                 }
                 rigid_links.push((master.clone(), slave.clone()));
             }

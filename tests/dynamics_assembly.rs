@@ -573,3 +573,115 @@ fn damped_seat_modes_per_topology() {
         assert!(!p.is_empty());
     }
 }
+
+fn modal_alone(free: bool) -> ModalSpec {
+    let mut m = airframe();
+    m.free = free;
+    m
+}
+
+fn single(name: &str, model: ComponentSpec) -> ComponentEntry {
+    ComponentEntry {
+        name: name.into(),
+        model,
+    }
+}
+
+#[test]
+fn modal_component_has_six_rigid_modes_and_its_elastic_frequencies_exactly() {
+    // Fact: the modal coordinates are uncoupled from the rigid ones by construction: 0 ×6, 8, 14 Hz
+    // (eigensolver round-off, 1e-9 relative).
+    let spec = VehicleSpec {
+        version: 1,
+        title: String::new(),
+        components: vec![single("airframe", ComponentSpec::Modal(modal_alone(true)))],
+        connections: vec![],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+    };
+    let f = freqs(&spec);
+    assert_eq!(f.len(), 8);
+    assert!(f[..6].iter().all(|&x| x < 1e-6), "{f:?}");
+    assert!(
+        (f[6] - 8.0).abs() < 1e-9 * 8.0 && (f[7] - 14.0).abs() < 1e-9 * 14.0,
+        "{f:?}"
+    );
+}
+
+#[test]
+fn point_mass_on_a_modal_node_shifts_the_frequency_as_rayleigh_says() {
+    // Fact: one mass-normalised mode with translation φ_t at the node, point mass m rigidly there:
+    // ω'² = ω² / (1 + m |φ_t|²) exactly (constrained model, single mode); 1e-10 relative.
+    let mut af = modal_alone(false);
+    af.modes.truncate(1);
+    let phi_t = [0.0f64, 0.0, 0.02];
+    let m = 40.0;
+    let lumped = LumpedSpec {
+        nodes: vec![LumpedNodeSpec {
+            name: "ballast".into(),
+            position_m: [-2.8, 0.8, 1.5],
+            dofs: DofSet::Translations,
+            mass_kg: m,
+            inertia_kg_m2: [[0.0; 3]; 3],
+            carrier: None,
+            part: None,
+        }],
+        elements: vec![],
+    };
+    let spec = VehicleSpec {
+        version: 1,
+        title: String::new(),
+        components: vec![
+            single("airframe", ComponentSpec::Modal(af)),
+            single("ballast", ComponentSpec::Lumped(lumped)),
+        ],
+        connections: vec![ConnectionSpec::Rigid {
+            master: "airframe/wing_root".into(),
+            slave: "ballast/ballast".into(),
+        }],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+    };
+    let f = freqs(&spec);
+    let phi2: f64 = phi_t.iter().map(|x| x * x).sum();
+    let expected = 8.0 / (1.0 + m * phi2).sqrt();
+    assert_eq!(f.len(), 1);
+    assert!(
+        (f[0] - expected).abs() < 1e-10 * expected,
+        "{} vs {expected}",
+        f[0]
+    );
+}
+
+#[test]
+fn mode_shapes_read_from_csv() {
+    // Fact: the CSV rows land in the named node and mode (text → numbers, exact).
+    let mut af = modal_alone(true);
+    let csv = "node,mode,ux,uy,uz,rx,ry,rz\nwing_root,2,0.1,0.2,0.3,0.4,0.5,0.6\n# comment\n";
+    uam_comfort::dynamics::modal::read_mode_shapes_csv(&mut af, csv).unwrap();
+    assert_eq!(
+        af.modes[1].shape["wing_root"],
+        [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    );
+    assert!(
+        uam_comfort::dynamics::modal::read_mode_shapes_csv(&mut af, "wing_root,3,0,0,0,0,0,0")
+            .is_err()
+    );
+}
+
+#[test]
+fn spring_connection_keeps_six_rigid_modes_and_its_stiffness() {
+    // Fact: a 6-DOF spring on b relative to a's rigid extension (here with a 0.2 m / 0.1 m offset)
+    // strains nothing in rigid motion: still exactly six zero modes.
+    let mut spec = vehicle(SeatSpec::paper_default([-1.0, 0.33, 0.4]));
+    spec.connections[0] = ConnectionSpec::Spring {
+        a: "airframe/wing_root".into(),
+        b: "wing_left/root".into(),
+        stiffness: [1e8, 1e8, 1e8, 1e8, 1e8, 1e8],
+        damping: [1e3; 6],
+    };
+    let a = assemble(&spec).unwrap();
+    assert_eq!(zero_frequency_modes(&a.system, 1e-3).unwrap(), 6);
+}

@@ -456,6 +456,11 @@ mod tests {
                 assert!(err <= prev_err[i] + 1e-9, "mode {i} not converging: {err}");
                 prev_err[i] = err;
                 if n == 20 {
+                    eprintln!(
+                        "cantilever 20 el. mode {}: {:.5} Hz, rel. err {err:.2e}",
+                        i + 1,
+                        f[i]
+                    );
                     assert!(err < 1e-3, "mode {i} err {err}");
                 }
             }
@@ -534,6 +539,11 @@ mod tests {
         for i in 0..3 {
             let exact = analytic_hz(lam[i]);
             let err = (f[i] - exact) / exact;
+            eprintln!(
+                "tip mass 40 el. mode {}: lambda = {:.5}, rel. err {err:.2e}",
+                i + 1,
+                lam[i]
+            );
             assert!(
                 err > -1e-6 && err < 5e-4,
                 "mode {i}: fe {} exact {exact} err {err}",
@@ -564,6 +574,7 @@ mod tests {
         for (i, lam) in [4.73004, 7.85320, 10.99561].iter().enumerate() {
             let exact = analytic_hz(*lam);
             let err = (flap[i] - exact) / exact;
+            eprintln!("free-free 30 el. flap mode {}: rel. err {err:.2e}", i + 1);
             assert!(err > -2e-5 && err < 1e-3, "mode {i} err {err}");
         }
     }
@@ -593,6 +604,11 @@ mod tests {
         for (f, exact) in [(&ft, &tors), (&fa, &axial)] {
             for (i, e) in exact.iter().enumerate() {
                 let err = (f[i] - e) / e;
+                eprintln!(
+                    "rod 40 el. mode {}: {:.3} Hz, rel. err {err:.2e}",
+                    i + 1,
+                    f[i]
+                );
                 assert!(err > 0.0 && err < 1e-3, "mode {i}: {} vs {e}", f[i]);
             }
         }

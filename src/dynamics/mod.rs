@@ -4,6 +4,14 @@
 //! Frame: right-handed, x forward, y left, z up (the ISO 2631-1 basicentric axes of a seated
 //! occupant: x back-to-chest, y right-to-left, z buttocks-to-head). SI units throughout.
 //! Nodal DOFs are ordered `[ux, uy, uz, rx, ry, rz]` (m, rad) in that frame.
+//!
+//! Pipeline: component specs ([`crate::model`]) → physical models ([`beam`], [`lumped`],
+//! [`occupant`], [`modal`]) → per-component reduction ([`craig_bampton`]) → [`assembly`] into a
+//! [`SecondOrderSystem`] (the contract with the state-space, modes and FRF stages). Nodes are
+//! referred to as `"<component>/<node>"`; mass parts are `"<component>"` for beams and modal
+//! models, `"<component>/<label>"` for beam point masses and lumped masses (e.g. "pilot/head").
+//! Vertical seat/occupant models move rigidly with their floor attachment in x, y and the
+//! rotations (their mass is carried there exactly) and dynamically in z.
 
 pub mod assembly;
 pub mod beam;

@@ -685,3 +685,61 @@ fn spring_connection_keeps_six_rigid_modes_and_its_stiffness() {
     let a = assemble(&spec).unwrap();
     assert_eq!(zero_frequency_modes(&a.system, 1e-3).unwrap(), 6);
 }
+
+#[test]
+fn damping_is_assembled_full_and_non_proportional() {
+    // Fact: discrete seat dampers + Rayleigh wing + modal airframe are not proportional: the
+    // undamped modes do not diagonalise C, and the assembly keeps those off-diagonal terms.
+    let mut seat = SeatSpec::paper_default([-1.0, 0.33, 0.4]);
+    seat.cushion_topology = CushionTopology::Replace; // no massless coordinate: M is SPD
+    let a = assemble(&vehicle(seat)).unwrap();
+    let s = &a.system;
+    let (_, phi) = sym_generalized_eig(s.stiffness.as_ref(), s.mass.as_ref()).unwrap();
+    let cm = phi.transpose() * &s.damping * &phi;
+    let n = cm.nrows();
+    let mut off = 0.0f64;
+    let mut diag = 0.0f64;
+    for i in 6..n {
+        diag = diag.max(cm[(i, i)].abs());
+        for j in 6..n {
+            if i != j {
+                off = off.max(cm[(i, j)].abs());
+            }
+        }
+    }
+    eprintln!(
+        "modal damping matrix: max |off-diagonal| / max |diagonal| = {:.3e}",
+        off / diag
+    );
+    assert!(off > 1e-3 * diag);
+}
+
+#[test]
+#[cfg_attr(
+    debug_assertions,
+    ignore = "timing figure: run with --release (faer generics are unoptimised in debug)"
+)]
+fn craig_bampton_reduction_of_a_200_element_beam() {
+    // Figure (release build, shared machine): time to build and reduce a 1,206-DOF free beam with a
+    // 6-DOF boundary and 12 modes; checks the report is consistent.
+    let mut b = wing_spec(1.0, 12);
+    b.elements_per_segment = 200;
+    let t0 = std::time::Instant::now();
+    let a = assemble(&VehicleSpec {
+        version: 1,
+        title: String::new(),
+        components: vec![single("wing", ComponentSpec::Beam(b))],
+        connections: vec![],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+    })
+    .unwrap();
+    eprintln!(
+        "200-element beam build + CB (12 modes): {:.1} ms",
+        t0.elapsed().as_secs_f64() * 1e3
+    );
+    let r = &a.reports[0].1;
+    assert_eq!((r.boundary_dofs, r.kept_modes), (6, 12));
+    assert!(r.highest_kept_hz.unwrap() <= r.first_dropped_hz.unwrap());
+}

@@ -365,10 +365,7 @@ fn free_vehicle_has_six_rigid_modes_and_the_mass_properties_of_its_parts() {
     let af = airframe();
     let mut expected = Mat::<f64>::zeros(6, 6);
     {
-        let d = [af.cg_m[0] - p[0], af.cg_m[1] - p[1], af.cg_m[2] - p[2]];
-        let g = point_rigid_mass(af.mass_kg, af.cg_m, p);
-        let _ = d;
-        expected += &g;
+        expected += &point_rigid_mass(af.mass_kg, af.cg_m, p);
         for i in 0..3 {
             for j in 0..3 {
                 expected[(3 + i, 3 + j)] += af.inertia_kg_m2[i][j];

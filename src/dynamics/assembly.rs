@@ -97,7 +97,7 @@ pub struct Assembly {
 }
 
 /// Reduce a beam: FE model, damping, Craig-Bampton (or none).
-pub fn reduce_beam(spec: &BeamSpec) -> Result<ReducedComponent, String> {
+pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, String> {
     let fe = build_beam(spec).map_err(|e| e.to_string())?;
     let n = fe.n_dofs();
     let mut labels = vec![String::new(); n];
@@ -137,8 +137,11 @@ pub fn reduce_beam(spec: &BeamSpec) -> Result<ReducedComponent, String> {
                 max_modes: *modes,
                 cutoff_hz: *cutoff_hz,
             };
-            let r = craig_bampton("beam", fe.mass.as_ref(), fe.stiffness.as_ref(), &bd, &sel)
-                .map_err(|e| e.to_string())?;
+            let r = craig_bampton(name, fe.mass.as_ref(), fe.stiffness.as_ref(), &bd, &sel)
+                .map_err(|e| match e {
+                    super::craig_bampton::CbError::SingularInterior { .. } => "interior stiffness K_ii is singular: the Craig-Bampton boundary does not restrain all rigid-body motion (add boundary nodes)".to_string(),
+                    other => other.to_string(),
+                })?;
             let mut direct_of = vec![None; n];
             let mut coords: Vec<String> = Vec::new();
             for (j, &b) in r.boundary.iter().enumerate() {
@@ -281,7 +284,7 @@ pub fn reduce_component(
     spec: &ComponentSpec,
 ) -> Result<ReducedComponent, AssemblyError> {
     match spec {
-        ComponentSpec::Beam(b) => reduce_beam(b).map_err(|e| comp_err(name, e)),
+        ComponentSpec::Beam(b) => reduce_beam(name, b).map_err(|e| comp_err(name, e)),
         ComponentSpec::Modal(m) => build_modal(m).map_err(|e| comp_err(name, e)),
         ComponentSpec::Lumped(l) => build_lumped(l).map_err(|e| comp_err(name, e)),
         ComponentSpec::Seat(s) => {

@@ -140,7 +140,8 @@ fn element_local(
 }
 
 /// Build the beam's FE model: nodes (stations and interior nodes `"<station>.<k>"`), consistent
-/// mass, stiffness and mass parts (structure "" and one per point mass label), clamped DOFs removed.
+/// mass, stiffness and mass parts (structure "" and one per point mass label), clamped DOFs removed
+/// (the mass on a clamped DOF goes to ground and drops out of the model).
 pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
     let ns = spec.stations.len();
     if ns < 2 {

@@ -28,6 +28,12 @@
 //! attachment (their mass is carried rigidly there, at the positions below), dynamically in z.
 //! Heights above the floor point (assumed, seated anthropometry; they only enter mass properties
 //! and rotations): seat 0.40 m, seat_pad 0.45, pelvis 0.55, viscera 0.70, chest 0.85, head 1.15.
+//!
+//! **Measured** (paper seat + Wan-Schimmels on a rigid floor, `tests/dynamics_assembly.rs`): lowest
+//! undamped mode 2.075 Hz (series), 2.312 Hz (replace), 2.542 Hz (parallel), identical in an
+//! independent hand-built 5-DOF model; damped poles |λ|/2π 2.12 / 2.36 / 2.54 Hz, Im λ/2π
+//! 2.085 / 2.326 / 2.458 Hz. REFERENCE.md §3 quotes 2.05 / 2.36 / 2.41 Hz; those figures are not
+//! reproduced by any of the three readings as written there (open question, see the ignored test).
 
 use crate::model::components::{
     CushionTopology, DofSet, ElementSpec, LumpedNodeSpec, LumpedSpec, OccupantSpec, SeatSpec,

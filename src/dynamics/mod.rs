@@ -7,3 +7,8 @@
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};
+pub mod frf;
+pub mod linalg_complex;
+pub mod modes;
+pub mod state_space;
+pub mod synthetic;

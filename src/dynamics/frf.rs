@@ -1,0 +1,320 @@
+//! Frequency response `H(jω)` for any set of inputs and outputs on any frequency grid.
+//!
+//! # Methods
+//!
+//! **Direct solve (the reference).** Per frequency, `(K − ω²M + jωC) X = F` by complex LU with
+//! partial pivoting, in the system's own coordinates: it needs no partition, works with a singular
+//! `M` (massless nodes), and has no properness restriction. A base-acceleration input `a_b`
+//! enters as `F = −(M_b + C_b/(jω) + K_b/(jω)²) a_b` (`v_b = a_b/jω`, `x_b = a_b/(jω)²`), so it is
+//! singular at ω = 0. Outputs: displacement `r X`, velocity `jω r X`, acceleration `−ω² r X`,
+//! with `r = from_coords[axis, :]` (absolute coordinates, so the absolute acceleration is exact).
+//!
+//! **State space, Hessenberg (fast, "factor once, evaluate many").** `A = Q H Qᵀ` once
+//! (O(n³), [`super::linalg_complex::hessenberg`]), `B̃ = Qᵀ B`, `C̃ = C Q`; then per frequency
+//! `H(jω) = C̃ (jωI − H)⁻¹ B̃ + D` with an O(n²) Hessenberg elimination shared by all inputs and an
+//! O(n²) substitution per input. Orthogonal similarity only, no eigenvectors, so it is exact and
+//! stable even when `A` is defective (a free vehicle: Jordan blocks at λ = 0).
+//!
+//! **Singular frequencies.** A pivot below `n ε max(‖·‖)` (exactly on an undamped pole, at 0 Hz
+//! for a free vehicle or a base input) returns [`AnalysisError::SingularAtFrequency`]; never a
+//! panic, never a silent infinity.
+
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use num_complex::Complex64;
+
+use super::linalg_complex::{hessenberg, max_abs, shifted_hessenberg_solve};
+use super::state_space::{
+    AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector,
+    output_row, validate,
+};
+use super::system::SecondOrderSystem;
+
+const TWO_PI: f64 = 2.0 * std::f64::consts::PI;
+
+/// `n` equally spaced frequencies from `f_min_hz` to `f_max_hz` inclusive.
+pub fn linear_grid(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64>, AnalysisError> {
+    if n == 0 || !(f_min_hz.is_finite() && f_max_hz.is_finite()) || f_max_hz < f_min_hz {
+        return Err(AnalysisError::InvalidArgument(format!(
+            "linear grid {f_min_hz}..{f_max_hz} Hz with {n} points"
+        )));
+    }
+    if n == 1 {
+        return Ok(vec![f_min_hz]);
+    }
+    let step = (f_max_hz - f_min_hz) / (n - 1) as f64;
+    Ok((0..n)
+        .map(|i| {
+            if i == n - 1 {
+                f_max_hz
+            } else {
+                f_min_hz + step * i as f64
+            }
+        })
+        .collect())
+}
+
+/// `n` logarithmically spaced frequencies from `f_min_hz` (> 0) to `f_max_hz` inclusive.
+pub fn log_grid(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64>, AnalysisError> {
+    if !(f_min_hz > 0.0) {
+        return Err(AnalysisError::InvalidArgument(format!(
+            "log grid needs f_min > 0, got {f_min_hz} Hz"
+        )));
+    }
+    let e = linear_grid(f_min_hz.ln(), f_max_hz.ln(), n)?;
+    let mut out: Vec<f64> = e.into_iter().map(f64::exp).collect();
+    if let Some(first) = out.first_mut() {
+        *first = f_min_hz;
+    }
+    if let Some(last) = out.last_mut() {
+        *last = f_max_hz;
+    }
+    Ok(out)
+}
+
+/// Frequency response on a grid.
+#[derive(Clone, Debug)]
+pub struct Frf {
+    pub frequencies_hz: Vec<f64>,
+    pub inputs: Vec<Signal>,
+    pub outputs: Vec<Signal>,
+    /// `values[(k · n_out + o) · n_in + i]` = H of output `o` to input `i` at frequency `k`.
+    pub values: Vec<Complex64>,
+}
+
+impl Frf {
+    fn zeros(freqs: &[f64], inputs: Vec<Signal>, outputs: Vec<Signal>) -> Self {
+        let len = freqs.len() * inputs.len() * outputs.len();
+        Self {
+            frequencies_hz: freqs.to_vec(),
+            inputs,
+            outputs,
+            values: vec![Complex64::new(0.0, 0.0); len],
+        }
+    }
+    /// H of output `o` to input `i` at frequency index `k`.
+    pub fn get(&self, k: usize, o: usize, i: usize) -> Complex64 {
+        self.values[(k * self.outputs.len() + o) * self.inputs.len() + i]
+    }
+    /// H of output `o` to input `i` over the whole grid.
+    pub fn response(&self, o: usize, i: usize) -> Vec<Complex64> {
+        (0..self.frequencies_hz.len())
+            .map(|k| self.get(k, o, i))
+            .collect()
+    }
+    /// `max |H − other| / max |other|` over the grid and all pairs (the verification measure).
+    pub fn max_relative_difference(&self, other: &Frf) -> f64 {
+        let num = self
+            .values
+            .iter()
+            .zip(other.values.iter())
+            .fold(0.0_f64, |m, (a, b)| m.max((a - b).norm()));
+        let den = other.values.iter().fold(0.0_f64, |m, b| m.max(b.norm()));
+        if self.values.len() != other.values.len() {
+            f64::INFINITY
+        } else if den > 0.0 {
+            num / den
+        } else {
+            num
+        }
+    }
+}
+
+/// Direct solve of `(K − ω²M + jωC) X = F` per frequency (the reference method).
+pub fn frf_direct(
+    sys: &SecondOrderSystem,
+    inputs: &[Input],
+    outputs: &[Output],
+    freqs_hz: &[f64],
+) -> Result<Frf, AnalysisError> {
+    validate(sys)?;
+    let n = sys.mass.nrows();
+    let nu = inputs.len();
+    let ny = outputs.len();
+    let mut loads = Mat::<f64>::zeros(n, nu);
+    let mut base_cols: Vec<Option<usize>> = vec![None; nu];
+    for (k, inp) in inputs.iter().enumerate() {
+        match &inp.kind {
+            InputKind::Loads(l) => {
+                let f = load_vector(sys, l)?;
+                for i in 0..n {
+                    loads[(i, k)] = f[i];
+                }
+            }
+            InputKind::BaseAcceleration(j) => {
+                if sys.base.as_ref().is_none_or(|b| *j >= b.names.len()) {
+                    return Err(AnalysisError::UnknownBase { index: *j });
+                }
+                base_cols[k] = Some(*j);
+            }
+        }
+    }
+    let rows: Vec<Vec<f64>> = outputs
+        .iter()
+        .map(|o| output_row(sys, o))
+        .collect::<Result<_, _>>()?;
+    let scale = max_abs(&sys.mass)
+        .max(max_abs(&sys.damping))
+        .max(max_abs(&sys.stiffness));
+    let mut frf = Frf::zeros(
+        freqs_hz,
+        inputs.iter().map(|i| i.signal.clone()).collect(),
+        outputs.iter().map(|o| o.signal.clone()).collect(),
+    );
+    for (kf, &f) in freqs_hz.iter().enumerate() {
+        let w = TWO_PI * f;
+        let jw = Complex64::new(0.0, w);
+        let z = Mat::<Complex64>::from_fn(n, n, |i, j| {
+            Complex64::new(
+                sys.stiffness[(i, j)] - w * w * sys.mass[(i, j)],
+                w * sys.damping[(i, j)],
+            )
+        });
+        let mut rhs = Mat::<Complex64>::zeros(n, nu);
+        for k in 0..nu {
+            if let Some(j) = base_cols[k] {
+                let b = sys
+                    .base
+                    .as_ref()
+                    .ok_or(AnalysisError::UnknownBase { index: j })?;
+                if w == 0.0 {
+                    return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+                }
+                for i in 0..n {
+                    rhs[(i, k)] = -(Complex64::new(b.mass_coupling[(i, j)], 0.0)
+                        + b.damping_coupling[(i, j)] / jw
+                        + b.stiffness_coupling[(i, j)] / (jw * jw));
+                }
+            } else {
+                for i in 0..n {
+                    rhs[(i, k)] = Complex64::new(loads[(i, k)], 0.0);
+                }
+            }
+        }
+        let lu = z.partial_piv_lu();
+        let u = lu.U();
+        let zscale = scale * (1.0 + w * w).max(1.0);
+        let tol = (n as f64) * f64::EPSILON * zscale;
+        if (0..n).any(|i| !(u[(i, i)].norm() > tol)) {
+            return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+        }
+        let x = lu.solve(&rhs);
+        for (o, (out, r)) in outputs.iter().zip(rows.iter()).enumerate() {
+            let factor = match out.quantity {
+                Quantity::Displacement => Complex64::new(1.0, 0.0),
+                Quantity::Velocity => jw,
+                Quantity::Acceleration => Complex64::new(-w * w, 0.0),
+            };
+            for k in 0..nu {
+                let mut acc = Complex64::new(0.0, 0.0);
+                for (i, &ri) in r.iter().enumerate() {
+                    if ri != 0.0 {
+                        acc += x[(i, k)] * ri;
+                    }
+                }
+                let v = acc * factor;
+                if !(v.re.is_finite() && v.im.is_finite()) {
+                    return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+                }
+                frf.values[(kf * ny + o) * nu + k] = v;
+            }
+        }
+    }
+    Ok(frf)
+}
+
+/// State-space FRF by Hessenberg reduction: factor once, O(n²) per frequency.
+#[derive(Clone, Debug)]
+pub struct HessenbergFrf {
+    n: usize,
+    /// `H`, row-major `n × n`.
+    h_rows: Vec<f64>,
+    /// `B̃ = Qᵀ B`, row-major `n × n_in`.
+    bt_rows: Vec<f64>,
+    /// `C̃ = C Q`, row-major `n_out × n`.
+    ct_rows: Vec<f64>,
+    d: Mat<f64>,
+    h_scale: f64,
+    inputs: Vec<Signal>,
+    outputs: Vec<Signal>,
+}
+
+impl HessenbergFrf {
+    /// Reduces `A` to Hessenberg form and transforms `B`, `C`.
+    pub fn new(ss: &StateSpace) -> Result<Self, AnalysisError> {
+        let n = ss.a.nrows();
+        let hs = hessenberg(&ss.a);
+        let bt = hs.q.transpose() * &ss.b;
+        let ct = &ss.c * &hs.q;
+        let nu = ss.b.ncols();
+        let ny = ss.c.nrows();
+        let mut h_rows = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                h_rows[i * n + j] = hs.h[(i, j)];
+            }
+        }
+        let mut bt_rows = vec![0.0; n * nu];
+        for i in 0..n {
+            for k in 0..nu {
+                bt_rows[i * nu + k] = bt[(i, k)];
+            }
+        }
+        let mut ct_rows = vec![0.0; ny * n];
+        for o in 0..ny {
+            for i in 0..n {
+                ct_rows[o * n + i] = ct[(o, i)];
+            }
+        }
+        let h_scale = max_abs(&hs.h);
+        if !h_scale.is_finite() {
+            return Err(AnalysisError::NonFinite("A".to_string()));
+        }
+        Ok(Self {
+            n,
+            h_rows,
+            bt_rows,
+            ct_rows,
+            d: ss.d.clone(),
+            h_scale,
+            inputs: ss.inputs.clone(),
+            outputs: ss.outputs.clone(),
+        })
+    }
+
+    /// `H(j 2π f)` on the grid.
+    pub fn evaluate(&self, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
+        let n = self.n;
+        let nu = self.inputs.len();
+        let ny = self.outputs.len();
+        let mut frf = Frf::zeros(freqs_hz, self.inputs.clone(), self.outputs.clone());
+        let mut work = vec![Complex64::new(0.0, 0.0); n * n];
+        let mut y = vec![Complex64::new(0.0, 0.0); n * nu];
+        for (kf, &f) in freqs_hz.iter().enumerate() {
+            let s = Complex64::new(0.0, TWO_PI * f);
+            for (yi, &bi) in y.iter_mut().zip(self.bt_rows.iter()) {
+                *yi = Complex64::new(bi, 0.0);
+            }
+            let tol = (n.max(1) as f64) * f64::EPSILON * self.h_scale.max(s.norm());
+            if !shifted_hessenberg_solve(&self.h_rows, n, s, &mut y, nu, &mut work, tol) {
+                return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+            }
+            for o in 0..ny {
+                let crow = &self.ct_rows[o * n..o * n + n];
+                for k in 0..nu {
+                    let mut acc = Complex64::new(self.d[(o, k)], 0.0);
+                    for (i, &ci) in crow.iter().enumerate() {
+                        acc += y[i * nu + k] * ci;
+                    }
+                    frf.values[(kf * ny + o) * nu + k] = acc;
+                }
+            }
+        }
+        Ok(frf)
+    }
+}
+
+/// State-space FRF by the Hessenberg method (convenience wrapper).
+pub fn frf_state_space(ss: &StateSpace, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
+    HessenbergFrf::new(ss)?.evaluate(freqs_hz)
+}

@@ -1,0 +1,247 @@
+//! Small dense helpers for the analysis side (state space, modes, frequency response): index
+//! selection, real Householder Hessenberg reduction and the complex shifted-Hessenberg solve that
+//! makes "factor once, evaluate many frequencies" O(n²) per frequency.
+//!
+//! Kept apart from `linalg.rs` (real symmetric helpers of the assembly side) so that both halves
+//! merge cleanly; everything here is plain Rust over `faer::Mat`, so it can be cross-checked
+//! against faer's own routines and swapped.
+//!
+//! Hessenberg reduction: for k = 0..n−2 a Householder reflector `P_k = I − β v vᵀ` zeroes
+//! `A[k+2.., k]`; `A ← P_k A P_k`, `Q ← Q P_k`. Then `A₀ = Q H Qᵀ` with `H` upper Hessenberg and `Q`
+//! orthogonal. It exists for every real matrix (defective or not), which is why the state-space FRF
+//! of a free vehicle (Jordan blocks at λ = 0) uses it.
+//!
+//! Shifted solve: `(s I − H) Y = R` by Gaussian elimination with partial pivoting restricted to
+//! the two candidate rows k, k+1 (only one sub-diagonal), `n²/2` complex multiply-adds to factor,
+//! `n²/2` per right-hand side to substitute.
+
+use faer::Mat;
+use num_complex::Complex64;
+
+/// `m[rows, cols]` as a new matrix.
+pub fn select(m: &Mat<f64>, rows: &[usize], cols: &[usize]) -> Mat<f64> {
+    Mat::from_fn(rows.len(), cols.len(), |i, j| m[(rows[i], cols[j])])
+}
+
+/// Largest absolute entry (0 for an empty matrix).
+pub fn max_abs(m: &Mat<f64>) -> f64 {
+    let mut out = 0.0_f64;
+    for j in 0..m.ncols() {
+        for i in 0..m.nrows() {
+            out = out.max(m[(i, j)].abs());
+        }
+    }
+    out
+}
+
+/// Whether every entry is finite.
+pub fn all_finite(m: &Mat<f64>) -> bool {
+    (0..m.ncols()).all(|j| (0..m.nrows()).all(|i| m[(i, j)].is_finite()))
+}
+
+/// Real Hessenberg form `A = Q H Qᵀ`.
+#[derive(Clone, Debug)]
+pub struct Hessenberg {
+    /// Upper Hessenberg (entries below the first sub-diagonal are exactly zero).
+    pub h: Mat<f64>,
+    /// Orthogonal.
+    pub q: Mat<f64>,
+}
+
+/// Householder reduction to upper Hessenberg form (unblocked, O(10/3 n³) with Q accumulated).
+pub fn hessenberg(a: &Mat<f64>) -> Hessenberg {
+    let n = a.nrows();
+    let mut h = a.clone();
+    let mut q = Mat::<f64>::identity(n, n);
+    let mut v = vec![0.0_f64; n];
+    for k in 0..n.saturating_sub(2) {
+        // x = h[k+1.., k]
+        let mut norm2 = 0.0;
+        for i in (k + 1)..n {
+            norm2 += h[(i, k)] * h[(i, k)];
+        }
+        let norm = norm2.sqrt();
+        if norm == 0.0 {
+            continue;
+        }
+        let x0 = h[(k + 1, k)];
+        let alpha = if x0 >= 0.0 { -norm } else { norm };
+        // v = x − α e₁, β = 2 / vᵀv
+        for i in (k + 1)..n {
+            v[i] = h[(i, k)];
+        }
+        v[k + 1] -= alpha;
+        let mut vtv = 0.0;
+        for vi in v.iter().take(n).skip(k + 1) {
+            vtv += vi * vi;
+        }
+        if vtv == 0.0 {
+            continue;
+        }
+        let beta = 2.0 / vtv;
+        // Left: h[k+1.., k..] −= β v (vᵀ h[k+1.., k..])
+        for j in k..n {
+            let mut s = 0.0;
+            for i in (k + 1)..n {
+                s += v[i] * h[(i, j)];
+            }
+            s *= beta;
+            for i in (k + 1)..n {
+                h[(i, j)] -= s * v[i];
+            }
+        }
+        // Right: h[.., k+1..] −= β (h[.., k+1..] v) vᵀ ; same for q.
+        for mat in [&mut h, &mut q] {
+            for i in 0..n {
+                let mut s = 0.0;
+                for j in (k + 1)..n {
+                    s += mat[(i, j)] * v[j];
+                }
+                s *= beta;
+                for j in (k + 1)..n {
+                    mat[(i, j)] -= s * v[j];
+                }
+            }
+        }
+        // Exact zeros below the sub-diagonal.
+        h[(k + 1, k)] = alpha;
+        for i in (k + 2)..n {
+            h[(i, k)] = 0.0;
+        }
+    }
+    Hessenberg { h, q }
+}
+
+/// Solves `(s I − H) Y = R` for an upper Hessenberg `H` (row-major `h_rows`, `n × n`) and
+/// `k` right-hand sides `rhs` (row-major `n × k`, overwritten by `Y`). `work` is scratch of
+/// length `n²`. Returns `false` when a pivot is below `tol` (singular at this `s`).
+pub fn shifted_hessenberg_solve(
+    h_rows: &[f64],
+    n: usize,
+    s: Complex64,
+    rhs: &mut [Complex64],
+    k: usize,
+    work: &mut [Complex64],
+    tol: f64,
+) -> bool {
+    // T = s I − H (row-major).
+    for i in 0..n {
+        let lo = i.saturating_sub(1);
+        for j in 0..lo {
+            work[i * n + j] = Complex64::new(0.0, 0.0);
+        }
+        for j in lo..n {
+            work[i * n + j] = Complex64::new(-h_rows[i * n + j], 0.0);
+        }
+        work[i * n + i] += s;
+    }
+    for c in 0..n {
+        if c + 1 < n {
+            let a = work[c * n + c];
+            let b = work[(c + 1) * n + c];
+            if b.norm_sqr() > a.norm_sqr() {
+                for j in c..n {
+                    work.swap(c * n + j, (c + 1) * n + j);
+                }
+                for j in 0..k {
+                    rhs.swap(c * k + j, (c + 1) * k + j);
+                }
+            }
+            let p = work[c * n + c];
+            if !(p.norm() > tol) {
+                return false;
+            }
+            let l = work[(c + 1) * n + c] / p;
+            work[(c + 1) * n + c] = Complex64::new(0.0, 0.0);
+            if l != Complex64::new(0.0, 0.0) {
+                let (upper, lower) = work.split_at_mut((c + 1) * n);
+                let row_c = &upper[c * n..c * n + n];
+                let row_c1 = &mut lower[..n];
+                for j in (c + 1)..n {
+                    row_c1[j] -= l * row_c[j];
+                }
+                for j in 0..k {
+                    let t = rhs[c * k + j];
+                    rhs[(c + 1) * k + j] -= l * t;
+                }
+            }
+        } else {
+            let p = work[c * n + c];
+            if !(p.norm() > tol) {
+                return false;
+            }
+        }
+    }
+    // Back substitution.
+    for i in (0..n).rev() {
+        let inv = Complex64::new(1.0, 0.0) / work[i * n + i];
+        for j in 0..k {
+            let mut acc = rhs[i * k + j];
+            for c in (i + 1)..n {
+                acc -= work[i * n + c] * rhs[c * k + j];
+            }
+            rhs[i * k + j] = acc * inv;
+        }
+    }
+    rhs.iter().all(|z| z.re.is_finite() && z.im.is_finite())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn test_matrix(n: usize) -> Mat<f64> {
+        // Deterministic, non-symmetric, dense.
+        Mat::from_fn(n, n, |i, j| {
+            let x = ((i * 7 + j * 13 + 3) % 17) as f64 / 17.0 - 0.4;
+            if i == j { x + 2.0 } else { x }
+        })
+    }
+
+    #[test]
+    fn hessenberg_reconstructs_and_is_orthogonal() {
+        // A = Q H Qᵀ, QᵀQ = I to rounding (1e-12 absolute on O(1) entries: ~n·ε growth).
+        let a = test_matrix(9);
+        let hs = hessenberg(&a);
+        let rec = &hs.q * &hs.h * hs.q.transpose();
+        let qtq = hs.q.transpose() * &hs.q;
+        for i in 0..9 {
+            for j in 0..9 {
+                assert!((rec[(i, j)] - a[(i, j)]).abs() < 1e-12);
+                let id = if i == j { 1.0 } else { 0.0 };
+                assert!((qtq[(i, j)] - id).abs() < 1e-12);
+                if i > j + 1 {
+                    assert_eq!(hs.h[(i, j)], 0.0);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn shifted_solve_matches_dense_lu() {
+        // (sI − H) y = r against faer's complex partial-pivot LU (1e-12 relative: both backward stable).
+        use faer::prelude::*;
+        let n = 8;
+        let hs = hessenberg(&test_matrix(n));
+        let s = Complex64::new(0.3, 1.7);
+        let mut rows = vec![0.0; n * n];
+        for i in 0..n {
+            for j in 0..n {
+                rows[i * n + j] = hs.h[(i, j)];
+            }
+        }
+        let r: Vec<Complex64> = (0..n).map(|i| Complex64::new(i as f64, 1.0)).collect();
+        let mut y = r.clone();
+        let mut work = vec![Complex64::new(0.0, 0.0); n * n];
+        assert!(shifted_hessenberg_solve(&rows, n, s, &mut y, 1, &mut work, 1e-300));
+        let t = Mat::<Complex64>::from_fn(n, n, |i, j| {
+            let d = if i == j { s } else { Complex64::new(0.0, 0.0) };
+            d - Complex64::new(hs.h[(i, j)], 0.0)
+        });
+        let rhs = Mat::<Complex64>::from_fn(n, 1, |i, _| r[i]);
+        let y_ref = t.partial_piv_lu().solve(&rhs);
+        for i in 0..n {
+            assert!((y[i] - y_ref[(i, 0)]).norm() < 1e-12 * (1.0 + y_ref[(i, 0)].norm()));
+        }
+    }
+}

@@ -25,8 +25,8 @@ use num_complex::Complex64;
 
 use super::linalg_complex::{hessenberg, max_abs, shifted_hessenberg_solve};
 use super::state_space::{
-    AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector,
-    output_row, validate,
+    AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector, output_row,
+    validate,
 };
 use super::system::SecondOrderSystem;
 

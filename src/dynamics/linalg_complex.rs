@@ -233,7 +233,9 @@ mod tests {
         let r: Vec<Complex64> = (0..n).map(|i| Complex64::new(i as f64, 1.0)).collect();
         let mut y = r.clone();
         let mut work = vec![Complex64::new(0.0, 0.0); n * n];
-        assert!(shifted_hessenberg_solve(&rows, n, s, &mut y, 1, &mut work, 1e-300));
+        assert!(shifted_hessenberg_solve(
+            &rows, n, s, &mut y, 1, &mut work, 1e-300
+        ));
         let t = Mat::<Complex64>::from_fn(n, n, |i, j| {
             let d = if i == j { s } else { Complex64::new(0.0, 0.0) };
             d - Complex64::new(hs.h[(i, j)], 0.0)

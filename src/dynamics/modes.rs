@@ -240,7 +240,11 @@ pub fn undamped_modes(
             .mass_by_part
             .iter()
             .map(|(name, mp)| {
-                let e = if total > 0.0 { quad(mp, &shape) / total } else { 0.0 };
+                let e = if total > 0.0 {
+                    quad(mp, &shape) / total
+                } else {
+                    0.0
+                };
                 (name.clone(), e)
             })
             .collect();

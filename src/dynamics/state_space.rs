@@ -73,7 +73,9 @@ pub enum AnalysisError {
     #[error("mass matrix restricted to the massive coordinates is not positive definite")]
     MassNotPositiveDefinite,
     /// Massless coordinates without damping whose stiffness block is singular.
-    #[error("massless, undamped coordinates {coords:?} have a singular stiffness block (mechanism)")]
+    #[error(
+        "massless, undamped coordinates {coords:?} have a singular stiffness block (mechanism)"
+    )]
     MasslessMechanism { coords: Vec<String> },
     /// Damped massless coordinates whose damping block is singular.
     #[error("damped massless coordinates {coords:?} have a singular damping block")]
@@ -88,7 +90,9 @@ pub enum AnalysisError {
     #[error("output {output} needs the time derivative of input {input} (improper)")]
     ImproperOutput { output: String, input: String },
     /// The dynamic stiffness (or `jωI − A`) is singular at this frequency.
-    #[error("singular at {freq_hz} Hz (undamped pole, rigid-body mode at 0 Hz, or base input at 0 Hz)")]
+    #[error(
+        "singular at {freq_hz} Hz (undamped pole, rigid-body mode at 0 Hz, or base input at 0 Hz)"
+    )]
     SingularAtFrequency { freq_hz: f64 },
     /// An eigen solver did not converge.
     #[error("eigen solver did not converge")]
@@ -459,11 +463,7 @@ pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateMod
     let n = sys.mass.nrows();
     let nb = sys.base.as_ref().map_or(0, |b| b.names.len());
     let nu = inputs.len();
-    let (m_idx, d_idx, s_idx) = (
-        &part.massive,
-        &part.damped_massless,
-        &part.static_massless,
-    );
+    let (m_idx, d_idx, s_idx) = (&part.massive, &part.damped_massless, &part.static_massless);
     let (nm, nd, ns) = (m_idx.len(), d_idx.len(), s_idx.len());
     let layout = StateLayout {
         n_massive: nm,

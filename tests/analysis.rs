@@ -1,6 +1,8 @@
 //! Analysis half of the dynamics core (state space, modes, FRF) on hand-built systems, each
 //! checked against something independent of the code under test.
 
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
 use faer::Mat;
 use num_complex::Complex64;
 use uam_comfort::dynamics::SecondOrderSystem;

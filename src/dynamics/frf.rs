@@ -56,7 +56,7 @@ pub fn linear_grid(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64>, A
 
 /// `n` logarithmically spaced frequencies from `f_min_hz` (> 0) to `f_max_hz` inclusive.
 pub fn log_grid(f_min_hz: f64, f_max_hz: f64, n: usize) -> Result<Vec<f64>, AnalysisError> {
-    if !(f_min_hz > 0.0) {
+    if f_min_hz.is_nan() || f_min_hz <= 0.0 {
         return Err(AnalysisError::InvalidArgument(format!(
             "log grid needs f_min > 0, got {f_min_hz} Hz"
         )));
@@ -195,7 +195,7 @@ pub fn frf_direct(
         let u = lu.U();
         let zscale = scale * (1.0 + w * w).max(1.0);
         let tol = (n as f64) * f64::EPSILON * zscale;
-        if (0..n).any(|i| !(u[(i, i)].norm() > tol)) {
+        if (0..n).any(|i| u[(i, i)].norm().is_nan() || u[(i, i)].norm() <= tol) {
             return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
         }
         let x = lu.solve(&rhs);

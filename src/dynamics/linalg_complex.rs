@@ -148,7 +148,7 @@ pub fn shifted_hessenberg_solve(
                 }
             }
             let p = work[c * n + c];
-            if !(p.norm() > tol) {
+            if p.norm().is_nan() || p.norm() <= tol {
                 return false;
             }
             let l = work[(c + 1) * n + c] / p;
@@ -167,7 +167,7 @@ pub fn shifted_hessenberg_solve(
             }
         } else {
             let p = work[c * n + c];
-            if !(p.norm() > tol) {
+            if p.norm().is_nan() || p.norm() <= tol {
                 return false;
             }
         }

@@ -709,3 +709,41 @@ fn typed_errors_for_bad_models() {
     // Log grid needs f_min > 0.
     assert!(log_grid(0.0, 10.0, 5).is_err());
 }
+
+#[test]
+fn modal_fast_path_and_fallback() {
+    // Non-defective A (grounded, non-proportional, massless node): modal diagonalisation agrees
+    // with the direct solve to 1e-9 (max |ΔH| / max |H|); a free-free chain (Jordan block at 0)
+    // has an ill-conditioned eigenvector matrix and frf_fast falls back to Hessenberg.
+    use uam_comfort::dynamics::frf::{FastMethod, ModalFrf, frf_fast};
+    let sys = nonprop();
+    let inputs = [force(0), force(3)];
+    let outputs = [
+        out(0, Quantity::Acceleration),
+        out(2, Quantity::Velocity),
+        out(3, Quantity::Displacement),
+    ];
+    let grid = linear_grid(0.0, 60.0, 400).unwrap();
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    let modal = ModalFrf::new(&ss, 1e6).unwrap();
+    let h = modal.evaluate(&grid).unwrap();
+    let direct = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
+    let d = h.max_relative_difference(&direct);
+    eprintln!("modal vs direct: {d:e} (cond V = {:e})", modal.condition);
+    assert!(d < 1e-9, "{d:e}");
+    let (_, method) = frf_fast(&ss, &grid).unwrap();
+    assert_eq!(method, FastMethod::Modal);
+
+    let free = chain(&spec(
+        &[1.0, 2.0, 0.5],
+        &[1.0e3, 3.0e3],
+        &[0.5, 2.0],
+        Support::Free,
+    ));
+    let ss = build_state_space(&free, &[force(0)], &[out(2, Quantity::Acceleration)]).unwrap();
+    let grid = log_grid(0.1, 30.0, 50).unwrap();
+    let (h, method) = frf_fast(&ss, &grid).unwrap();
+    assert_eq!(method, FastMethod::Hessenberg);
+    let direct = frf_direct(&free, &[force(0)], &[out(2, Quantity::Acceleration)], &grid).unwrap();
+    assert!(h.max_relative_difference(&direct) < 1e-9);
+}

@@ -318,3 +318,127 @@ impl HessenbergFrf {
 pub fn frf_state_space(ss: &StateSpace, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
     HessenbergFrf::new(ss)?.evaluate(freqs_hz)
 }
+
+/// Default bound on the 1-norm condition number of the eigenvector matrix for [`ModalFrf`].
+pub const DEFAULT_MAX_EIGENVECTOR_CONDITION: f64 = 1e6;
+
+/// State-space FRF by diagonalisation `A = V Λ V⁻¹`: `H(s) = D + Σ_k (C v_k)(w_kᵀ B)/(s − λ_k)`,
+/// O(n · n_out · n_in) per frequency. Refused (typed error) when `V` is ill-conditioned, e.g. a
+/// free vehicle whose rigid-body modes make `A` defective; [`frf_fast`] then falls back to
+/// [`HessenbergFrf`].
+#[derive(Clone, Debug)]
+pub struct ModalFrf {
+    poles: Vec<Complex64>,
+    /// `residues[(k · n_out + o) · n_in + i] = (C v_k)_o (w_kᵀ B)_i`.
+    residues: Vec<Complex64>,
+    d: Mat<f64>,
+    /// 1-norm condition number estimate of `V` (`‖V‖₁ ‖V⁻¹‖₁`).
+    pub condition: f64,
+    scale: f64,
+    inputs: Vec<Signal>,
+    outputs: Vec<Signal>,
+}
+
+fn norm1(m: &Mat<Complex64>) -> f64 {
+    (0..m.ncols())
+        .map(|j| (0..m.nrows()).map(|i| m[(i, j)].norm()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+impl ModalFrf {
+    /// Eigendecomposition of `A`; errors with [`AnalysisError::InvalidArgument`] when
+    /// `cond₁(V) > max_condition`, [`AnalysisError::NoConvergence`] if the solver fails.
+    pub fn new(ss: &StateSpace, max_condition: f64) -> Result<Self, AnalysisError> {
+        let n = ss.a.nrows();
+        let nu = ss.b.ncols();
+        let ny = ss.c.nrows();
+        let eig = ss.a.eigen().map_err(|_| AnalysisError::NoConvergence)?;
+        let v = eig.U().to_owned();
+        let poles: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+        let lu = v.partial_piv_lu();
+        let v_inv = lu.solve(Mat::<Complex64>::identity(n, n));
+        let condition = norm1(&v) * norm1(&v_inv);
+        if !condition.is_finite() || condition > max_condition {
+            return Err(AnalysisError::InvalidArgument(format!(
+                "eigenvector matrix condition {condition:e} > {max_condition:e}"
+            )));
+        }
+        let bc = Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)], 0.0));
+        let cc = Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)], 0.0));
+        let b_hat = &v_inv * &bc;
+        let c_hat = &cc * &v;
+        let mut residues = vec![Complex64::new(0.0, 0.0); n * ny * nu];
+        for k in 0..n {
+            for o in 0..ny {
+                for i in 0..nu {
+                    residues[(k * ny + o) * nu + i] = c_hat[(o, k)] * b_hat[(k, i)];
+                }
+            }
+        }
+        let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));
+        Ok(Self {
+            poles,
+            residues,
+            d: ss.d.clone(),
+            condition,
+            scale,
+            inputs: ss.inputs.clone(),
+            outputs: ss.outputs.clone(),
+        })
+    }
+
+    /// `H(j 2π f)` on the grid.
+    pub fn evaluate(&self, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
+        let n = self.poles.len();
+        let nu = self.inputs.len();
+        let ny = self.outputs.len();
+        let mut frf = Frf::zeros(freqs_hz, self.inputs.clone(), self.outputs.clone());
+        let mut inv = vec![Complex64::new(0.0, 0.0); n];
+        let m = ny * nu;
+        let mut acc = vec![Complex64::new(0.0, 0.0); m];
+        for (kf, &f) in freqs_hz.iter().enumerate() {
+            let s = Complex64::new(0.0, TWO_PI * f);
+            let tol = (n.max(1) as f64) * f64::EPSILON * self.scale.max(s.norm());
+            for (x, p) in inv.iter_mut().zip(self.poles.iter()) {
+                let dlt = s - p;
+                if dlt.norm() <= tol {
+                    return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+                }
+                *x = Complex64::new(1.0, 0.0) / dlt;
+            }
+            for o in 0..ny {
+                for i in 0..nu {
+                    acc[o * nu + i] = Complex64::new(self.d[(o, i)], 0.0);
+                }
+            }
+            for (k, x) in inv.iter().enumerate() {
+                let r = &self.residues[k * m..k * m + m];
+                for (a, rr) in acc.iter_mut().zip(r.iter()) {
+                    *a += rr * x;
+                }
+            }
+            frf.values[kf * m..kf * m + m].copy_from_slice(&acc);
+        }
+        Ok(frf)
+    }
+}
+
+/// Which fast method [`frf_fast`] used.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FastMethod {
+    Modal,
+    Hessenberg,
+}
+
+/// Modal diagonalisation when the eigenvector matrix is well conditioned
+/// ([`DEFAULT_MAX_EIGENVECTOR_CONDITION`]), else the Hessenberg method.
+pub fn frf_fast(ss: &StateSpace, freqs_hz: &[f64]) -> Result<(Frf, FastMethod), AnalysisError> {
+    match ModalFrf::new(ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
+        Ok(m) => Ok((m.evaluate(freqs_hz)?, FastMethod::Modal)),
+        Err(AnalysisError::InvalidArgument(_) | AnalysisError::NoConvergence) => Ok((
+            HessenbergFrf::new(ss)?.evaluate(freqs_hz)?,
+            FastMethod::Hessenberg,
+        )),
+        Err(e) => Err(e),
+    }
+}

@@ -462,6 +462,11 @@ fn exactly_on_undamped_pole_is_a_typed_error() {
         frf_direct(&sys, &inputs, &outputs, &[0.5, 1.0]).unwrap_err(),
         AnalysisError::SingularAtFrequency { freq_hz: 1.0 }
     );
+    let modal = uam_comfort::dynamics::frf::ModalFrf::new(&ss, 1e6).unwrap();
+    assert_eq!(
+        modal.evaluate(&[0.5, 1.0]).unwrap_err(),
+        AnalysisError::SingularAtFrequency { freq_hz: 1.0 }
+    );
     // Off the pole it is finite.
     assert!(HessenbergFrf::new(&ss).unwrap().evaluate(&[0.999]).is_ok());
 }

@@ -153,9 +153,11 @@ pub fn frf_direct(
         .iter()
         .map(|o| output_row(sys, o))
         .collect::<Result<_, _>>()?;
-    let scale = max_abs(&sys.mass)
-        .max(max_abs(&sys.damping))
-        .max(max_abs(&sys.stiffness));
+    let (m_max, c_max, k_max) = (
+        max_abs(&sys.mass),
+        max_abs(&sys.damping),
+        max_abs(&sys.stiffness),
+    );
     let mut frf = Frf::zeros(
         freqs_hz,
         inputs.iter().map(|i| i.signal.clone()).collect(),
@@ -193,7 +195,8 @@ pub fn frf_direct(
         }
         let lu = z.partial_piv_lu();
         let u = lu.U();
-        let zscale = scale * (1.0 + w * w).max(1.0);
+        // Pivot threshold: n ε times the size of the entries of K − ω²M + jωC.
+        let zscale = k_max + w * w * m_max + w.abs() * c_max;
         let tol = (n as f64) * f64::EPSILON * zscale;
         if (0..n).any(|i| u[(i, i)].norm().is_nan() || u[(i, i)].norm() <= tol) {
             return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
@@ -328,9 +331,15 @@ pub const DEFAULT_MAX_EIGENVECTOR_CONDITION: f64 = 1e6;
 /// [`HessenbergFrf`].
 #[derive(Clone, Debug)]
 pub struct ModalFrf {
+    /// Real poles (and any pole whose conjugate partner was not found).
     poles: Vec<Complex64>,
-    /// `residues[(k · n_out + o) · n_in + i] = (C v_k)_o (w_kᵀ B)_i`.
+    /// `residues[(k · n_out + o) · n_in + i] = (C v_k)_o (w_kᵀ B)_i` for `poles[k]`.
     residues: Vec<Complex64>,
+    /// Oscillatory pairs `(−2 Re λ, |λ|²)`, one entry per pair (Im λ > 0).
+    pairs: Vec<(f64, f64)>,
+    /// Per pair and (o, i): `(a, b)` of `(a s + b) / (s² − 2 Re λ s + |λ|²)`, `a = 2 Re R`,
+    /// `b = −2 Re(R λ̄)` (the pair `R/(s−λ) + R̄/(s−λ̄)` of a real system).
+    pair_coeffs: Vec<(f64, f64)>,
     d: Mat<f64>,
     /// 1-norm condition number estimate of `V` (`‖V‖₁ ‖V⁻¹‖₁`).
     pub condition: f64,
@@ -367,18 +376,34 @@ impl ModalFrf {
         let cc = Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)], 0.0));
         let b_hat = &v_inv * &bc;
         let c_hat = &cc * &v;
-        let mut residues = vec![Complex64::new(0.0, 0.0); n * ny * nu];
-        for k in 0..n {
-            for o in 0..ny {
-                for i in 0..nu {
-                    residues[(k * ny + o) * nu + i] = c_hat[(o, k)] * b_hat[(k, i)];
-                }
+        let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));
+        let tol_im = 1e-12 * scale;
+        let n_up = poles.iter().filter(|p| p.im > tol_im).count();
+        let n_down = poles.iter().filter(|p| p.im < -tol_im).count();
+        let use_pairs = n_up == n_down;
+        let mut real_poles = Vec::new();
+        let mut residues = Vec::new();
+        let mut pairs = Vec::new();
+        let mut pair_coeffs = Vec::new();
+        for (k, &lam) in poles.iter().enumerate() {
+            let res = (0..ny)
+                .flat_map(|o| (0..nu).map(move |i| (o, i)))
+                .map(|(o, i)| c_hat[(o, k)] * b_hat[(k, i)]);
+            if use_pairs && lam.im > tol_im {
+                pairs.push((-2.0 * lam.re, lam.norm_sqr()));
+                pair_coeffs.extend(res.map(|r| (2.0 * r.re, -2.0 * (r * lam.conj()).re)));
+            } else if use_pairs && lam.im < -tol_im {
+                // Accounted for by its partner.
+            } else {
+                real_poles.push(lam);
+                residues.extend(res);
             }
         }
-        let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));
         Ok(Self {
-            poles,
+            poles: real_poles,
             residues,
+            pairs,
+            pair_coeffs,
             d: ss.d.clone(),
             condition,
             scale,
@@ -389,11 +414,11 @@ impl ModalFrf {
 
     /// `H(j 2π f)` on the grid.
     pub fn evaluate(&self, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
-        let n = self.poles.len();
+        let n = self.poles.len() + 2 * self.pairs.len();
         let nu = self.inputs.len();
         let ny = self.outputs.len();
         let mut frf = Frf::zeros(freqs_hz, self.inputs.clone(), self.outputs.clone());
-        let mut inv = vec![Complex64::new(0.0, 0.0); n];
+        let mut inv = vec![Complex64::new(0.0, 0.0); self.poles.len()];
         let m = ny * nu;
         let mut acc = vec![Complex64::new(0.0, 0.0); m];
         for (kf, &f) in freqs_hz.iter().enumerate() {
@@ -415,6 +440,19 @@ impl ModalFrf {
                 let r = &self.residues[k * m..k * m + m];
                 for (a, rr) in acc.iter_mut().zip(r.iter()) {
                     *a += rr * x;
+                }
+            }
+            let w = s.im;
+            for (p, &(two_neg_re, abs2)) in self.pairs.iter().enumerate() {
+                // s² − 2 Re λ s + |λ|² at s = jω.
+                let den = Complex64::new(abs2 - w * w, two_neg_re * w);
+                if den.norm() <= tol * self.scale.max(s.norm()) {
+                    return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+                }
+                let q = Complex64::new(1.0, 0.0) / den;
+                let coeffs = &self.pair_coeffs[p * m..p * m + m];
+                for (acc_i, &(a, b)) in acc.iter_mut().zip(coeffs.iter()) {
+                    *acc_i += Complex64::new(b, a * w) * q;
                 }
             }
             frf.values[kf * m..kf * m + m].copy_from_slice(&acc);

@@ -296,6 +296,9 @@ pub fn undamped_modes(
 pub fn damped_poles(sys: &SecondOrderSystem) -> Result<Vec<Pole>, AnalysisError> {
     let model = state_model(sys, &[])?;
     let ns = model.layout.n_structural();
+    if ns == 0 {
+        return Ok(Vec::new());
+    }
     let a = Mat::from_fn(ns, ns, |i, j| model.a[(i, j)]);
     let eig = a.eigenvalues().map_err(|_| AnalysisError::NoConvergence)?;
     let scale = eig.iter().fold(0.0_f64, |m, l| m.max(l.norm()));

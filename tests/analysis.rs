@@ -752,3 +752,45 @@ fn modal_fast_path_and_fallback() {
     let direct = frf_direct(&free, &[force(0)], &[out(2, Quantity::Acceleration)], &grid).unwrap();
     assert!(h.max_relative_difference(&direct) < 1e-9);
 }
+
+#[test]
+fn mechanism_names_the_unconnected_part_and_labels_order() {
+    // A grounded "airframe" mass plus an unconnected "seat" mass: one zero mode, all of its
+    // kinetic energy in "seat" (share 1 to rounding, 1e-12).
+    use uam_comfort::dynamics::modes::label_from_shares;
+    let mut s = spec(
+        &[10.0, 2.0],
+        &[0.0],
+        &[],
+        Support::Ground {
+            k_n_m: 1e4,
+            c_n_s_m: 0.0,
+        },
+    );
+    s.parts = vec!["airframe".into(), "seat".into()];
+    let sys = chain(&s);
+    let opts = ModeOptions {
+        expected_rigid_body_modes: Some(0),
+        ..Default::default()
+    };
+    let ma = modal_analysis(&sys, &opts).unwrap();
+    assert_eq!(ma.rigid_body_count, 1);
+    match &ma.warnings[..] {
+        [ModeWarning::Mechanism { parts, .. }] => {
+            assert_eq!(parts[0].0, "seat");
+            assert!((parts[0].1 - 1.0).abs() < 1e-12);
+            assert!(parts[1].1.abs() < 1e-12);
+        }
+        w => panic!("{w:?}"),
+    }
+    assert_eq!(ma.modes[1].label, "airframe");
+    // Label rule: shares ≥ 25 % in descending order; else the largest.
+    let shares = vec![
+        ("wing_left".to_string(), 0.3),
+        ("airframe".to_string(), 0.6),
+        ("pilot".to_string(), 0.1),
+    ];
+    assert_eq!(label_from_shares(&shares, 0.25), "airframe + wing_left");
+    let flat = vec![("a".to_string(), 0.2), ("b".to_string(), 0.24)];
+    assert_eq!(label_from_shares(&flat, 0.25), "b");
+}

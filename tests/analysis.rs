@@ -241,26 +241,16 @@ fn static_node_with_load_gives_d_term_and_improper_velocity() {
     // Force on a massless, undamped node: its displacement has a feed-through D = 1/(k_a + k_b)
     // at the instant (statics), velocity needs ḟ → typed ImproperOutput.
     let (k_a, k_b) = (1.0e3, 3.0e3);
-    let sys = chain(&spec(
-        &[2.0, 0.0],
-        &[k_b],
-        &[10.0],
+    // ground –5e3– n0 (2 kg) –k_a– n1 (massless) –k_b– n2 (1 kg); dampers only at n0 and n2.
+    let mut sys2 = chain(&spec(
+        &[2.0, 0.0, 1.0],
+        &[k_a, k_b],
+        &[],
         Support::Ground {
             k_n_m: 5e3,
             c_n_s_m: 0.0,
         },
     ));
-    // n1 massless, connected only by spring k_b and damper 10 → damped massless. Make one undamped:
-    let mut sys2 = chain(&spec(
-        &[2.0, 0.0, 1.0],
-        &[k_a, k_b],
-        &[3.0, 0.0],
-        Support::Ground {
-            k_n_m: 5e3,
-            c_n_s_m: 1.0,
-        },
-    ));
-    // Remove the damper on n1 to make it static; keep damping on n0.
     sys2.damping = Mat::from_fn(3, 3, |i, j| {
         if i == 0 && j == 0 {
             4.0
@@ -285,7 +275,6 @@ fn static_node_with_load_gives_d_term_and_improper_velocity() {
     let fast = frf_state_space(&ss, &grid).unwrap();
     let direct = frf_direct(&sys2, &[force(1)], &[out(1, Quantity::Displacement)], &grid).unwrap();
     assert!(fast.max_relative_difference(&direct) < 1e-9);
-    let _ = sys;
 }
 
 #[test]

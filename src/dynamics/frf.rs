@@ -355,7 +355,7 @@ fn norm1(m: &Mat<Complex64>) -> f64 {
 }
 
 impl ModalFrf {
-    /// Eigendecomposition of `A`; errors with [`AnalysisError::InvalidArgument`] when
+    /// Eigendecomposition of `A`; errors with [`AnalysisError::IllConditionedEigenvectors`] when
     /// `cond₁(V) > max_condition`, [`AnalysisError::NoConvergence`] if the solver fails.
     pub fn new(ss: &StateSpace, max_condition: f64) -> Result<Self, AnalysisError> {
         let n = ss.a.nrows();
@@ -368,9 +368,10 @@ impl ModalFrf {
         let v_inv = lu.solve(Mat::<Complex64>::identity(n, n));
         let condition = norm1(&v) * norm1(&v_inv);
         if !condition.is_finite() || condition > max_condition {
-            return Err(AnalysisError::InvalidArgument(format!(
-                "eigenvector matrix condition {condition:e} > {max_condition:e}"
-            )));
+            return Err(AnalysisError::IllConditionedEigenvectors {
+                condition,
+                limit: max_condition,
+            });
         }
         let bc = Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)], 0.0));
         let cc = Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)], 0.0));
@@ -473,10 +474,12 @@ pub enum FastMethod {
 pub fn frf_fast(ss: &StateSpace, freqs_hz: &[f64]) -> Result<(Frf, FastMethod), AnalysisError> {
     match ModalFrf::new(ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
         Ok(m) => Ok((m.evaluate(freqs_hz)?, FastMethod::Modal)),
-        Err(AnalysisError::InvalidArgument(_) | AnalysisError::NoConvergence) => Ok((
-            HessenbergFrf::new(ss)?.evaluate(freqs_hz)?,
-            FastMethod::Hessenberg,
-        )),
+        Err(AnalysisError::IllConditionedEigenvectors { .. } | AnalysisError::NoConvergence) => {
+            Ok((
+                HessenbergFrf::new(ss)?.evaluate(freqs_hz)?,
+                FastMethod::Hessenberg,
+            ))
+        }
         Err(e) => Err(e),
     }
 }

@@ -97,6 +97,10 @@ pub enum AnalysisError {
     /// An eigen solver did not converge.
     #[error("eigen solver did not converge")]
     NoConvergence,
+    /// The eigenvector matrix of `A` is too ill-conditioned for the modal FRF (e.g. rigid-body
+    /// Jordan blocks of a free vehicle); use the Hessenberg method.
+    #[error("eigenvector matrix condition {condition:e} exceeds {limit:e}")]
+    IllConditionedEigenvectors { condition: f64, limit: f64 },
     /// An argument is invalid (e.g. a frequency grid with f_min ≤ 0 on a log scale).
     #[error("invalid argument: {0}")]
     InvalidArgument(String),

@@ -783,3 +783,112 @@ fn mechanism_names_the_unconnected_part_and_labels_order() {
     let flat = vec![("a".to_string(), 0.2), ("b".to_string(), 0.24)];
     assert_eq!(label_from_shares(&flat, 0.25), "b");
 }
+
+/// Two 6-DOF bodies at the same point joined by translational and rotational spring-dampers
+/// (different per axis: non-proportional), free in space: six rigid-body modes.
+fn free_two_body() -> SecondOrderSystem {
+    use uam_comfort::dynamics::{CoordLabel, NodeRecovery};
+    let n = 12;
+    let m_a = [50.0, 50.0, 50.0, 4.0, 6.0, 8.0];
+    let m_b = [10.0, 10.0, 10.0, 0.5, 0.7, 0.9];
+    let k = [1e5, 2e5, 3e5, 1e4, 2e4, 3e4];
+    let cd = [50.0, 10.0, 80.0, 2.0, 5.0, 1.0];
+    let mut mass = Mat::<f64>::zeros(n, n);
+    let mut stiffness = Mat::<f64>::zeros(n, n);
+    let mut damping = Mat::<f64>::zeros(n, n);
+    let (mut ma, mut mb) = (Mat::<f64>::zeros(n, n), Mat::<f64>::zeros(n, n));
+    for a in 0..6 {
+        mass[(a, a)] = m_a[a];
+        mass[(6 + a, 6 + a)] = m_b[a];
+        ma[(a, a)] = m_a[a];
+        mb[(6 + a, 6 + a)] = m_b[a];
+        for (i, j, s) in [
+            (a, a, 1.0),
+            (6 + a, 6 + a, 1.0),
+            (a, 6 + a, -1.0),
+            (6 + a, a, -1.0),
+        ] {
+            stiffness[(i, j)] += s * k[a];
+            damping[(i, j)] += s * cd[a];
+        }
+    }
+    let node = |name: &str, off: usize| NodeRecovery {
+        component: "vehicle".into(),
+        node: name.into(),
+        position_m: [0.0; 3],
+        from_coords: Mat::from_fn(6, n, |r, c| if c == off + r { 1.0 } else { 0.0 }),
+        active: [true; 6],
+    };
+    SecondOrderSystem {
+        mass,
+        damping,
+        stiffness,
+        coords: (0..n)
+            .map(|i| CoordLabel {
+                component: "vehicle".into(),
+                description: format!("dof{i}"),
+            })
+            .collect(),
+        mass_by_part: vec![("airframe".into(), ma), ("seat".into(), mb)],
+        nodes: vec![node("cg", 0), node("seat", 6)],
+        base: None,
+    }
+}
+
+#[test]
+fn free_vehicle_six_rigid_body_modes_and_defective_frf() {
+    // Six zero modes (counted, 0 Hz, "rigid body"), no warning when 6 are expected; elastic
+    // ω² = k (1/m_a + 1/m_b) per axis (1e-10 relative); Hessenberg vs direct on the defective A
+    // (six Jordan blocks at 0) below 1e-9 (max |ΔH| / max |H|).
+    let sys = free_two_body();
+    let opts = ModeOptions {
+        expected_rigid_body_modes: Some(6),
+        ..Default::default()
+    };
+    let ma = modal_analysis(&sys, &opts).unwrap();
+    assert_eq!(ma.rigid_body_count, 6);
+    assert!(ma.warnings.is_empty());
+    assert!(
+        ma.modes[..6]
+            .iter()
+            .all(|m| m.frequency_hz == 0.0 && m.label == "rigid body")
+    );
+    let m_a: [f64; 6] = [50.0, 50.0, 50.0, 4.0, 6.0, 8.0];
+    let m_b: [f64; 6] = [10.0, 10.0, 10.0, 0.5, 0.7, 0.9];
+    let k: [f64; 6] = [1e5, 2e5, 3e5, 1e4, 2e4, 3e4];
+    let mut expected: Vec<f64> = (0..6)
+        .map(|a| (k[a] * (1.0 / m_a[a] + 1.0 / m_b[a])).sqrt() / TWO_PI)
+        .collect();
+    expected.sort_by(f64::total_cmp);
+    for (m, f) in ma.modes[6..].iter().zip(expected) {
+        assert!(
+            (m.frequency_hz - f).abs() < 1e-10 * f,
+            "{} vs {f}",
+            m.frequency_hz
+        );
+        assert_eq!(
+            m.label, "seat",
+            "the light body carries most of the elastic kinetic energy"
+        );
+    }
+    let inputs = [
+        Input::nodal("vehicle", "cg", Axis::Z),
+        Input::nodal("vehicle", "seat", Axis::Ry),
+    ];
+    let outputs = [
+        Output::acceleration("vehicle", "seat", Axis::Z),
+        Output::acceleration("vehicle", "cg", Axis::Z),
+        Output::new("vehicle", "seat", Axis::Ry, Quantity::Acceleration),
+    ];
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    assert_eq!(ss.outputs[2].name, "vehicle/seat/ary");
+    assert_eq!(ss.inputs[1].name, "vehicle/seat/my");
+    assert_eq!(ss.inputs[1].unit, "N m");
+    let grid = log_grid(0.1, 200.0, 300).unwrap();
+    let direct = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
+    let (fast, method) = uam_comfort::dynamics::frf::frf_fast(&ss, &grid).unwrap();
+    assert_eq!(method, uam_comfort::dynamics::frf::FastMethod::Hessenberg);
+    let d = fast.max_relative_difference(&direct);
+    eprintln!("free vehicle, Hessenberg vs direct: {d:e}");
+    assert!(d < 1e-9, "{d:e}");
+}

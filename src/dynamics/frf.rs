@@ -23,7 +23,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 
-use super::linalg_complex::{hessenberg, max_abs, shifted_hessenberg_solve};
+use super::linalg_complex::{ShiftedWork, hessenberg, max_abs, shifted_hessenberg_solve};
 use super::state_space::{
     AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector, output_row,
     validate,
@@ -291,7 +291,7 @@ impl HessenbergFrf {
         let nu = self.inputs.len();
         let ny = self.outputs.len();
         let mut frf = Frf::zeros(freqs_hz, self.inputs.clone(), self.outputs.clone());
-        let mut work = vec![Complex64::new(0.0, 0.0); n * n];
+        let mut work = ShiftedWork::new(n);
         let mut y = vec![Complex64::new(0.0, 0.0); n * nu];
         for (kf, &f) in freqs_hz.iter().enumerate() {
             let s = Complex64::new(0.0, TWO_PI * f);

@@ -112,53 +112,77 @@ pub fn hessenberg(a: &Mat<f64>) -> Hessenberg {
     Hessenberg { h, q }
 }
 
+/// Scratch for [`shifted_hessenberg_solve`]: the real and imaginary parts of `s I − H`, stored
+/// apart (split storage vectorises the row updates).
+#[derive(Clone, Debug, Default)]
+pub struct ShiftedWork {
+    re: Vec<f64>,
+    im: Vec<f64>,
+}
+
+impl ShiftedWork {
+    /// Scratch for an `n × n` matrix.
+    pub fn new(n: usize) -> Self {
+        Self {
+            re: vec![0.0; n * n],
+            im: vec![0.0; n * n],
+        }
+    }
+}
+
 /// Solves `(s I − H) Y = R` for an upper Hessenberg `H` (row-major `h_rows`, `n × n`) and
-/// `k` right-hand sides `rhs` (row-major `n × k`, overwritten by `Y`). `work` is scratch of
-/// length `n²`. Returns `false` when a pivot is below `tol` (singular at this `s`).
+/// `k` right-hand sides `rhs` (row-major `n × k`, overwritten by `Y`). Returns `false` when a
+/// pivot is not above `tol` (singular at this `s`) or the result is not finite.
 pub fn shifted_hessenberg_solve(
     h_rows: &[f64],
     n: usize,
     s: Complex64,
     rhs: &mut [Complex64],
     k: usize,
-    work: &mut [Complex64],
+    work: &mut ShiftedWork,
     tol: f64,
 ) -> bool {
-    // T = s I − H (row-major).
+    if work.re.len() < n * n {
+        *work = ShiftedWork::new(n);
+    }
+    let (wr, wi) = (&mut work.re, &mut work.im);
+    // T = s I − H (row-major); only the Hessenberg band j ≥ i − 1 is ever read.
     for i in 0..n {
         let lo = i.saturating_sub(1);
-        for j in 0..lo {
-            work[i * n + j] = Complex64::new(0.0, 0.0);
-        }
         for j in lo..n {
-            work[i * n + j] = Complex64::new(-h_rows[i * n + j], 0.0);
+            wr[i * n + j] = -h_rows[i * n + j];
+            wi[i * n + j] = 0.0;
         }
-        work[i * n + i] += s;
+        wr[i * n + i] += s.re;
+        wi[i * n + i] += s.im;
     }
     for c in 0..n {
+        let (ar, ai) = (wr[c * n + c], wi[c * n + c]);
         if c + 1 < n {
-            let a = work[c * n + c];
-            let b = work[(c + 1) * n + c];
-            if b.norm_sqr() > a.norm_sqr() {
+            let (br, bi) = (wr[(c + 1) * n + c], wi[(c + 1) * n + c]);
+            if br * br + bi * bi > ar * ar + ai * ai {
                 for j in c..n {
-                    work.swap(c * n + j, (c + 1) * n + j);
+                    wr.swap(c * n + j, (c + 1) * n + j);
+                    wi.swap(c * n + j, (c + 1) * n + j);
                 }
                 for j in 0..k {
                     rhs.swap(c * k + j, (c + 1) * k + j);
                 }
             }
-            let p = work[c * n + c];
+            let p = Complex64::new(wr[c * n + c], wi[c * n + c]);
             if p.norm().is_nan() || p.norm() <= tol {
                 return false;
             }
-            let l = work[(c + 1) * n + c] / p;
-            work[(c + 1) * n + c] = Complex64::new(0.0, 0.0);
+            let l = Complex64::new(wr[(c + 1) * n + c], wi[(c + 1) * n + c]) / p;
             if l != Complex64::new(0.0, 0.0) {
-                let (upper, lower) = work.split_at_mut((c + 1) * n);
-                let row_c = &upper[c * n..c * n + n];
-                let row_c1 = &mut lower[..n];
-                for j in (c + 1)..n {
-                    row_c1[j] -= l * row_c[j];
+                let (lr, li) = (l.re, l.im);
+                let (ur, lrow_r) = wr.split_at_mut((c + 1) * n);
+                let (ui, lrow_i) = wi.split_at_mut((c + 1) * n);
+                let (cr, ci) = (&ur[c * n + c + 1..c * n + n], &ui[c * n + c + 1..c * n + n]);
+                let (tr, ti) = (&mut lrow_r[c + 1..n], &mut lrow_i[c + 1..n]);
+                for (((tr, ti), &cr), &ci) in tr.iter_mut().zip(ti.iter_mut()).zip(cr).zip(ci) {
+                    *tr -= lr * cr - li * ci;
+                    *ti -= lr * ci + li * cr;
                 }
                 for j in 0..k {
                     let t = rhs[c * k + j];
@@ -166,7 +190,7 @@ pub fn shifted_hessenberg_solve(
                 }
             }
         } else {
-            let p = work[c * n + c];
+            let p = Complex64::new(ar, ai);
             if p.norm().is_nan() || p.norm() <= tol {
                 return false;
             }
@@ -174,13 +198,16 @@ pub fn shifted_hessenberg_solve(
     }
     // Back substitution.
     for i in (0..n).rev() {
-        let inv = Complex64::new(1.0, 0.0) / work[i * n + i];
+        let inv = Complex64::new(1.0, 0.0) / Complex64::new(wr[i * n + i], wi[i * n + i]);
         for j in 0..k {
-            let mut acc = rhs[i * k + j];
+            let (mut acc_r, mut acc_i) = (rhs[i * k + j].re, rhs[i * k + j].im);
             for c in (i + 1)..n {
-                acc -= work[i * n + c] * rhs[c * k + j];
+                let (ur, ui) = (wr[i * n + c], wi[i * n + c]);
+                let y = rhs[c * k + j];
+                acc_r -= ur * y.re - ui * y.im;
+                acc_i -= ur * y.im + ui * y.re;
             }
-            rhs[i * k + j] = acc * inv;
+            rhs[i * k + j] = Complex64::new(acc_r, acc_i) * inv;
         }
     }
     rhs.iter().all(|z| z.re.is_finite() && z.im.is_finite())
@@ -232,7 +259,7 @@ mod tests {
         }
         let r: Vec<Complex64> = (0..n).map(|i| Complex64::new(i as f64, 1.0)).collect();
         let mut y = r.clone();
-        let mut work = vec![Complex64::new(0.0, 0.0); n * n];
+        let mut work = ShiftedWork::new(n);
         assert!(shifted_hessenberg_solve(
             &rows, n, s, &mut y, 1, &mut work, 1e-300
         ));

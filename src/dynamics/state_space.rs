@@ -207,7 +207,8 @@ impl Input {
             kind: InputKind::Loads(loads),
         }
     }
-    /// Prescribed acceleration of base DOF `index`, named `"<base name>/accel"`, m/s².
+    /// Prescribed acceleration of base DOF `index`, named `"<base name>/accel"`, m/s² (rad/s² when
+    /// the base name ends in `/rx`, `/ry` or `/rz`).
     pub fn base_acceleration(sys: &SecondOrderSystem, index: usize) -> Result<Self, AnalysisError> {
         let base = sys
             .base
@@ -217,10 +218,11 @@ impl Input {
             .names
             .get(index)
             .ok_or(AnalysisError::UnknownBase { index })?;
+        let rotational = ["/rx", "/ry", "/rz"].iter().any(|s| name.ends_with(s));
         Ok(Self {
             signal: Signal {
                 name: format!("{name}/accel"),
-                unit: "m/s²".to_string(),
+                unit: if rotational { "rad/s²" } else { "m/s²" }.to_string(),
             },
             kind: InputKind::BaseAcceleration(index),
         })

@@ -80,6 +80,8 @@ pub fn chain(spec: &ChainSpec) -> SecondOrderSystem {
                 mass_coupling: Mat::zeros(n, 1),
                 damping_coupling: cb,
                 stiffness_coupling: kb,
+                // Filled once the nodes exist: no chain node moves with the base directly.
+                node_from_base: Vec::new(),
             });
         }
     }
@@ -108,7 +110,7 @@ pub fn chain(spec: &ChainSpec) -> SecondOrderSystem {
             (p.clone(), mp)
         })
         .collect();
-    let nodes = (0..n)
+    let nodes: Vec<NodeRecovery> = (0..n)
         .map(|i| {
             let mut from_coords = Mat::<f64>::zeros(6, n);
             from_coords[(2, i)] = 1.0;
@@ -121,6 +123,9 @@ pub fn chain(spec: &ChainSpec) -> SecondOrderSystem {
             }
         })
         .collect();
+    if let Some(b) = base.as_mut() {
+        b.node_from_base = nodes.iter().map(|_| Mat::zeros(6, 1)).collect();
+    }
     let coords = (0..n)
         .map(|i| CoordLabel {
             component: "chain".to_string(),

@@ -28,5 +28,6 @@ pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};
 pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
+pub mod signals;
 pub mod state_space;
 pub mod synthetic;

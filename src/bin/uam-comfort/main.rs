@@ -2,6 +2,8 @@
 //! numerics in the library. Bad input exits with code 2 and a message on stderr.
 
 #[cfg(not(target_arch = "wasm32"))]
+mod dynamics;
+#[cfg(not(target_arch = "wasm32"))]
 mod iso;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -21,6 +23,12 @@ struct Cli {
 enum Command {
     /// Evaluate an ISO 2631-1 frequency weighting at given frequencies.
     Weighting(iso::WeightingArgs),
+    /// Coupled modes of a scenario: frequencies, damping, labels, energy shares.
+    Modes(dynamics::ModesArgs),
+    /// Frequency response of a scenario between an input and outputs.
+    Frf(dynamics::FrfArgs),
+    /// Export the scenario's state space (A, B, C, D) as JSON.
+    ExportSs(dynamics::ExportSsArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -40,6 +48,9 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Weighting(args) => iso::weighting(&args),
+        Command::Modes(args) => dynamics::modes(&args),
+        Command::Frf(args) => dynamics::frf(&args),
+        Command::ExportSs(args) => dynamics::export_ss(&args),
     };
     match result {
         Ok(text) => {

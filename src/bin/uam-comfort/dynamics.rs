@@ -1,0 +1,266 @@
+//! Dynamics subcommands: `modes`, `frf`, `export-ss` (schemas in `docs/cli.md`).
+
+use crate::UserError;
+use clap::Args;
+use serde_json::{Value, json};
+use std::path::PathBuf;
+use uam_comfort::dynamics::assembly::{Assembly, assemble};
+use uam_comfort::dynamics::frf::{frf_fast, linear_grid, log_grid};
+use uam_comfort::dynamics::modes::{ModeOptions, ModeWarning, modal_analysis};
+use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+use uam_comfort::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
+use uam_comfort::model::VehicleSpec;
+
+/// Reads, parses and assembles a scenario file.
+fn load(path: &PathBuf) -> Result<(VehicleSpec, Assembly), UserError> {
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
+    let spec: VehicleSpec =
+        serde_json::from_str(&text).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    let assembly = assemble(&spec).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    Ok((spec, assembly))
+}
+
+#[derive(Args)]
+pub struct ModesArgs {
+    /// Scenario file (JSON, docs/scenario.md).
+    scenario: PathBuf,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// `uam-comfort modes <SCENARIO> [--json]`
+pub fn modes(args: &ModesArgs) -> Result<String, UserError> {
+    let (_, assembly) = load(&args.scenario)?;
+    let sys = &assembly.system;
+    let options = ModeOptions {
+        // A rig on a prescribed base is grounded; otherwise the count is reported, not checked.
+        expected_rigid_body_modes: sys.base.as_ref().map(|_| 0),
+        ..ModeOptions::default()
+    };
+    let analysis = modal_analysis(sys, &options)?;
+    let warnings: Vec<String> = analysis
+        .warnings
+        .iter()
+        .map(|w| match w {
+            ModeWarning::Mechanism {
+                zero_modes,
+                expected,
+                parts,
+            } => format!(
+                "mechanism: {zero_modes} zero-frequency modes where {expected} were expected; carried by {}",
+                parts
+                    .iter()
+                    .take(3)
+                    .map(|(p, s)| format!("{p} ({:.0} %)", 100.0 * s))
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+        })
+        .collect();
+    if args.json {
+        let modes: Vec<Value> = analysis
+            .modes
+            .iter()
+            .map(|m| {
+                let shares: serde_json::Map<String, Value> = m
+                    .energy_fraction
+                    .iter()
+                    .filter(|(_, s)| *s > 1e-6)
+                    .map(|(p, s)| (p.clone(), json!(s)))
+                    .collect();
+                json!({
+                    "index": m.index,
+                    "frequency_hz": m.frequency_hz,
+                    "damping_ratio": m.damping_ratio,
+                    "damped_frequency_hz": m.damped_frequency_hz,
+                    "rigid_body": m.rigid_body,
+                    "label": m.label,
+                    "energy_fraction": shares,
+                })
+            })
+            .collect();
+        return Ok(json!({
+            "modes": modes,
+            "rigid_body_modes": analysis.rigid_body_count,
+            "warnings": warnings,
+        })
+        .to_string());
+    }
+    let mut out = format!("{:>4}  {:>10}  {:>8}  label\n", "mode", "freq_hz", "zeta");
+    for m in &analysis.modes {
+        let zeta = m
+            .damping_ratio
+            .map_or_else(|| "-".to_owned(), |z| format!("{z:.4}"));
+        out.push_str(&format!(
+            "{:>4}  {:>10.4}  {:>8}  {}\n",
+            m.index + 1,
+            m.frequency_hz,
+            zeta,
+            m.label
+        ));
+    }
+    for r in &assembly.reports {
+        out.push_str(&format!(
+            "reduction {}: {} boundary DOFs, {} fixed-interface modes kept{}\n",
+            r.0,
+            r.1.boundary_dofs,
+            r.1.kept_modes,
+            r.1.first_dropped_hz
+                .map_or_else(String::new, |f| format!(", first dropped {f:.2} Hz"))
+        ));
+    }
+    for w in &warnings {
+        out.push_str(&format!("warning: {w}\n"));
+    }
+    Ok(out.trim_end().to_owned())
+}
+
+#[derive(Args)]
+pub struct FrfArgs {
+    /// Scenario file (JSON, docs/scenario.md).
+    scenario: PathBuf,
+    /// Input name (one of the scenario's `inputs`).
+    #[arg(long)]
+    input: String,
+    /// Output names, comma-separated (scenario form `pilot/seat_pad/uz` or signal form
+    /// `pilot/seat_pad/az`).
+    #[arg(long, value_delimiter = ',', required = true)]
+    output: Vec<String>,
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.5)]
+    freq_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 80.0)]
+    freq_max: f64,
+    /// Number of frequencies.
+    #[arg(long, default_value_t = 512)]
+    points: usize,
+    /// Logarithmic spacing (default linear).
+    #[arg(long)]
+    log: bool,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+/// Matches a user's output name against the scenario form or the signal form.
+fn pick_output<'a>(spec: &VehicleSpec, outputs: &'a [Output], name: &str) -> Option<&'a Output> {
+    spec.outputs
+        .iter()
+        .position(|s| s == name)
+        .and_then(|k| outputs.get(k))
+        .or_else(|| outputs.iter().find(|o| o.signal.name == name))
+}
+
+/// `uam-comfort frf <SCENARIO> --input I --output O[,O...] --freq-min F --freq-max F --points N
+/// [--log] [--json]`
+pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
+    let (spec, assembly) = load(&args.scenario)?;
+    let sys = &assembly.system;
+    if !spec.inputs.contains(&args.input) {
+        return Err(UserError(format!(
+            "--input: '{}' is not among the scenario's inputs ({})",
+            args.input,
+            spec.inputs.join(", ")
+        )));
+    }
+    let input = resolve_input(sys, "--input", &args.input)?;
+    let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
+    let mut outputs = Vec::new();
+    for name in &args.output {
+        let o = match pick_output(&spec, &all_outputs, name) {
+            Some(o) => o.clone(),
+            None => resolve_output(sys, "--output", name)?,
+        };
+        outputs.push(o);
+    }
+    if !(args.freq_min.is_finite() && args.freq_max.is_finite()) {
+        return Err(UserError(
+            "--freq-min/--freq-max: must be finite".to_owned(),
+        ));
+    }
+    let grid = if args.log {
+        log_grid(args.freq_min, args.freq_max, args.points)?
+    } else {
+        linear_grid(args.freq_min, args.freq_max, args.points)?
+    };
+    let ss = build_state_space(sys, std::slice::from_ref(&input), &outputs)?;
+    let (h, _method) = frf_fast(&ss, &grid)?;
+    let responses: Vec<Value> = outputs
+        .iter()
+        .enumerate()
+        .map(|(o, out)| {
+            let values = h.response(o, 0);
+            json!({
+                "input": input.signal.name,
+                "output": out.signal.name,
+                "unit": format!("({})/({})", out.signal.unit, input.signal.unit),
+                "re": values.iter().map(|v| v.re).collect::<Vec<_>>(),
+                "im": values.iter().map(|v| v.im).collect::<Vec<_>>(),
+            })
+        })
+        .collect();
+    if args.json {
+        return Ok(json!({"frequencies_hz": grid, "responses": responses}).to_string());
+    }
+    let mut out = format!("{:>10}", "freq_hz");
+    for o in &outputs {
+        out.push_str(&format!("  {:>24}", format!("|{}|", o.signal.name)));
+    }
+    out.push('\n');
+    for (k, f) in grid.iter().enumerate() {
+        out.push_str(&format!("{f:>10.4}"));
+        for o in 0..outputs.len() {
+            out.push_str(&format!("  {:>24.6e}", h.get(k, o, 0).norm()));
+        }
+        out.push('\n');
+    }
+    Ok(out.trim_end().to_owned())
+}
+
+#[derive(Args)]
+pub struct ExportSsArgs {
+    /// Scenario file (JSON, docs/scenario.md).
+    scenario: PathBuf,
+    /// Print JSON (the only format).
+    #[arg(long)]
+    json: bool,
+}
+
+fn rows(m: &faer::Mat<f64>) -> Vec<Vec<f64>> {
+    (0..m.nrows())
+        .map(|i| (0..m.ncols()).map(|j| m[(i, j)]).collect())
+        .collect()
+}
+
+/// The state space of the scenario's inputs and outputs.
+fn state_space_of(spec: &VehicleSpec, assembly: &Assembly) -> Result<StateSpace, UserError> {
+    let sys = &assembly.system;
+    let inputs: Vec<Input> = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
+    let outputs: Vec<Output> = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
+    Ok(build_state_space(sys, &inputs, &outputs)?)
+}
+
+/// `uam-comfort export-ss <SCENARIO> --json`
+pub fn export_ss(args: &ExportSsArgs) -> Result<String, UserError> {
+    let _ = args.json;
+    let (spec, assembly) = load(&args.scenario)?;
+    let ss = state_space_of(&spec, &assembly)?;
+    let signals = |s: &[uam_comfort::dynamics::state_space::Signal]| -> Vec<Value> {
+        s.iter()
+            .map(|s| json!({"name": s.name, "unit": s.unit}))
+            .collect()
+    };
+    Ok(json!({
+        "a": rows(&ss.a),
+        "b": rows(&ss.b),
+        "c": rows(&ss.c),
+        "d": rows(&ss.d),
+        "inputs": signals(&ss.inputs),
+        "outputs": signals(&ss.outputs),
+        "states": ss.states,
+    })
+    .to_string())
+}

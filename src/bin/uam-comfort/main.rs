@@ -21,6 +21,8 @@ struct Cli {
 enum Command {
     /// Evaluate an ISO 2631-1 frequency weighting at given frequencies.
     Weighting(iso::WeightingArgs),
+    /// Rate a measured acceleration record (CSV) per ISO 2631-1.
+    RateSignal(iso::RateSignalArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -40,6 +42,7 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Weighting(args) => iso::weighting(&args),
+        Command::RateSignal(args) => iso::rate_signal(&args),
     };
     match result {
         Ok(text) => {

@@ -1,0 +1,123 @@
+//! CLI integration tests of `uam-comfort rate-signal` and `weighting`.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
+}
+
+fn temp_file(name: &str, contents: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("uam-comfort-cli-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+/// 20 s of a 4 Hz, 0.5 m/s² vertical sine at 200 Hz plus gravity (removed with the mean).
+fn sine_csv() -> String {
+    let fs = 200.0;
+    let mut s = String::from("t,ax,ay,az\n");
+    for i in 0..(20.0 * fs) as usize {
+        let t = i as f64 / fs;
+        let z = 9.81 + 0.5 * (2.0 * PI * 4.0 * t).sin();
+        s.push_str(&format!("{t:.6},0,0,{z:.9}\n"));
+    }
+    s
+}
+
+/// A valid file gives the JSON fields of the brief; a_w(z) ≈ |Wk(4 Hz)|·0.5/√2 (1 %: digital
+/// filter start-up transient over 20 s and 6-digit CSV rounding).
+#[test]
+fn rate_signal_json_has_the_fields() {
+    let path = temp_file("sine.csv", &sine_csv());
+    let out = bin()
+        .args(["rate-signal", path.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(
+        out.status.code(),
+        Some(0),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!((v["sample_rate_hz"].as_f64().unwrap() - 200.0).abs() < 1e-6);
+    assert!((v["duration_s"].as_f64().unwrap() - 20.0).abs() < 1e-6);
+    let z = &v["axes"]["z"];
+    assert_eq!(z["weighting"], "Wk");
+    assert_eq!(z["k"], 1.0);
+    let expected = 0.967 * 0.5 / 2f64.sqrt();
+    assert!(
+        (z["a_w"].as_f64().unwrap() - expected).abs() < 0.01 * expected,
+        "{z}"
+    );
+    for key in ["mtvv", "vdv", "crest_factor"] {
+        assert!(z[key].is_number(), "{key}: {z}");
+    }
+    assert_eq!(v["axes"]["x"]["weighting"], "Wd");
+    assert!(v["a_v"].is_number());
+    assert_eq!(v["comfort"]["iso"], "a little uncomfortable");
+    assert_eq!(v["comfort"]["paper"], "low comfort");
+    assert!(v["flags"].is_array());
+}
+
+/// Text output by default, and `--location back` selects the seat-back factors.
+#[test]
+fn rate_signal_text_and_location() {
+    let path = temp_file("sine2.csv", &sine_csv());
+    let out = bin()
+        .args(["rate-signal", path.to_str().unwrap(), "--location", "back"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let text = String::from_utf8(out.stdout).unwrap();
+    assert!(text.contains("location back"), "{text}");
+    assert!(text.contains("Wc"), "{text}");
+}
+
+/// A malformed file exits with code 2 (not a panic, 101) and names line and column.
+#[test]
+fn malformed_file_exits_2_with_line_and_column() {
+    let mut csv = sine_csv();
+    csv = csv.replacen("0.015000,0,0,", "0.015000,0,oops,", 1);
+    let path = temp_file("bad.csv", &csv);
+    let out = bin()
+        .args(["rate-signal", path.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8(out.stderr).unwrap();
+    assert!(err.contains("line 5, column 3"), "{err}");
+}
+
+/// A missing file and an unknown weighting also exit with 2.
+#[test]
+fn user_errors_exit_2() {
+    let out = bin()
+        .args(["rate-signal", "/nonexistent/file.csv"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let out = bin()
+        .args(["weighting", "Wx", "--freq", "1"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+}
+
+/// `weighting wk --freq 4 --json` reports |Wk(4 Hz)| = 0.967 (Table 3, ±0.0005).
+#[test]
+fn weighting_json() {
+    let out = bin()
+        .args(["weighting", "wk", "--freq", "4", "--json"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let m = v["points"][0]["magnitude"].as_f64().unwrap();
+    assert!((m - 0.967).abs() <= 0.0005);
+}

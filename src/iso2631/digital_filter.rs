@@ -227,6 +227,37 @@ mod tests {
         }
     }
 
+    /// Warping error table for the docs (`cargo test warping_error_table -- --nocapture`): the
+    /// magnitude error |H_d|/|H_a| − 1 of Wk and Wd at fs = 256, 512, 1024 Hz. Asserted bound
+    /// below fs/10: 2 (π f/fs)²/3 + 0.2 % (the frequency compression of the sections pre-warped
+    /// far below f, ≈ (π f/fs)²/3, times the weightings' log-log slope, at most 2).
+    #[test]
+    fn warping_error_table() {
+        let freqs = [1.0, 4.0, 10.0, 16.0, 25.0, 50.0, 80.0];
+        let mut table = String::from("| W | fs Hz |");
+        for f in freqs {
+            table.push_str(&format!(" {f} Hz |"));
+        }
+        table.push_str("\n|---|---|");
+        table.push_str(&"---|".repeat(freqs.len()));
+        for w in [Weighting::Wk, Weighting::Wd] {
+            for fs in [256.0, 512.0, 1024.0] {
+                let filter = WeightingFilter::new(w, fs).unwrap();
+                table.push_str(&format!("\n| {w} | {fs} |"));
+                for f in freqs {
+                    let rel = filter.response(f).norm() / w.magnitude(f) - 1.0;
+                    table.push_str(&format!(" {:+.2} % |", 100.0 * rel));
+                    let x = PI * f / fs;
+                    let bound = 2.0 * x * x / 3.0 + 2e-3;
+                    if f < fs / 10.0 {
+                        assert!(rel.abs() < bound, "{w} fs {fs} f {f}: {rel} > {bound}");
+                    }
+                }
+            }
+        }
+        eprintln!("{table}");
+    }
+
     /// The block and sample-by-sample paths are the same filter.
     #[test]
     fn block_equals_per_sample() {

@@ -4,13 +4,13 @@
 //! A line spectrum is a set of sinusoids `a(t) = Re{A_i e^{j 2π f_i t}}` with complex *peak*
 //! amplitudes `A_i` per axis. Lines at distinct frequencies are orthogonal over a long time, so
 //!
-//! `a_w = [Σ_i (|W(f_i)| |A_i| / √2)²]^½`  (ISO 2631-1 Eq. 2 in spectral form; paper Eq. 6)
+//! `a_w = [Σ_i (|W(f_i)| |A_i| / √2)²]^½`  (ISO 2631-1 §6.1 in spectral form; paper Eq. 6)
 //!
 //! Two lines at the *same* frequency are not orthogonal: their complex amplitudes are summed
 //! first (so two equal lines in antiphase cancel). [`weighted_rms`] merges lines whose frequencies
 //! are equal to within a relative 1e-12 before summing powers.
 //!
-//! Vector sum (ISO 2631-1 Eq. 10): `a_v = (k_x² a_wx² + k_y² a_wy² + k_z² a_wz²)^½`.
+//! Vector sum (ISO 2631-1 §6.5): `a_v = (k_x² a_wx² + k_y² a_wy² + k_z² a_wz²)^½`.
 //! The factors depend on the contact location and on the purpose: comfort (§8.2, Annex C) and
 //! health (§7.2, seat surface only) are separate [`Purpose`]s and never mixed.
 
@@ -216,7 +216,7 @@ fn merge_equal_frequencies(lines: &[SpectralLine]) -> Vec<SpectralLine> {
     merged
 }
 
-/// Vector sum `a_v = (Σ k_i² a_wi²)^½` (ISO 2631-1 Eq. 10).
+/// Vector sum `a_v = (Σ k_i² a_wi²)^½` (ISO 2631-1 §6.5).
 pub fn vector_sum(a_w: &[f64; 3], k: &[f64; 3]) -> f64 {
     a_w.iter()
         .zip(k)

@@ -6,9 +6,9 @@
 //! documented defaults (the wording and the exact 8 h boundaries are marked *unverified* in
 //! `REFERENCE.md` §2 — no stored source confirmed them):
 //!
-//! - `T^½` rule (Eq. B.1, `a_w1 T1^½ = a_w2 T2^½`): zone 0.43–0.87 m/s² at 8 h, so at exposure `T`
+//! - `T^½` rule (`a_w1 T1^½ = a_w2 T2^½`): zone 0.43–0.87 m/s² at 8 h, so at exposure `T`
 //!   the zone is `[0.43, 0.87]·(8 h / T)^½`.
-//! - `T^¼` rule (Eq. B.2, `a_w1 T1^¼ = a_w2 T2^¼`): zone 0.45–0.90 m/s² at 8 h, scaled by
+//! - `T^¼` rule (`a_w1 T1^¼ = a_w2 T2^¼`): zone 0.45–0.90 m/s² at 8 h, scaled by
 //!   `(8 h / T)^¼`; the equivalent VDV zone is 8.5–17 m/s^1.75 (independent of T).
 //!
 //! The value compared is the highest `k a_w` over the axes with the health factors of the seat
@@ -24,9 +24,9 @@ pub const EIGHT_HOURS_S: f64 = 8.0 * 3600.0;
 /// Which equivalence rule of Annex B.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum GuidanceRule {
-    /// `a_w T^½` constant (Eq. B.1).
+    /// `a_w T^½` constant (Annex B).
     RootT,
-    /// `a_w T^¼` constant (Eq. B.2).
+    /// `a_w T^¼` constant (Annex B).
     FourthRootT,
 }
 

@@ -3,13 +3,13 @@
 //!
 //! With samples `a_i` at interval `Δt = 1/fs`, `N` samples, `T = N Δt`:
 //!
-//! - weighted RMS (§6.1, Eq. 1): `a_w = [(1/T)∫ a_w² dt]^½ ≈ [(1/N) Σ a_i²]^½`
-//! - running RMS, linear integration (§6.3.1, Eq. 3) with τ = 1 s:
+//! - weighted RMS (§6.1): `a_w = [(1/T)∫ a_w² dt]^½ ≈ [(1/N) Σ a_i²]^½`
+//! - running RMS, linear integration (§6.3.1) with τ = 1 s:
 //!   `a_w(t0) = [(1/τ)∫_{t0−τ}^{t0} a_w² dt]^½ ≈ [(1/W) Σ_{last W} a_i²]^½`, `W = round(τ fs)`;
 //!   MTVV = max over `t0 ≥ τ` (full windows only).
-//! - vibration dose value (§6.3.2, Eq. 5): `VDV = [∫ a_w⁴ dt]^¼ ≈ [Δt Σ a_i⁴]^¼`, m/s^1.75
+//! - vibration dose value (§6.3.2): `VDV = [∫ a_w⁴ dt]^¼ ≈ [Δt Σ a_i⁴]^¼`, m/s^1.75
 //! - crest factor (§6.2.1): `max|a_i| / a_w`
-//! - motion sickness dose value (§9.2.2, Eq. 13, meaningful with Wf on z):
+//! - motion sickness dose value (§9.2.2, meaningful with Wf on z):
 //!   `MSDV = [∫ a_w² dt]^½ ≈ [Δt Σ a_i²]^½`, m/s^1.5
 //!
 //! The running window keeps `W` squared samples in a ring and a running sum, updated in O(1) and
@@ -22,9 +22,9 @@ use serde::{Deserialize, Serialize};
 pub const RUNNING_RMS_TAU_S: f64 = 1.0;
 /// Crest factor above which the basic method may underestimate (§6.2.1).
 pub const CREST_FACTOR_LIMIT: f64 = 9.0;
-/// MTVV / a_w above which the additional methods are called for (§6.3.3, Eq. 6).
+/// MTVV / a_w above which the additional methods are called for (§6.3.3).
 pub const MTVV_RATIO_LIMIT: f64 = 1.5;
-/// VDV / (a_w T^¼) above which the additional methods are called for (§6.3.3, Eq. 7).
+/// VDV / (a_w T^¼) above which the additional methods are called for (§6.3.3).
 pub const VDV_RATIO_LIMIT: f64 = 1.75;
 
 /// Errors of the metrics.
@@ -165,12 +165,12 @@ impl Metrics {
         Ok(acc.finish())
     }
 
-    /// `MTVV / a_w` (§6.3.3 Eq. 6), if both exist and a_w > 0.
+    /// `MTVV / a_w` (§6.3.3), if both exist and a_w > 0.
     pub fn mtvv_ratio(&self) -> Option<f64> {
         self.mtvv.filter(|_| self.a_w > 0.0).map(|m| m / self.a_w)
     }
 
-    /// `VDV / (a_w T^¼)` (§6.3.3 Eq. 7), if a_w > 0 and T > 0.
+    /// `VDV / (a_w T^¼)` (§6.3.3), if a_w > 0 and T > 0.
     pub fn vdv_ratio(&self) -> Option<f64> {
         (self.a_w > 0.0 && self.duration_s > 0.0)
             .then(|| self.vdv / (self.a_w * self.duration_s.powf(0.25)))

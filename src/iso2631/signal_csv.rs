@@ -658,6 +658,21 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        /// Never panics: arbitrary text (and arbitrary rows under a valid header) gives Ok or a
+        /// typed error.
+        #[test]
+        fn never_panics(text in "\\PC{0,200}", rows in proptest::collection::vec("[-0-9.,eNaif ]{0,20}", 0..40)) {
+            let _ = read(&text);
+            let mut s = String::from("t,ax,az\n");
+            for r in rows {
+                s.push_str(&r);
+                s.push('\n');
+            }
+            let _ = read(&s);
+        }
+    }
+
     /// Semicolon and tab delimiters are detected from the header.
     #[test]
     fn detects_delimiters() {

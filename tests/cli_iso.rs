@@ -121,3 +121,37 @@ fn weighting_json() {
     let m = v["points"][0]["magnitude"].as_f64().unwrap();
     assert!((m - 0.967).abs() <= 0.0005);
 }
+
+/// A phyphox export read with `--in-g`: the same 4 Hz sine given in g rates 9.80665× higher than
+/// read as m/s² (ratio exact to 1e-9: the pipeline is linear and the mean is removed).
+#[test]
+fn phyphox_export_in_g() {
+    let fs = 100.0;
+    let mut s = String::from(
+        "\"Time (s)\",\"Acceleration x (m/s^2)\",\"Acceleration y (m/s^2)\",\"Acceleration z (m/s^2)\",\"Absolute acceleration (m/s^2)\"\n",
+    );
+    for i in 0..(10.0 * fs) as usize {
+        let t = i as f64 / fs;
+        let z = 1.0 + 0.02 * (2.0 * PI * 4.0 * t).sin();
+        s.push_str(&format!("{t:.6},0,0,{z:.9},{z:.9}\n"));
+    }
+    let path = temp_file("phyphox.csv", &s);
+    let run = |extra: &[&str]| -> f64 {
+        let mut args = vec!["rate-signal", path.to_str().unwrap(), "--json"];
+        args.extend_from_slice(extra);
+        let out = bin().args(&args).output().unwrap();
+        assert_eq!(
+            out.status.code(),
+            Some(0),
+            "{}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        v["axes"]["z"]["a_w"].as_f64().unwrap()
+    };
+    let (in_g, in_m_s2) = (run(&["--in-g"]), run(&[]));
+    assert!(
+        (in_g / in_m_s2 - 9.80665).abs() < 1e-9,
+        "{in_g} / {in_m_s2}"
+    );
+}

@@ -23,6 +23,8 @@ struct Cli {
 enum Command {
     /// Evaluate an ISO 2631-1 frequency weighting at given frequencies.
     Weighting(iso::WeightingArgs),
+    /// Rate a measured acceleration record (CSV) per ISO 2631-1.
+    RateSignal(iso::RateSignalArgs),
     /// Coupled modes of a scenario: frequencies, damping, labels, energy shares.
     Modes(dynamics::ModesArgs),
     /// Frequency response of a scenario between an input and outputs.
@@ -48,6 +50,7 @@ fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Weighting(args) => iso::weighting(&args),
+        Command::RateSignal(args) => iso::rate_signal(&args),
         Command::Modes(args) => dynamics::modes(&args),
         Command::Frf(args) => dynamics::frf(&args),
         Command::ExportSs(args) => dynamics::export_ss(&args),

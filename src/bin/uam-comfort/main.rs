@@ -57,8 +57,16 @@ fn main() -> std::process::ExitCode {
     };
     match result {
         Ok(text) => {
-            println!("{text}");
-            std::process::ExitCode::SUCCESS
+            use std::io::Write as _;
+            // A closed pipe (`| head`) is not an error of ours: stop quietly.
+            let mut out = std::io::stdout().lock();
+            match writeln!(out, "{text}") {
+                Err(e) if e.kind() != std::io::ErrorKind::BrokenPipe => {
+                    eprintln!("error: cannot write the output: {e}");
+                    std::process::ExitCode::from(1)
+                }
+                _ => std::process::ExitCode::SUCCESS,
+            }
         }
         Err(UserError(msg)) => {
             eprintln!("error: {msg}");

@@ -8,12 +8,55 @@
 use std::hint::black_box;
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use uam_comfort::dynamics::assembly::reduce_beam;
 use uam_comfort::dynamics::frf::{
     DEFAULT_MAX_EIGENVECTOR_CONDITION, HessenbergFrf, ModalFrf, frf_direct, linear_grid,
 };
 use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis, undamped_modes};
 use uam_comfort::dynamics::state_space::{Axis, Input, Output, build_state_space};
 use uam_comfort::dynamics::synthetic::benchmark_chain;
+use uam_comfort::model::components::{
+    BeamSpec, DampingSpec, PointMassSpec, ReductionSpec, SectionSpec, StationSpec,
+};
+
+/// The XV-15-like half-wing of the assembly tests with 200 elements (1,206 DOF), a 6-DOF root
+/// boundary and 12 fixed-interface modes: the "200-element beam reduced" figure.
+fn beam_200_elements() -> BeamSpec {
+    let station = |name: &str, y: f64| StationSpec {
+        name: name.into(),
+        position_m: [-2.8, y, 1.6],
+    };
+    BeamSpec {
+        stations: vec![station("root", 1.0), station("tip", 6.3)],
+        sections: vec![SectionSpec {
+            ea_n: 2.0e9,
+            ei_flap_n_m2: 10.7e6,
+            ei_chord_n_m2: 32.4e6,
+            gj_n_m2: 8.1e6,
+            mass_per_length_kg_m: 575.0 / 5.3,
+            polar_inertia_per_length_kg_m: 20.0,
+        }],
+        elements_per_segment: 200,
+        flap_direction: [0.0, 0.0, 1.0],
+        point_masses: vec![PointMassSpec {
+            label: "engine".into(),
+            node: "tip".into(),
+            mass_kg: 100.0,
+            inertia_kg_m2: [[4.0, 0.0, 0.0], [0.0, 6.0, 0.0], [0.0, 0.0, 5.0]],
+            offset_m: [0.4, 0.0, 0.3],
+        }],
+        clamps: vec![],
+        damping: DampingSpec::Rayleigh {
+            alpha_per_s: 0.1,
+            beta_s: 1e-4,
+        },
+        reduction: ReductionSpec::CraigBampton {
+            boundary: vec!["root".into()],
+            modes: Some(12),
+            cutoff_hz: None,
+        },
+    }
+}
 
 fn setup() -> (
     uam_comfort::dynamics::SecondOrderSystem,
@@ -29,6 +72,16 @@ fn setup() -> (
         .collect();
     let grid = linear_grid(0.1, 80.0, 2048).unwrap();
     (sys, inputs, outputs, grid)
+}
+
+fn bench_beam_reduction(c: &mut Criterion) {
+    let spec = beam_200_elements();
+    let mut group = c.benchmark_group("beam");
+    group.sample_size(10);
+    group.bench_function("cb_reduction_200_elements_12_modes", |b| {
+        b.iter(|| reduce_beam("wing", black_box(&spec)).unwrap())
+    });
+    group.finish();
 }
 
 fn bench(c: &mut Criterion) {
@@ -89,6 +142,6 @@ criterion_group! {
         .sample_size(10)
         .warm_up_time(std::time::Duration::from_millis(500))
         .measurement_time(std::time::Duration::from_secs(2));
-    targets = bench
+    targets = bench, bench_beam_reduction
 }
 criterion_main!(benches);

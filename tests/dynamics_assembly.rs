@@ -710,33 +710,3 @@ fn damping_is_assembled_full_and_non_proportional() {
     );
     assert!(off > 1e-3 * diag);
 }
-
-#[test]
-#[cfg_attr(
-    debug_assertions,
-    ignore = "timing figure: run with --release (faer generics are unoptimised in debug)"
-)]
-fn craig_bampton_reduction_of_a_200_element_beam() {
-    // Figure (release build, shared machine): time to build and reduce a 1,206-DOF free beam with a
-    // 6-DOF boundary and 12 modes; checks the report is consistent.
-    let mut b = wing_spec(1.0, 12);
-    b.elements_per_segment = 200;
-    let t0 = std::time::Instant::now();
-    let a = assemble(&VehicleSpec {
-        version: 1,
-        title: String::new(),
-        components: vec![single("wing", ComponentSpec::Beam(b))],
-        connections: vec![],
-        bases: vec![],
-        inputs: vec![],
-        outputs: vec![],
-    })
-    .unwrap();
-    eprintln!(
-        "200-element beam build + CB (12 modes): {:.1} ms",
-        t0.elapsed().as_secs_f64() * 1e3
-    );
-    let r = &a.reports[0].1;
-    assert_eq!((r.boundary_dofs, r.kept_modes), (6, 12));
-    assert!(r.highest_kept_hz.unwrap() <= r.first_dropped_hz.unwrap());
-}

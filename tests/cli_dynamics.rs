@@ -1,4 +1,5 @@
 //! The dynamics CLI on the shipped seat-rig scenario, checked against independent computations.
+#![allow(clippy::needless_range_loop)] // Gaussian elimination reads best with indices.
 
 use num_complex::Complex64;
 use serde_json::Value;

@@ -11,6 +11,7 @@
 pub mod dynamics;
 pub mod iso2631;
 pub mod model;
+pub mod presets;
 
 #[cfg(feature = "app")]
 pub mod app;

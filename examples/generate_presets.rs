@@ -1,0 +1,79 @@
+//! Write the paper's preset scenarios (`uam_comfort::presets`) as JSON into a directory and print
+//! the airframe's stick-model figures, the coupled undamped modes of the paper vehicle with their
+//! kinetic-energy shares, and the sensitivity of the coupled modes to the airframe's first bending
+//! frequency.
+//!
+//! `cargo run --example generate_presets --no-default-features -- assets/scenarios/`
+//! (`--release` for speed; add `--no-sensitivity` to skip the sweep).
+
+use std::path::PathBuf;
+
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::presets::{self, PaperOptions, bo105};
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let dir = PathBuf::from(
+        args.iter()
+            .find(|a| !a.starts_with("--"))
+            .cloned()
+            .unwrap_or_else(|| "assets/scenarios".into()),
+    );
+    let sweep = !args.iter().any(|a| a == "--no-sensitivity");
+    std::fs::create_dir_all(&dir)?;
+    for (file, spec) in presets::paper_presets()? {
+        let path = dir.join(file);
+        std::fs::write(&path, presets::to_json(&spec)?)?;
+        println!("wrote {}", path.display());
+    }
+
+    let af = bo105::airframe(bo105::DEFAULT_FIRST_BENDING_HZ)?;
+    println!(
+        "\nstick model: stiffness scale {:.6}, free-free frequencies (Hz) {:.3?}",
+        af.stick.stiffness_scale,
+        &af.stick.freqs_hz[..(6 + bo105::N_ELASTIC + 2).min(af.stick.freqs_hz.len())]
+    );
+    println!("elastic mode kinds: {:?}", af.stick.kinds);
+    println!(
+        "mass {:.3} kg, cg {:.4?} m, inertia {:.2?} kg m²",
+        af.modal.mass_kg, af.modal.cg_m, af.modal.inertia_kg_m2
+    );
+
+    let spec = presets::paper_vehicle("paper", PaperOptions::default())?;
+    let a = assemble(&spec)?;
+    println!("\ncoupled undamped modes of paper-uam (Hz, kinetic-energy share per component):");
+    for (k, m) in presets::coupled_modes(&a.system)?
+        .iter()
+        .enumerate()
+        .take(21)
+    {
+        let s: Vec<String> = presets::shares_by_component(m)
+            .iter()
+            .filter(|(_, x)| *x > 0.05)
+            .map(|(n, x)| format!("{n} {:.0}%", 100.0 * x))
+            .collect();
+        println!("{:3} {:8.3}  {}", k + 1, m.freq_hz, s.join(", "));
+    }
+
+    if sweep {
+        println!("\nsensitivity: coupled elastic modes 7-16 (Hz) vs the airframe's first bending");
+        for fb in [5.0, 6.0, 7.0, 8.0, 10.0] {
+            let spec = presets::paper_vehicle(
+                "sweep",
+                PaperOptions {
+                    first_bending_hz: fb,
+                    ..PaperOptions::default()
+                },
+            )?;
+            let a = assemble(&spec)?;
+            let f: Vec<String> = presets::coupled_modes(&a.system)?
+                .iter()
+                .skip(6)
+                .take(10)
+                .map(|m| format!("{:.2}", m.freq_hz))
+                .collect();
+            println!("| {fb:.1} | {} |", f.join(" | "));
+        }
+    }
+    Ok(())
+}

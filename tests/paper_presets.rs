@@ -2,7 +2,7 @@
 //! mass targets, the exported modal component against the stick model, the wing against
 //! closed-form cantilever results, the assembled vehicle (six rigid modes, total mass) and the
 //! committed JSON files against the generator. `--nocapture` prints the coupled modes.
-#![allow(clippy::unwrap_used)]
+#![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
 use std::f64::consts::PI;
 

@@ -34,6 +34,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         &af.stick.freqs_hz[..(6 + bo105::N_ELASTIC + 2).min(af.stick.freqs_hz.len())]
     );
     println!("elastic mode kinds: {:?}", af.stick.kinds);
+    let (mm, off, j) = bo105::main_mass()?;
+    println!("main mass {mm:.3} kg at hub station + {off:.4?} m, own inertia {j:.2?} kg m²");
+    for s in &af.stick.beam.sections {
+        println!(
+            "section EA {:.4e} N, EI flap {:.4e}, EI chord {:.4e}, GJ {:.4e} N m², m' {} kg/m, rhoJ {} kg m²/m",
+            s.ea_n,
+            s.ei_flap_n_m2,
+            s.ei_chord_n_m2,
+            s.gj_n_m2,
+            s.mass_per_length_kg_m,
+            s.polar_inertia_per_length_kg_m
+        );
+    }
     println!(
         "mass {:.3} kg, cg {:.4?} m, inertia {:.2?} kg m²",
         af.modal.mass_kg, af.modal.cg_m, af.modal.inertia_kg_m2

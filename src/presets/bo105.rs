@@ -176,7 +176,7 @@ pub fn beam_rigid_mass(fe: &FeModel, p: Vec3) -> Mat<f64> {
 
 /// The main mass that completes the secondary masses to the targets exactly:
 /// `(mass kg, offset from the hub station m, own inertia kg m²)`.
-fn main_mass() -> Result<(f64, Vec3, Mat3), PresetError> {
+pub fn main_mass() -> Result<(f64, Vec3, Mat3), PresetError> {
     let fe0 = build_beam(&stick_with(1.0, None)).map_err(PresetError::beam)?;
     let r0 = beam_rigid_mass(&fe0, CG_M);
     let (m0, c0, _) = mass_properties(&r0, CG_M);

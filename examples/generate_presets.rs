@@ -68,6 +68,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!("{:3} {:8.3}  {}", k + 1, m.freq_hz, s.join(", "));
     }
 
+    println!("\nfirst coupled elastic modes per preset (Hz):");
+    for (file, spec) in presets::paper_presets()? {
+        let a = assemble(&spec)?;
+        let f: Vec<String> = presets::coupled_modes(&a.system)?
+            .iter()
+            .skip(6)
+            .take(8)
+            .map(|m| format!("{:.2}", m.freq_hz))
+            .collect();
+        println!("{file}: {}", f.join(", "));
+    }
+
     if sweep {
         println!("\nsensitivity: coupled elastic modes 7-16 (Hz) vs the airframe's first bending");
         for fb in [5.0, 6.0, 7.0, 8.0, 10.0] {

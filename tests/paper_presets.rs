@@ -188,16 +188,22 @@ fn paper_vehicle_is_free_with_six_rigid_modes_and_the_sum_of_its_masses() {
 
 #[test]
 fn committed_presets_equal_the_generator_and_assemble() {
-    // Facts: the files in assets/scenarios/ are what `generate_presets` writes now (byte for
-    // byte), so they can be rebuilt; each parses and assembles into a free vehicle.
+    // Facts: the files in assets/scenarios/ are what `generate_presets` writes now (same structure
+    // and strings; numbers to 1e-9 relative, since eigenvector digits may differ in the last
+    // places between builds and CPUs), so they can be rebuilt; each parses and assembles into a
+    // free vehicle.
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios");
     for (file, spec) in presets::paper_presets().unwrap() {
         let text = std::fs::read_to_string(dir.join(file)).unwrap();
-        assert!(
-            text == presets::to_json(&spec).unwrap(),
-            "{file} differs from the generator: run `cargo run --example generate_presets \
-             --no-default-features -- assets/scenarios/`"
-        );
+        let committed: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let generated: serde_json::Value =
+            serde_json::from_str(&presets::to_json(&spec).unwrap()).unwrap();
+        if let Err(at) = json_close(&committed, &generated, "") {
+            panic!(
+                "{file} differs from the generator at {at}: run `cargo run --example \
+                 generate_presets --no-default-features -- assets/scenarios/`"
+            );
+        }
         let parsed: VehicleSpec = serde_json::from_str(&text).unwrap();
         let a = assemble(&parsed).unwrap();
         assert_eq!(zero_frequency_modes(&a.system, 1e-3).unwrap(), 6, "{file}");
@@ -223,5 +229,34 @@ fn committed_presets_equal_the_generator_and_assemble() {
                 "{file}: input {inp}"
             );
         }
+    }
+}
+
+/// Structural equality of two JSON values with numbers compared to 1e-9 relative (1e-12 absolute
+/// near zero); `Err(path)` names the first difference.
+fn json_close(a: &serde_json::Value, b: &serde_json::Value, path: &str) -> Result<(), String> {
+    use serde_json::Value;
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            if (x - y).abs() <= 1e-9 * x.abs().max(y.abs()) + 1e-12 {
+                Ok(())
+            } else {
+                Err(format!("{path}: {x} vs {y}"))
+            }
+        }
+        (Value::Array(x), Value::Array(y)) if x.len() == y.len() => x
+            .iter()
+            .zip(y)
+            .enumerate()
+            .try_for_each(|(i, (p, q))| json_close(p, q, &format!("{path}[{i}]"))),
+        (Value::Object(x), Value::Object(y)) if x.len() == y.len() => {
+            x.iter().try_for_each(|(k, p)| match y.get(k) {
+                Some(q) => json_close(p, q, &format!("{path}.{k}")),
+                None => Err(format!("{path}.{k}: missing")),
+            })
+        }
+        _ if a == b => Ok(()),
+        _ => Err(format!("{path}: {a} vs {b}")),
     }
 }

@@ -782,6 +782,20 @@ fn mechanism_names_the_unconnected_part_and_labels_order() {
     assert_eq!(label_from_shares(&shares, 0.25), "airframe + wing_left");
     let flat = vec![("a".to_string(), 0.2), ("b".to_string(), 0.24)];
     assert_eq!(label_from_shares(&flat, 0.25), "b");
+    // Sub-parts count toward their component: the wing's 0.4 outweighs the airframe's 0.3, no
+    // wing sub-part holds half of it; the pilot's dominant body part (0.2 of 0.25) is named.
+    let parts = vec![
+        ("airframe".to_string(), 0.3),
+        ("wing_left".to_string(), 0.05),
+        ("wing_left/engine_outer".to_string(), 0.17),
+        ("wing_left/engine_inner".to_string(), 0.18),
+        ("pilot/pelvis".to_string(), 0.2),
+        ("pilot/chest".to_string(), 0.05),
+    ];
+    assert_eq!(
+        label_from_shares(&parts, 0.25),
+        "wing_left + airframe + pilot (pelvis)"
+    );
 }
 
 /// Two 6-DOF bodies at the same point joined by translational and rotational spring-dampers

@@ -156,7 +156,7 @@ fn frf_json_has_the_schema_and_the_quasi_static_limit() {
 }
 
 /// `modes`: the rig's lowest mode is the series-cushion seat mode the assembly tests derive by
-/// hand (2.075 Hz, `tests/dynamics_assembly.rs`), labelled by a body part or the seat; JSON schema.
+/// hand (2.075 Hz, `tests/dynamics_assembly.rs`), labelled by the pilot component; JSON schema.
 #[test]
 fn modes_json_lists_the_seat_mode_first() {
     let (code, stdout, stderr) = run(&["modes", SEAT_RIG, "--json"]);
@@ -165,11 +165,7 @@ fn modes_json_lists_the_seat_mode_first() {
     let m0 = &v["modes"][0];
     let f0 = m0["frequency_hz"].as_f64().unwrap_or(f64::NAN);
     assert!((f0 - 2.075).abs() < 5e-4, "first mode {f0} Hz");
-    assert!(
-        m0["label"]
-            .as_str()
-            .is_some_and(|l| l.starts_with("pilot/"))
-    );
+    assert!(m0["label"].as_str().is_some_and(|l| l.starts_with("pilot")));
     assert!(
         m0["damping_ratio"]
             .as_f64()

@@ -19,10 +19,12 @@
 //! of zero modes; a part carrying an extra zero mode holds about one unit more than its rigid-body
 //! share).
 //!
-//! **Labels.** `energy_fraction[p] = φᵀ M_p φ / φᵀ M φ` for each entry of `mass_by_part`. The label
-//! lists the parts with a share ≥ `label_threshold` (default 25 %) in descending order, joined by
-//! " + " (e.g. "airframe + wing_left"); if none reaches it, the largest part; rigid-body modes are
-//! labelled "rigid body".
+//! **Labels.** `energy_fraction[p] = φᵀ M_p φ / φᵀ M φ` for each entry of `mass_by_part`. Shares
+//! are summed per component (part name up to the first `/`); the label lists the components with a
+//! share ≥ `label_threshold` (default 25 %) in descending order, joined by " + " (e.g.
+//! "airframe + wing_left"), each with its dominant sub-part in brackets when that holds at least
+//! half of the component's share ("pilot (pelvis)"); if none reaches the threshold, the largest
+//! component; rigid-body modes are labelled "rigid body".
 //!
 //! # Damped poles
 //!
@@ -137,20 +139,42 @@ fn quad(m: &Mat<f64>, v: &[f64]) -> f64 {
     s
 }
 
-/// Label from energy shares (see the module docs).
+/// Label from energy shares (see the module docs): shares are first summed per component (the
+/// part name up to its first `/`, so "wing_left" and "wing_left/engine_outer" count together);
+/// components with a share ≥ `threshold` are listed in descending order (else the largest alone);
+/// a listed component with sub-parts gets its dominant sub-part in brackets when that holds at
+/// least half of the component's share, e.g. "pilot (pelvis)".
 pub fn label_from_shares(shares: &[(String, f64)], threshold: f64) -> String {
-    let mut sorted: Vec<&(String, f64)> = shares.iter().collect();
-    sorted.sort_by(|a, b| b.1.total_cmp(&a.1));
-    let picked: Vec<&str> = sorted
-        .iter()
-        .filter(|(_, s)| *s >= threshold)
-        .map(|(n, _)| n.as_str())
-        .collect();
-    if picked.is_empty() {
-        sorted.first().map(|(n, _)| n.clone()).unwrap_or_default()
-    } else {
-        picked.join(" + ")
+    let component_of = |name: &str| name.split('/').next().unwrap_or(name).to_owned();
+    let mut components: Vec<(String, f64)> = Vec::new();
+    for (name, share) in shares {
+        let c = component_of(name);
+        match components.iter_mut().find(|(n, _)| *n == c) {
+            Some(entry) => entry.1 += share,
+            None => components.push((c, *share)),
+        }
     }
+    components.sort_by(|a, b| b.1.total_cmp(&a.1));
+    let mut picked: Vec<&(String, f64)> =
+        components.iter().filter(|(_, s)| *s >= threshold).collect();
+    if picked.is_empty() {
+        picked.extend(components.first());
+    }
+    picked
+        .iter()
+        .map(|(c, total)| {
+            let prefix = format!("{c}/");
+            let dominant = shares
+                .iter()
+                .filter(|(n, _)| n.starts_with(&prefix))
+                .max_by(|a, b| a.1.total_cmp(&b.1));
+            match dominant {
+                Some((n, s)) if *s >= 0.5 * total => format!("{c} ({})", &n[prefix.len()..]),
+                _ => c.clone(),
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(" + ")
 }
 
 /// Undamped modes (ascending), the number of rigid-body modes and warnings.

@@ -61,6 +61,7 @@ fn wgpu_view_is_drawn_in_the_frame() {
         }
     }
     let share = differing as f64 / total.max(1) as f64;
+    eprintln!("mode view: {differing} of {total} pixels differ from the background");
     assert!(
         share > 0.01,
         "only {differing} of {total} pixels differ from the background"

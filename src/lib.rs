@@ -8,6 +8,7 @@
 //! Everything above `app` and `render` is the headless core: it depends on no UI, GPU or web
 //! crate and builds with `--no-default-features`.
 
+pub mod analyses;
 pub mod dynamics;
 pub mod iso2631;
 pub mod model;

@@ -2,6 +2,8 @@
 //! numerics in the library. Bad input exits with code 2 and a message on stderr.
 
 #[cfg(not(target_arch = "wasm32"))]
+mod analyses;
+#[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
@@ -31,6 +33,10 @@ enum Command {
     Frf(dynamics::FrfArgs),
     /// Export the scenario's state space (A, B, C, D) as JSON.
     ExportSs(dynamics::ExportSsArgs),
+    /// Seat-pad response to all engines in phase, weighted (paper Figs. 7, 9, 10).
+    SeatResponse(analyses::SeatResponseArgs),
+    /// One engine detuned by ±δ: comfort and beating MTVV (paper Figs. 11, 12).
+    Desync(analyses::DesyncArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -54,6 +60,8 @@ fn main() -> std::process::ExitCode {
         Command::Modes(args) => dynamics::modes(&args),
         Command::Frf(args) => dynamics::frf(&args),
         Command::ExportSs(args) => dynamics::export_ss(&args),
+        Command::SeatResponse(args) => analyses::seat_response_cmd(&args),
+        Command::Desync(args) => analyses::desync_cmd(&args),
     };
     match result {
         Ok(text) => {

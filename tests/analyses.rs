@@ -7,7 +7,9 @@ use num_complex::Complex64;
 use uam_comfort::analyses::desync::{desync, desync_lines};
 use uam_comfort::analyses::engine_frf;
 use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
-use uam_comfort::analyses::seat_response::{coupled_modes, seat_comfort_factors, seat_response};
+use uam_comfort::analyses::seat_response::{
+    coupled_modes, cruise_vs_transition, seat_comfort_factors, seat_response,
+};
 use uam_comfort::analyses::seat_vs_floor::seat_vs_floor;
 use uam_comfort::dynamics::SecondOrderSystem;
 use uam_comfort::dynamics::assembly::assemble;
@@ -155,8 +157,27 @@ fn beating_mtvv_lies_between_the_long_term_value_and_the_coherent_peak() {
     // axis, so also for the vector magnitude); 2 % slack for the 1 s window's carrier ripple.
     let (sys, engines) = load("paper-uam.json");
     let study = desync(&sys, &engines, &FlightCondition::cruise(), 10.0, 0.05).unwrap();
-    for c in &study.cases {
+    let factors = seat_comfort_factors().unwrap();
+    for (n, c) in study.cases.iter().enumerate() {
         assert!(c.mtvv_m_s2 >= 0.98 * c.a_v_m_s2, "{c:?}");
+        let [s, d] = desync_lines(
+            &sys,
+            &engines,
+            &FlightCondition::cruise(),
+            n / 2,
+            10.0,
+            c.detuned_hz,
+        )
+        .unwrap();
+        let peak: f64 = (0..3)
+            .map(|i| {
+                let sw = factors.weighting[i].magnitude(s.freq_hz) * s.amplitude[i].norm();
+                let dw = factors.weighting[i].magnitude(d.freq_hz) * d.amplitude[i].norm();
+                (sw + dw).powi(2) / 2.0
+            })
+            .sum::<f64>()
+            .sqrt();
+        assert!(c.mtvv_m_s2 <= 1.02 * peak, "{c:?} peak {peak}");
     }
 }
 
@@ -190,4 +211,17 @@ fn rigid_pilot_has_no_pilot_modes() {
             .iter()
             .any(|m| body(&m.label))
     );
+}
+
+#[test]
+fn cruise_and_transition_share_the_structure() {
+    // Fig. 10 compares two excitations of one structure: the thrust direction changes the load,
+    // not the modes, so both runs share grid and coupled modes exactly.
+    let (sys, engines) = load("paper-uam.json");
+    let freqs = linear_grid(1.0, 20.0, 20).unwrap();
+    let [cruise, transition] = cruise_vs_transition(&sys, &engines, &freqs).unwrap();
+    assert_eq!(cruise.flight.incidence_deg, 10.0);
+    assert_eq!(transition.flight.incidence_deg, 45.0);
+    assert_eq!(cruise.modes, transition.modes);
+    assert_eq!(cruise.frequencies_hz, transition.frequencies_hz);
 }

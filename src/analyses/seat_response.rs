@@ -114,3 +114,15 @@ pub fn seat_response(
         modes,
     })
 }
+
+/// Fig. 10: the seat response of cruise and of transition (same thrust amplitude), in that order.
+pub fn cruise_vs_transition(
+    sys: &SecondOrderSystem,
+    engines: &[NodeRef],
+    freqs_hz: &[f64],
+) -> Result<[SeatResponse; 2], AnalysesError> {
+    Ok([
+        seat_response(sys, engines, &FlightCondition::cruise(), freqs_hz)?,
+        seat_response(sys, engines, &FlightCondition::transition(), freqs_hz)?,
+    ])
+}

@@ -207,27 +207,14 @@ fn committed_presets_equal_the_generator_and_assemble() {
         let parsed: VehicleSpec = serde_json::from_str(&text).unwrap();
         let a = assemble(&parsed).unwrap();
         assert_eq!(zero_frequency_modes(&a.system, 1e-3).unwrap(), 6, "{file}");
-        for out in &parsed.outputs {
-            let mut it = out.split('/');
-            let (c, n) = (it.next().unwrap(), it.next().unwrap());
-            assert!(
-                a.system
-                    .nodes
-                    .iter()
-                    .any(|x| x.component == c && x.node == n),
-                "{file}: output {out}"
-            );
+        // Every declared input and output resolves with the same resolver the CLI uses (node
+        // exists, DOF valid, not moving with a base).
+        use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+        if let Err(e) = resolve_all(&a.system, "inputs", &parsed.inputs, resolve_input) {
+            panic!("{file}: {e}");
         }
-        for inp in &parsed.inputs {
-            let mut it = inp.split('/');
-            let (c, n) = (it.next().unwrap(), it.next().unwrap());
-            assert!(
-                a.system
-                    .nodes
-                    .iter()
-                    .any(|x| x.component == c && x.node == n),
-                "{file}: input {inp}"
-            );
+        if let Err(e) = resolve_all(&a.system, "outputs", &parsed.outputs, resolve_output) {
+            panic!("{file}: {e}");
         }
     }
 }

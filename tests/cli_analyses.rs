@@ -76,3 +76,69 @@ fn bad_input_exits_2() {
         assert!(err.starts_with("error: "), "{err}");
     }
 }
+
+#[test]
+fn report_json_equals_the_library_report_and_bad_operation_exits_2() {
+    // The CLI prints the library's report through serde (shortest round-trip floats). Two runs of
+    // the same code agree to the last few ulps only (faer's SIMD kernels depend on the buffers'
+    // alignment), so numbers are compared to 1e-12 relative; web/e2e.mjs compares the browser's
+    // report with this JSON to 1e-9.
+    let (code, out, err) = run(&["report", PAPER, "--json"]);
+    assert_eq!(code, 0, "{err}");
+    let cli: Value = serde_json::from_str(&out).unwrap();
+    let spec: VehicleSpec = serde_json::from_str(&std::fs::read_to_string(PAPER).unwrap()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let modes = uam_comfort::analyses::seat_response::coupled_modes(&sys).unwrap();
+    let lib = uam_comfort::analyses::report::report(&spec, &sys, &modes).unwrap();
+    let lib = serde_json::to_value(&lib).unwrap();
+    assert_json_close(&cli, &lib, 1e-12, "report");
+    assert!(
+        lib["conditions"][0]["occupants"][0]["a_v_m_s2"]
+            .as_f64()
+            .unwrap()
+            > 0.0
+    );
+
+    let dir = std::env::temp_dir().join(format!("uam-report-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let bad = dir.join("bad-speed.json");
+    let text = std::fs::read_to_string(PAPER).unwrap().replacen(
+        "\"speed_hz\": 10.0",
+        "\"speed_hz\": -3.0",
+        1,
+    );
+    std::fs::write(&bad, text).unwrap();
+    let (code, _, err) = run(&["report", bad.to_str().unwrap()]);
+    assert_eq!(code, 2, "{err}");
+    assert!(err.contains("operation.engines[0].speed_hz"), "{err}");
+}
+
+/// `a` and `b` have the same structure and strings; numbers agree to `rel` relative.
+fn assert_json_close(a: &Value, b: &Value, rel: f64, path: &str) {
+    match (a, b) {
+        (Value::Number(x), Value::Number(y)) => {
+            let (x, y) = (x.as_f64().unwrap(), y.as_f64().unwrap());
+            assert!(
+                (x - y).abs() <= rel * x.abs().max(y.abs()),
+                "{path}: {x} vs {y}"
+            );
+        }
+        (Value::Array(x), Value::Array(y)) => {
+            assert_eq!(x.len(), y.len(), "{path}: lengths");
+            for (i, (x, y)) in x.iter().zip(y).enumerate() {
+                assert_json_close(x, y, rel, &format!("{path}[{i}]"));
+            }
+        }
+        (Value::Object(x), Value::Object(y)) => {
+            assert_eq!(
+                x.keys().collect::<Vec<_>>(),
+                y.keys().collect::<Vec<_>>(),
+                "{path}: keys"
+            );
+            for (k, v) in x {
+                assert_json_close(v, &y[k], rel, &format!("{path}.{k}"));
+            }
+        }
+        _ => assert_eq!(a, b, "{path}"),
+    }
+}

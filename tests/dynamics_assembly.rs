@@ -34,6 +34,7 @@ fn seat_rig(topology: CushionTopology, occupant: OccupantSpec) -> VehicleSpec {
         }],
         inputs: vec![],
         outputs: vec![],
+        operation: None,
     }
 }
 
@@ -199,6 +200,7 @@ fn massless_node_in_a_chain_gives_no_spurious_mode() {
         bases: vec![],
         inputs: vec![],
         outputs: vec![],
+        operation: None,
     };
     let a = assemble(&spec).unwrap();
     assert_eq!(
@@ -331,6 +333,7 @@ fn vehicle(seat: SeatSpec) -> VehicleSpec {
         bases: vec![],
         inputs: vec![],
         outputs: vec![],
+        operation: None,
     }
 }
 
@@ -596,6 +599,7 @@ fn modal_component_has_six_rigid_modes_and_its_elastic_frequencies_exactly() {
         bases: vec![],
         inputs: vec![],
         outputs: vec![],
+        operation: None,
     };
     let f = freqs(&spec);
     assert_eq!(f.len(), 8);
@@ -640,6 +644,7 @@ fn point_mass_on_a_modal_node_shifts_the_frequency_as_rayleigh_says() {
         bases: vec![],
         inputs: vec![],
         outputs: vec![],
+        operation: None,
     };
     let f = freqs(&spec);
     let phi2: f64 = phi_t.iter().map(|x| x * x).sum();

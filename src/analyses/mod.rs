@@ -3,13 +3,15 @@
 //! - [`flight`]: flight conditions (thrust incidence, amplitude) and the engine inputs;
 //! - [`seat_response`]: seat-pad response to all engines in phase (Figs. 7, 9, 10);
 //! - [`seat_vs_floor`]: seat pad vs floor at the seat attachment, and the SEAT value (Fig. 8);
-//! - [`desync`]: one engine detuned by ±δ about the nominal speed (Figs. 11, 12).
+//! - [`desync`]: one engine detuned by ±δ about the nominal speed (Figs. 11, 12);
+//! - [`report`]: the comfort report of a scenario's operation, and the spectra of the app's views.
 //!
 //! All responses are steady-state sinusoidal: complex peak accelerations (m/s²) per newton of
 //! thrust amplitude, scaled by the flight's thrust amplitude.
 
 pub mod desync;
 pub mod flight;
+pub mod report;
 pub mod seat_response;
 pub mod seat_vs_floor;
 

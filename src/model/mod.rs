@@ -3,10 +3,12 @@
 //! [`crate::dynamics::assembly`].
 
 pub mod components;
+pub mod operation;
 
 use serde::{Deserialize, Serialize};
 
 use components::{BeamSpec, LumpedSpec, ModalSpec, SeatSpec, Vec3};
+use operation::OperationSpec;
 
 /// Current scenario format version.
 pub const SCENARIO_VERSION: u32 = 1;
@@ -105,4 +107,28 @@ pub struct VehicleSpec {
     /// unless suffixed `:vel` or `:disp`. Interpreted by the state-space builder.
     #[serde(default)]
     pub outputs: Vec<String>,
+    /// Engine loads, flight conditions and analysis settings; absent: the paper's
+    /// ([`VehicleSpec::operation_or_default`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub operation: Option<OperationSpec>,
+}
+
+impl VehicleSpec {
+    /// Engine hub nodes `"<component>/<node>"`: the inputs named `<component>/<node>/fx`, in
+    /// declaration order.
+    pub fn engine_hub_nodes(&self) -> Vec<String> {
+        self.inputs
+            .iter()
+            .filter_map(|name| name.strip_suffix("/fx"))
+            .filter(|hub| hub.split('/').count() == 2)
+            .map(str::to_owned)
+            .collect()
+    }
+
+    /// The scenario's operation, or the paper's for its engine inputs when it has none.
+    pub fn operation_or_default(&self) -> OperationSpec {
+        self.operation
+            .clone()
+            .unwrap_or_else(|| OperationSpec::paper_default(&self.engine_hub_nodes()))
+    }
 }

@@ -13,6 +13,7 @@ use crate::model::components::{
     CushionTopology, DampingSpec, Mat3, OccupantSpec, PointMassSpec, ReductionSpec, SeatSpec,
     SectionSpec, StationSpec, Vec3,
 };
+use crate::model::operation::OperationSpec;
 use crate::model::{ComponentEntry, ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec};
 
 /// Errors building a preset.
@@ -279,7 +280,7 @@ pub fn paper_vehicle(title: &str, opts: PaperOptions) -> Result<VehicleSpec, Pre
             }
         }
     }
-    Ok(VehicleSpec {
+    let mut spec = VehicleSpec {
         version: SCENARIO_VERSION,
         title: title.into(),
         components,
@@ -287,7 +288,10 @@ pub fn paper_vehicle(title: &str, opts: PaperOptions) -> Result<VehicleSpec, Pre
         bases: vec![],
         inputs,
         outputs,
-    })
+        operation: None,
+    };
+    spec.operation = Some(OperationSpec::paper_default(&spec.engine_hub_nodes()));
+    Ok(spec)
 }
 
 /// Every preset: (file name, scenario), as `generate_presets` writes them.

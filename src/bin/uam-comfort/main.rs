@@ -7,6 +7,8 @@ mod analyses;
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
+#[cfg(not(target_arch = "wasm32"))]
+mod report;
 
 #[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};
@@ -37,6 +39,8 @@ enum Command {
     SeatResponse(analyses::SeatResponseArgs),
     /// One engine detuned by ±δ: comfort and beating MTVV (paper Figs. 11, 12).
     Desync(analyses::DesyncArgs),
+    /// Comfort verdict per flight condition and occupant (the scenario's operation).
+    Report(report::ReportArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -62,6 +66,7 @@ fn main() -> std::process::ExitCode {
         Command::ExportSs(args) => dynamics::export_ss(&args),
         Command::SeatResponse(args) => analyses::seat_response_cmd(&args),
         Command::Desync(args) => analyses::desync_cmd(&args),
+        Command::Report(args) => report::report_cmd(&args),
     };
     match result {
         Ok(text) => {

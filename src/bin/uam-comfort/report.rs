@@ -1,0 +1,89 @@
+//! `uam-comfort report`: the comfort verdict of a scenario's operation (docs/cli.md).
+
+use crate::UserError;
+use clap::Args;
+use std::path::PathBuf;
+use uam_comfort::analyses::report::report;
+use uam_comfort::analyses::seat_response::coupled_modes;
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::model::VehicleSpec;
+
+#[derive(Args)]
+pub struct ReportArgs {
+    /// Scenario file (JSON, docs/scenario.md); its `operation` section sets the loads.
+    scenario: PathBuf,
+    /// Print JSON (the structure the web app publishes as `report`).
+    #[arg(long)]
+    json: bool,
+}
+
+/// `uam-comfort report <SCENARIO> [--json]`
+pub fn report_cmd(args: &ReportArgs) -> Result<String, UserError> {
+    let path = args.scenario.display();
+    let text = std::fs::read_to_string(&args.scenario)
+        .map_err(|e| UserError(format!("{path}: cannot read: {e}")))?;
+    let spec: VehicleSpec =
+        serde_json::from_str(&text).map_err(|e| UserError(format!("{path}: {e}")))?;
+    let assembly = assemble(&spec).map_err(|e| UserError(format!("{path}: {e}")))?;
+    let modes = coupled_modes(&assembly.system).map_err(|e| UserError(format!("{path}: {e}")))?;
+    let r =
+        report(&spec, &assembly.system, &modes).map_err(|e| UserError(format!("{path}: {e}")))?;
+    if args.json {
+        return Ok(serde_json::to_string(&r)?);
+    }
+    let mut out = format!(
+        "{}\ncomfort at node {} (ISO 2631-1 seat surface: Wd, Wd, Wk; k = 1)\n",
+        r.title,
+        r.contact.node()
+    );
+    out.push_str("engines:\n");
+    for e in &r.engines {
+        out.push_str(&format!(
+            "  {:<24} 1P {:>7.1} N at {:>7.3} Hz ({:>6.0} rpm), phase {:>6.1}°, {} blades, {}P {:.1} N\n",
+            e.node,
+            e.thrust_1p_n,
+            e.speed_hz,
+            e.speed_rpm(),
+            e.phase_deg,
+            e.blades,
+            e.blades,
+            e.blade_passage_thrust_n
+        ));
+    }
+    for c in &r.conditions {
+        out.push_str(&format!(
+            "\n{} (thrust incidence {}°)\n  {:<10} {:>9} {:>9} {:>9} {:>9} {:>7}  {:<14} {:<28} dominant\n",
+            c.flight.name,
+            c.flight.incidence_deg,
+            "occupant",
+            "a_wx",
+            "a_wy",
+            "a_wz",
+            "a_v",
+            "a_v_g",
+            "paper level",
+            "ISO 2631-1 Annex C"
+        ));
+        for o in &c.occupants {
+            let mode = o.dominant_mode.as_ref().map_or(String::from("-"), |m| {
+                format!("{:.2} Hz mode ({})", m.frequency_hz, m.label)
+            });
+            out.push_str(&format!(
+                "  {:<10} {:>9.4} {:>9.4} {:>9.4} {:>9.4} {:>7.4}  {:<14} {:<28} {:.3} Hz, axis {}, nearest {}\n",
+                o.occupant,
+                o.a_w_m_s2[0],
+                o.a_w_m_s2[1],
+                o.a_w_m_s2[2],
+                o.a_v_m_s2,
+                o.a_v_g,
+                o.paper_level,
+                o.iso_label,
+                o.dominant_freq_hz,
+                o.dominant_axis,
+                mode
+            ));
+        }
+    }
+    out.push_str("\na_w, a_v: m/s² RMS; lines at equal frequency add coherently, at distinct frequencies in mean square");
+    Ok(out)
+}

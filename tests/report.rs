@@ -1,0 +1,209 @@
+//! The comfort report (`analyses::report`) against the paper analyses it generalises, which take
+//! another code path (one all-engines input, `engine_frf`), and against the mean-square algebra
+//! of spectral lines.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use uam_comfort::analyses::desync::desync;
+use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
+use uam_comfort::analyses::report::{Report, evaluate, report};
+use uam_comfort::analyses::seat_response::{CoupledMode, coupled_modes, seat_response};
+use uam_comfort::dynamics::SecondOrderSystem;
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::model::VehicleSpec;
+use uam_comfort::model::operation::{Contact, FlightSpec};
+
+fn load(name: &str) -> (VehicleSpec, SecondOrderSystem, Vec<CoupledMode>) {
+    let path = format!("{}/assets/scenarios/{name}", env!("CARGO_MANIFEST_DIR"));
+    let spec: VehicleSpec = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let modes = coupled_modes(&sys).unwrap();
+    (spec, sys, modes)
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / a.abs().max(b.abs())
+}
+
+/// Round-off of two FRF solves (Hessenberg, ~100 states) and a few sums: 1e-10 relative.
+const TOL: f64 = 1e-10;
+
+#[test]
+fn synchronised_report_equals_the_fig7_seat_response_at_the_engine_speed() {
+    let (spec, sys, modes) = load("paper-uam.json");
+    let r = report(&spec, &sys, &modes).unwrap();
+    let engines = engine_nodes(&spec);
+    for (c, flight) in [FlightCondition::cruise(), FlightCondition::transition()]
+        .iter()
+        .enumerate()
+    {
+        let fig7 = seat_response(&sys, &engines, flight, &[10.0]).unwrap();
+        let o = &r.conditions[c].occupants[0];
+        assert_eq!(r.conditions[c].flight.name, flight.name);
+        assert!(rel(o.a_v_m_s2, fig7.a_v_m_s2[0]) < TOL, "{c}: {o:?}");
+        for i in 0..3 {
+            let a_w_line = fig7.weighted_m_s2[i][0] / std::f64::consts::SQRT_2;
+            assert!(
+                (o.a_w_m_s2[i] - a_w_line).abs() <= TOL * o.a_v_m_s2,
+                "{c} axis {i}"
+            );
+        }
+        assert_eq!(o.lines.len(), 1, "four engines at one speed make one line");
+        assert_eq!(o.lines[0].sources.len(), 4);
+    }
+    // The paper's cruise verdict in this model: 0.0348 g, "low comfort" (docs/analyses.md).
+    let cruise = &r.conditions[0].occupants[0];
+    assert_eq!(cruise.paper_level, "low comfort");
+    assert!((cruise.a_v_g - 0.0348).abs() < 5e-5, "{}", cruise.a_v_g);
+}
+
+#[test]
+fn one_detuned_engine_equals_the_desync_study() {
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    let engines = engine_nodes(&spec);
+    let study = desync(&sys, &engines, &FlightCondition::cruise(), 10.0, 0.05).unwrap();
+    let nominal = spec.operation_or_default();
+    for case in &study.cases {
+        let mut op = nominal.clone();
+        op.flights = vec![FlightSpec::cruise()];
+        let e = op
+            .engines
+            .iter_mut()
+            .find(|e| e.node == case.engine)
+            .unwrap();
+        e.speed_hz = case.detuned_hz;
+        spec.operation = Some(op);
+        let o = report(&spec, &sys, &modes).unwrap().conditions[0].occupants[0].clone();
+        assert!(
+            rel(o.a_v_m_s2, case.a_v_m_s2) < TOL,
+            "{}: {} vs {}",
+            case.engine,
+            o.a_v_m_s2,
+            case.a_v_m_s2
+        );
+        assert_eq!(o.lines.len(), 2);
+    }
+}
+
+fn a_w_squared(r: &Report) -> [f64; 3] {
+    r.conditions[0].occupants[0].a_w_m_s2.map(|a| a * a)
+}
+
+#[test]
+fn lines_at_distinct_frequencies_add_in_mean_square() {
+    // Four engines at four different speeds: a_w² is the sum of the single-engine a_w² (each
+    // engine alone = the others at zero thrust), exactly, for each axis.
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    let mut op = spec.operation_or_default();
+    op.flights = vec![FlightSpec::transition()];
+    for (i, e) in op.engines.iter_mut().enumerate() {
+        e.speed_hz = 9.0 + 0.7 * i as f64;
+        e.phase_deg = 40.0 * i as f64;
+    }
+    spec.operation = Some(op.clone());
+    let total = a_w_squared(&report(&spec, &sys, &modes).unwrap());
+    let mut sum = [0.0; 3];
+    for keep in 0..op.engines.len() {
+        let mut single = op.clone();
+        for (i, e) in single.engines.iter_mut().enumerate() {
+            if i != keep {
+                e.thrust_1p_n = 0.0;
+            }
+        }
+        spec.operation = Some(single);
+        let part = a_w_squared(&report(&spec, &sys, &modes).unwrap());
+        for i in 0..3 {
+            sum[i] += part[i];
+        }
+    }
+    for i in 0..3 {
+        assert!(
+            rel(total[i], sum[i]) < TOL,
+            "axis {i}: {} vs {}",
+            total[i],
+            sum[i]
+        );
+    }
+}
+
+#[test]
+fn blade_passage_line_sits_at_nb_times_the_speed_and_adds_in_mean_square() {
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    let mut op = spec.operation_or_default();
+    op.flights = vec![FlightSpec::cruise()];
+    spec.operation = Some(op.clone());
+    let one_p = a_w_squared(&report(&spec, &sys, &modes).unwrap());
+    for e in &mut op.engines {
+        e.blade_passage_thrust_n = 40.0;
+    }
+    spec.operation = Some(op.clone());
+    let both = report(&spec, &sys, &modes).unwrap();
+    let lines = &both.conditions[0].occupants[0].lines;
+    assert_eq!(lines.len(), 2);
+    assert!((lines[1].freq_hz - 30.0).abs() < 1e-12, "3 blades × 10 Hz");
+    for e in &mut op.engines {
+        e.thrust_1p_n = 0.0;
+    }
+    spec.operation = Some(op);
+    let bp = a_w_squared(&report(&spec, &sys, &modes).unwrap());
+    let both = a_w_squared(&both);
+    for i in 0..3 {
+        assert!(rel(both[i], one_p[i] + bp[i]) < TOL, "axis {i}");
+    }
+}
+
+#[test]
+fn spectra_agree_with_the_report_at_a_grid_frequency() {
+    // The spectrum's a_v(f) is the report's a_v with every engine at f; checked at a grid point,
+    // for the seat pad and for the floor as the contact.
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    for contact in [Contact::SeatPad, Contact::Floor] {
+        let mut op = spec.operation_or_default();
+        op.analysis.freq_min_hz = 2.0;
+        op.analysis.freq_max_hz = 40.0;
+        op.analysis.points = 7;
+        op.analysis.contact = contact;
+        spec.operation = Some(op.clone());
+        let ev = evaluate(&spec, &sys, &modes).unwrap();
+        let k = 3;
+        let f = ev.frequencies_hz[k];
+        for e in &mut op.engines {
+            e.speed_hz = f;
+        }
+        spec.operation = Some(op);
+        let r = report(&spec, &sys, &modes).unwrap();
+        for c in 0..2 {
+            let a_v = ev.spectra[c].occupants[0].a_v_m_s2[k];
+            assert!(
+                rel(a_v, r.conditions[c].occupants[0].a_v_m_s2) < TOL,
+                "{contact:?} {c}"
+            );
+        }
+    }
+}
+
+#[test]
+fn every_occupant_is_rated() {
+    let (spec, sys, modes) = load("paper-uam-passengers.json");
+    let r = report(&spec, &sys, &modes).unwrap();
+    let names: Vec<&str> = r.conditions[0]
+        .occupants
+        .iter()
+        .map(|o| o.occupant.as_str())
+        .collect();
+    assert_eq!(names, ["pilot", "copilot", "pax_left", "pax_right"]);
+    for o in &r.conditions[0].occupants {
+        assert!(o.a_v_m_s2.is_finite() && o.a_v_m_s2 > 0.0, "{o:?}");
+    }
+}
+
+#[test]
+fn an_engine_at_a_missing_node_is_refused_with_its_place() {
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    let mut op = spec.operation_or_default();
+    op.engines[2].node = "wing_right/engine_middle".to_owned();
+    spec.operation = Some(op);
+    let e = report(&spec, &sys, &modes).unwrap_err().to_string();
+    assert!(e.contains("operation.engines[2].node"), "{e}");
+    assert!(e.contains("wing_right/engine_middle"), "{e}");
+}

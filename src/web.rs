@@ -7,6 +7,50 @@ use wasm_bindgen::prelude::*;
 
 thread_local! {
     static STATE_JSON: RefCell<String> = const { RefCell::new(String::new()) };
+    static OPENED: RefCell<Vec<(String, String)>> = const { RefCell::new(Vec::new()) };
+}
+
+/// Called by the page (index.html) with the text of a file chosen in `#open-file`.
+#[wasm_bindgen]
+pub fn open_file_text(name: String, text: String) {
+    OPENED.with(|o| o.borrow_mut().push((name, text)));
+}
+
+/// Files handed over by [`open_file_text`] since the last call.
+pub(crate) fn take_opened_files() -> Vec<(String, String)> {
+    OPENED.with(|o| std::mem::take(&mut *o.borrow_mut()))
+}
+
+/// Clicks the page's hidden file input (within the user's click, so the browser allows it).
+pub(crate) fn click_open_input() -> Result<(), String> {
+    let el = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.get_element_by_id("open-file"))
+        .and_then(|e| e.dyn_into::<web_sys::HtmlElement>().ok())
+        .ok_or("open: the page has no <input id=\"open-file\">")?;
+    el.click();
+    Ok(())
+}
+
+/// Offers `bytes` as a download named `name`.
+pub(crate) fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), String> {
+    let err = |what: &str| format!("download {name}: {what}");
+    let array = js_sys::Array::of1(&js_sys::Uint8Array::from(bytes));
+    let bag = web_sys::BlobPropertyBag::new();
+    bag.set_type(mime);
+    let blob = web_sys::Blob::new_with_u8_array_sequence_and_options(&array, &bag)
+        .map_err(|_| err("cannot create the blob"))?;
+    let url = web_sys::Url::create_object_url_with_blob(&blob).map_err(|_| err("no object URL"))?;
+    let anchor = web_sys::window()
+        .and_then(|w| w.document())
+        .and_then(|d| d.create_element("a").ok())
+        .and_then(|e| e.dyn_into::<web_sys::HtmlAnchorElement>().ok())
+        .ok_or_else(|| err("no document"))?;
+    anchor.set_href(&url);
+    anchor.set_download(name);
+    anchor.click();
+    let _ = web_sys::Url::revoke_object_url(&url);
+    Ok(())
 }
 
 /// The app's latest state as JSON (`{"ready": false}` before the first frame).
@@ -69,7 +113,13 @@ fn show_fatal(message: &str) {
 
 /// Starts the app on the canvas `#the_canvas_id`.
 pub fn start() {
-    console_error_panic_hook::set_once();
+    std::panic::set_hook(Box::new(|info| {
+        console_error_panic_hook::hook(info);
+        show_fatal(&format!(
+            "uam-comfort stopped on an internal error. Your scenario is autosaved: reload the page to \
+             continue. Details: {info}"
+        ));
+    }));
     let mut web_options = eframe::WebOptions::default();
     if let Some(setup) = wgpu_setup_from_url() {
         web_options.wgpu_options.wgpu_setup = setup;

@@ -53,6 +53,37 @@ pub struct AppStateReport {
     pub pixels_per_point: f32,
     /// Rectangles of clickable widgets and of the wgpu view, by name.
     pub widgets: BTreeMap<String, WidgetRect>,
+    /// Where the scenario came from (preset file name, "share link", "autosave", a file name).
+    pub origin: String,
+    /// Scenario title.
+    pub title: String,
+    /// Current tab.
+    pub tab: String,
+    /// The comfort report of the current (or last valid) model: the structure of
+    /// `uam-comfort report --json`.
+    pub report: Option<serde_json::Value>,
+    /// Why the current model does not compute, if it does not.
+    pub error: Option<String>,
+    /// Refused field entries: field id → reason.
+    pub field_errors: BTreeMap<String, String>,
+    /// Duration of the last recompute (assembly, modes, report and spectra), ms.
+    pub recompute_ms: f64,
+    /// Number of recomputes so far.
+    pub recomputes: u64,
+    /// Undo steps available.
+    pub undo_depth: usize,
+    /// Redo steps available.
+    pub redo_depth: usize,
+    /// The last share link made.
+    pub share_link: Option<String>,
+    /// Status line message.
+    pub status: String,
+    /// Number of coupled modes.
+    pub modes: usize,
+    /// Selected mode (0-based).
+    pub selected_mode: usize,
+    /// a_v of a rated measured record, m/s².
+    pub measured_a_v_m_s2: Option<f64>,
 }
 
 /// Publishes the report (web: the export and the hidden element; native: nothing).

@@ -1,40 +1,165 @@
-//! The egui app (feature `app`): panels, plots and the wgpu view. Depends on the core, never the
-//! reverse.
+//! The egui app (feature `app`): explore a design live. Depends on the core, never the reverse.
 //!
-//! Foundation slice: a side panel with one parameter (the evaluation frequency) and a weighting
-//! picker, an `egui_plot` of the selected ISO 2631-1 weighting, and a central view drawn by our
-//! own wgpu pipeline. The state is published as JSON through [`hook`] for the browser test.
+//! Layout: a top bar (presets, open/save, share link, undo/redo, exports, help), parameter panels
+//! on the left, the verdict card on the right (always visible), tabs of views in the centre, a
+//! status line at the bottom with the recompute time. Every edit recomputes through the core
+//! ([`session::Session`]); a refused value stays out of the model; the last valid results stay
+//! on screen. The scenario is autosaved in the browser's storage and restored on reload; a share
+//! link carries it in the URL fragment. The state is published as JSON through [`hook`].
 
+pub mod help;
 pub mod hook;
+pub mod panels;
+pub mod platform;
+pub mod png;
+pub mod session;
+pub mod share;
 pub mod view;
+pub mod views;
 
+use crate::analyses::desync::{Desync, desync};
+use crate::analyses::flight::FlightCondition;
+use crate::dynamics::state_space::NodeRef;
 use crate::iso2631::Weighting;
+use crate::iso2631::rating::{Rating, RatingOptions, rate_record};
+use crate::iso2631::signal_csv::{CsvOptions, read_accel_csv_str};
+use crate::model::VehicleSpec;
 use eframe::egui;
 use hook::{AppStateReport, WidgetRect};
+use panels::{FieldErrors, PanelCtx};
+use session::{PRESETS, Session, parse_scenario};
+use std::collections::BTreeMap;
+use views::{PlotData, Selection};
 
 /// Frequencies shown on the weighting plot, Hz.
 const PLOT_FREQ_RANGE_HZ: (f64, f64) = (0.1, 400.0);
 /// Range of the evaluation-frequency slider, Hz.
 const FREQ_SLIDER_RANGE_HZ: std::ops::RangeInclusive<f64> = 0.5..=80.0;
+/// Detunings of the desync view (the paper's 2 % and 5 %).
+const DESYNC_DELTAS: [f64; 2] = [0.02, 0.05];
+
+/// The central views.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Tab {
+    /// Fig. 7 with the ISO bands.
+    Response,
+    /// Fig. 8.
+    SeatVsFloor,
+    /// Fig. 9.
+    WeightedVsUnweighted,
+    /// Fig. 10 and the speed sweep.
+    Flights,
+    /// Figs. 11–12.
+    Desync,
+    /// Beating time history.
+    TimeHistory,
+    /// The ISO weighting curves.
+    Weightings,
+    /// Mode table and the 3-D view.
+    Modes,
+    /// A measured CSV record.
+    Measured,
+}
+
+impl Tab {
+    /// All tabs in display order.
+    pub const ALL: [Tab; 9] = [
+        Tab::Response,
+        Tab::SeatVsFloor,
+        Tab::WeightedVsUnweighted,
+        Tab::Flights,
+        Tab::Desync,
+        Tab::TimeHistory,
+        Tab::Weightings,
+        Tab::Modes,
+        Tab::Measured,
+    ];
+
+    /// Short name (also the published rect `tab_<name>`).
+    pub fn name(self) -> &'static str {
+        match self {
+            Tab::Response => "response",
+            Tab::SeatVsFloor => "seat_vs_floor",
+            Tab::WeightedVsUnweighted => "weighted",
+            Tab::Flights => "flights",
+            Tab::Desync => "desync",
+            Tab::TimeHistory => "time",
+            Tab::Weightings => "weightings",
+            Tab::Modes => "modes",
+            Tab::Measured => "measured",
+        }
+    }
+
+    fn title(self) -> &'static str {
+        match self {
+            Tab::Response => "Seat response",
+            Tab::SeatVsFloor => "Seat vs floor",
+            Tab::WeightedVsUnweighted => "Weighted vs unweighted",
+            Tab::Flights => "Cruise vs transition · speed sweep",
+            Tab::Desync => "Engine desync",
+            Tab::TimeHistory => "Beating",
+            Tab::Weightings => "Weightings",
+            Tab::Modes => "Modes",
+            Tab::Measured => "Measured data",
+        }
+    }
+}
+
+/// A rated CSV record.
+pub struct Measured {
+    /// File name.
+    pub name: String,
+    /// The rating.
+    pub rating: Rating,
+    /// Sample rate and the first axis present, for the plots.
+    pub sample_rate_hz: f64,
+    /// Samples of the axes present (x, y, z).
+    pub axes: [Option<Vec<f64>>; 3],
+}
 
 /// The application state.
 pub struct UamComfortApp {
-    /// Evaluation frequency, Hz (the panel's parameter).
+    /// The model being explored.
+    pub session: Session,
+    /// Current tab.
+    pub tab: Tab,
+    /// Flight condition shown.
+    pub flight: usize,
+    /// Occupant shown.
+    pub occupant: usize,
+    /// Evaluation frequency of the weightings tab, Hz.
     pub freq_hz: f64,
-    /// Selected weighting.
+    /// Weighting shown in the weightings tab.
     pub weighting: Weighting,
     /// Frames drawn so far.
     pub frame_count: u64,
-    /// Which graphics backend eframe runs on ("webgpu", "webgl2", "vulkan", …), if known.
+    /// Graphics backend ("webgpu", "webgl2", "vulkan", …).
     pub backend: String,
-    /// Whether our wgpu pipeline could be created (false: the view shows a message instead).
+    /// Whether our wgpu pipeline could be created.
     pub view_ready: bool,
-    /// Screen rectangles of the widgets the browser test clicks, in egui points.
-    pub widget_rects: Vec<(String, WidgetRect)>,
+    /// Widget rectangles of this frame, in egui points.
+    pub widget_rects: Vec<(String, egui::Rect)>,
+    /// Refused field entries.
+    pub field_errors: FieldErrors,
+    drafts: BTreeMap<String, f64>,
+    /// Last message for the status line.
+    pub status: String,
+    /// Last share link made.
+    pub share_link: Option<String>,
+    /// JSON last written to the autosave.
+    last_autosave: String,
+    desync_cache: Option<(VehicleSpec, usize, Result<Vec<Desync>, String>)>,
+    /// A rated measured record.
+    pub measured: Option<Measured>,
+    /// Mode selected in the mode table.
+    pub selected_mode: usize,
+    plot_data: PlotData,
+    plot_rect: Option<egui::Rect>,
+    screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
 }
 
 impl UamComfortApp {
-    /// Creates the app; builds the wgpu pipeline once when eframe runs on wgpu.
+    /// Creates the app: a share link in the URL wins, then the autosave, then the paper's UAM.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
         let (backend, view_ready) = match cc.wgpu_render_state.as_ref() {
@@ -44,24 +169,197 @@ impl UamComfortApp {
             }
             None => ("none".to_owned(), false),
         };
+        let mut app = Self::headless(backend, view_ready);
+        app.restore();
+        app
+    }
+
+    /// The app state without a window (tests): the paper's UAM.
+    pub fn headless(backend: String, view_ready: bool) -> Self {
+        let now = platform::now_ms;
+        let session = Session::paper(&now).unwrap_or_else(|e| {
+            // The embedded preset is tested to parse; this is a last resort, not a path.
+            let mut s = Session::new(empty_spec(), "empty", &now);
+            s.error = Some(e);
+            s
+        });
         Self {
+            session,
+            tab: Tab::Response,
+            flight: 0,
+            occupant: 0,
             freq_hz: 4.0,
             weighting: Weighting::Wk,
             frame_count: 0,
             backend,
             view_ready,
             widget_rects: Vec::new(),
+            field_errors: FieldErrors::new(),
+            drafts: BTreeMap::new(),
+            status: String::new(),
+            share_link: None,
+            last_autosave: String::new(),
+            desync_cache: None,
+            measured: None,
+            selected_mode: 0,
+            plot_data: PlotData::default(),
+            plot_rect: None,
+            screenshot: Default::default(),
         }
     }
 
-    /// `|W(f)|` of the selected weighting at the panel's frequency: the core value the hook
-    /// publishes.
+    fn restore(&mut self) {
+        if let Some(hash) = platform::location_hash() {
+            match share::decode_fragment(&hash) {
+                Ok(Some(json)) => {
+                    self.open_scenario("share link", &json);
+                    return;
+                }
+                Ok(None) => {}
+                Err(e) => self.status = format!("{e}; opened the autosave or the paper's UAM"),
+            }
+        }
+        if let Some(json) = platform::storage_get(platform::AUTOSAVE_KEY) {
+            match parse_scenario("autosave", &json) {
+                Ok(spec) => {
+                    let now = platform::now_ms;
+                    self.session = Session::new(spec, "autosave", &now);
+                    self.last_autosave = json;
+                    if self.status.is_empty() {
+                        self.status = "restored the autosaved scenario".to_owned();
+                    }
+                }
+                Err(e) => self.status = format!("autosave not restored: {e}"),
+            }
+        }
+    }
+
+    /// Replaces the scenario by `json` (a file, a link, a preset) if it parses; otherwise keeps the
+    /// current work and says why.
+    pub fn open_scenario(&mut self, origin: &str, json: &str) {
+        match parse_scenario(origin, json) {
+            Ok(spec) => {
+                let now = platform::now_ms;
+                self.session.load(spec, origin, &now);
+                self.field_errors.clear();
+                self.drafts.clear();
+                self.flight = 0;
+                self.occupant = 0;
+                self.selected_mode = 0;
+                self.status = match &self.session.error {
+                    None => format!("opened {origin}"),
+                    Some(e) => format!("opened {origin}, but it does not compute: {e}"),
+                };
+            }
+            Err(e) => self.status = format!("not opened (your work is kept): {e}"),
+        }
+    }
+
+    /// Opens one of the embedded presets by file name.
+    pub fn open_preset(&mut self, name: &str) {
+        if let Some((n, json)) = PRESETS.iter().find(|(n, _)| *n == name) {
+            self.open_scenario(n, json);
+        }
+    }
+
+    fn open_csv(&mut self, name: &str, text: &str) {
+        let rated = read_accel_csv_str(text, &CsvOptions::default())
+            .map_err(|e| e.to_string())
+            .and_then(|rec| {
+                rate_record(&rec, &RatingOptions::default())
+                    .map(|r| (rec, r))
+                    .map_err(|e| e.to_string())
+            });
+        match rated {
+            Ok((rec, rating)) => {
+                self.status = format!(
+                    "rated {name}: a_v = {:.3} m/s², {}",
+                    rating.a_v_m_s2,
+                    rating.iso_comfort.label()
+                );
+                self.measured = Some(Measured {
+                    name: name.to_owned(),
+                    sample_rate_hz: rec.sample_rate_hz,
+                    axes: rec.axes,
+                    rating,
+                });
+                self.tab = Tab::Measured;
+            }
+            Err(e) => self.status = format!("{name} not rated: {e}"),
+        }
+    }
+
+    fn open_file(&mut self, name: &str, bytes: &[u8]) {
+        let Ok(text) = std::str::from_utf8(bytes) else {
+            self.status = format!("{name}: not a text file (your work is kept)");
+            return;
+        };
+        if let Some(reason) = text.strip_prefix('\u{0}') {
+            self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
+            return;
+        }
+        if name.to_ascii_lowercase().ends_with(".csv") {
+            self.open_csv(name, text);
+        } else {
+            self.open_scenario(name, text);
+        }
+    }
+
+    fn handle_dropped_files(&mut self, ctx: &egui::Context) {
+        let dropped = ctx.input(|i| i.raw.dropped_files.clone());
+        for f in dropped {
+            let name = f.path().file_name().map_or("dropped file".to_owned(), |n| {
+                n.to_string_lossy().into_owned()
+            });
+            // Native: read now. Web: the browser reads asynchronously; the text arrives through
+            // the same queue as the file picker's.
+            #[cfg(not(target_arch = "wasm32"))]
+            match f.bytes() {
+                Ok(bytes) => self.open_file(&name, &bytes),
+                Err(e) => self.status = format!("{name}: {e} (your work is kept)"),
+            }
+            #[cfg(target_arch = "wasm32")]
+            {
+                let ctx = ctx.clone();
+                wasm_bindgen_futures::spawn_local(async move {
+                    match f.bytes_async().await {
+                        Ok(bytes) => crate::web::open_file_text(
+                            name,
+                            String::from_utf8_lossy(&bytes).into_owned(),
+                        ),
+                        Err(e) => crate::web::open_file_text(name, format!("\u{0}{e}")),
+                    }
+                    ctx.request_repaint();
+                });
+            }
+        }
+        for (name, text) in platform::take_opened_files() {
+            self.open_file(&name, text.as_bytes());
+        }
+    }
+
+    fn autosave(&mut self) {
+        let Ok(json) = serde_json::to_string(&self.session.spec) else {
+            return;
+        };
+        if json != self.last_autosave {
+            platform::storage_set(platform::AUTOSAVE_KEY, &json);
+            self.last_autosave = json;
+        }
+    }
+
+    /// `|W(f)|` of the weighting tab.
     pub fn weighting_magnitude(&self) -> f64 {
         self.weighting.magnitude(self.freq_hz)
     }
 
+    fn rect(&mut self, name: impl Into<String>, r: egui::Rect) {
+        self.widget_rects.push((name.into(), r));
+    }
+
     /// The JSON-serialisable state for tests.
     pub fn report(&self, pixels_per_point: f32) -> AppStateReport {
+        let results = self.session.results.as_ref();
         AppStateReport {
             ready: true,
             frame: self.frame_count,
@@ -71,77 +369,664 @@ impl UamComfortApp {
             freq_hz: self.freq_hz,
             weighting_magnitude: self.weighting_magnitude(),
             pixels_per_point,
-            widgets: self.widget_rects.iter().cloned().collect(),
+            widgets: self
+                .widget_rects
+                .iter()
+                .map(|(n, r)| (n.clone(), WidgetRect::from(*r)))
+                .collect(),
+            origin: self.session.origin.clone(),
+            title: self.session.spec.title.clone(),
+            tab: self.tab.name().to_owned(),
+            report: results.and_then(|r| serde_json::to_value(&r.evaluation.report).ok()),
+            error: self.session.error.clone(),
+            field_errors: self.field_errors.clone(),
+            recompute_ms: self.session.recompute_ms,
+            recomputes: self.session.recomputes,
+            undo_depth: self.session.history_depth().0,
+            redo_depth: self.session.history_depth().1,
+            share_link: self.share_link.clone(),
+            status: self.status.clone(),
+            modes: results.map_or(0, |r| r.modal.modes.len()),
+            selected_mode: self.selected_mode,
+            measured_a_v_m_s2: self.measured.as_ref().map(|m| m.rating.a_v_m_s2),
         }
     }
 
-    fn parameters_ui(&mut self, ui: &mut egui::Ui) {
-        ui.heading("Parameters");
-        ui.add_space(4.0);
-        ui.label("Frequency weighting (ISO 2631-1)");
+    fn top_bar(&mut self, ui: &mut egui::Ui) {
+        let now = platform::now_ms;
         ui.horizontal_wrapped(|ui| {
+            ui.strong("uam-comfort");
+            let current = self.session.origin.clone();
+            let combo = egui::ComboBox::new("preset", "preset")
+                .selected_text(current.clone())
+                .width(260.0)
+                .show_ui(ui, |ui| {
+                    for (name, _) in PRESETS {
+                        let r = ui.selectable_label(current == name, name);
+                        self.widget_rects.push((format!("preset_{name}"), r.rect));
+                        if r.clicked() {
+                            self.open_preset(name);
+                        }
+                    }
+                });
+            self.rect("preset_combo", combo.response.rect);
+            let open = ui
+                .button("Open…")
+                .on_hover_text("a .json scenario or a .csv record (or drop a file on the page)");
+            self.rect("open", open.rect);
+            if open.clicked()
+                && let Err(e) = platform::request_open_file()
+            {
+                self.status = e;
+            }
+            let save = ui.button("Save");
+            self.rect("save", save.rect);
+            if save.clicked() {
+                self.session.commit();
+                self.status = match serde_json::to_string_pretty(&self.session.spec) {
+                    Ok(json) => platform::save_text("scenario.json", "application/json", &json)
+                        .unwrap_or_else(|e| e),
+                    Err(e) => format!("save: {e}"),
+                };
+            }
+            let share = ui
+                .button("Share link")
+                .on_hover_text("puts the scenario in the page's URL (#s=…)");
+            self.rect("share", share.rect);
+            if share.clicked() {
+                self.session.commit();
+                match serde_json::to_string(&self.session.spec) {
+                    Ok(json) => {
+                        let link = platform::set_location_hash(&share::encode_fragment(&json));
+                        ui.ctx().copy_text(link.clone());
+                        self.status = format!("share link copied ({} characters)", link.len());
+                        self.share_link = Some(link);
+                    }
+                    Err(e) => self.status = format!("share: {e}"),
+                }
+            }
+            let (u, r) = self.session.history_depth();
+            let undo = ui.add_enabled(u > 0 || self.session_dirty(), egui::Button::new("Undo"));
+            self.rect("undo", undo.rect);
+            if undo.clicked() && self.session.undo(&now) {
+                self.field_errors.clear();
+                self.drafts.clear();
+            }
+            let redo = ui.add_enabled(r > 0, egui::Button::new("Redo"));
+            self.rect("redo", redo.rect);
+            if redo.clicked() {
+                self.session.redo(&now);
+            }
+            ui.separator();
+            let csv = ui
+                .button("Export CSV")
+                .on_hover_text("the data behind the current plot");
+            self.rect("export_csv", csv.rect);
+            if csv.clicked() {
+                let name = format!("{}.csv", self.tab.name());
+                self.status = platform::save_text(&name, "text/csv", &self.plot_data.to_csv())
+                    .unwrap_or_else(|e| e);
+            }
+            let png = ui.button("Export PNG");
+            self.rect("export_png", png.rect);
+            if png.clicked() {
+                let slot = self.screenshot.clone();
+                let ctx = ui.ctx().clone();
+                ui.ctx().request_screenshot(move |image| {
+                    if let Ok(mut s) = slot.lock() {
+                        *s = Some(image);
+                    }
+                    ctx.request_repaint();
+                });
+                self.status = "PNG export: waiting for the frame…".to_owned();
+            }
+            ui.separator();
+            ui.menu_button("Help", |ui| {
+                use help::Topic;
+                for t in [
+                    Topic::Weighting,
+                    Topic::Modes,
+                    Topic::ComfortScale,
+                    Topic::Beating,
+                    Topic::SeatFloor,
+                    Topic::Measured,
+                ] {
+                    if ui.button(t.text().0).clicked() {
+                        help::open(t);
+                    }
+                }
+                ui.separator();
+                ui.label("Drag a slider or type a value: everything recomputes at once.");
+                ui.label("Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
+            });
+        });
+    }
+
+    fn session_dirty(&self) -> bool {
+        self.session.results.is_some()
+            && self.session.history_depth().0 == 0
+            && self.session.spec != self.session.baseline
+    }
+
+    fn parameters(&mut self, ui: &mut egui::Ui) {
+        let occupants = crate::analyses::report::occupants(&self.session.spec);
+        let baseline = self.session.baseline.clone();
+        let mut spec = self.session.spec.clone();
+        let mut rects = Vec::new();
+        {
+            let mut cx = PanelCtx {
+                errors: &mut self.field_errors,
+                drafts: &mut self.drafts,
+                rects: &mut rects,
+            };
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                if occupants.len() > 1 {
+                    ui.horizontal_wrapped(|ui| {
+                        ui.label("occupant");
+                        for (i, o) in occupants.iter().enumerate() {
+                            ui.selectable_value(&mut self.occupant, i, o);
+                        }
+                    });
+                }
+                if let Some(name) = occupants.get(self.occupant) {
+                    panels::seat_panel(ui, &mut cx, &mut spec, &baseline, name);
+                }
+                if !spec.engine_hub_nodes().is_empty() || spec.operation.is_some() {
+                    egui::CollapsingHeader::new("Engines")
+                        .default_open(true)
+                        .show(ui, |ui| {
+                            panels::engines_panel(ui, &mut cx, &mut spec, &baseline);
+                        });
+                    egui::CollapsingHeader::new("Flight condition & analysis")
+                        .default_open(false)
+                        .show(ui, |ui| {
+                            panels::flight_panel(ui, &mut cx, &mut spec, &baseline)
+                        });
+                }
+                egui::CollapsingHeader::new("Wings & airframe")
+                    .default_open(false)
+                    .show(ui, |ui| {
+                        panels::structure_panel(ui, &mut cx, &mut spec, &baseline)
+                    });
+            });
+        }
+        self.widget_rects.extend(rects);
+        if spec != self.session.spec {
+            self.session.spec = spec;
+        }
+    }
+
+    fn verdict(&mut self, ui: &mut egui::Ui) {
+        ui.heading("Verdict");
+        help::button(ui, help::Topic::ComfortScale);
+        let Some(results) = &self.session.results else {
+            ui.colored_label(ui.visuals().error_fg_color, "no results");
+            return;
+        };
+        let report = &results.evaluation.report;
+        ui.horizontal_wrapped(|ui| {
+            for (i, c) in report.conditions.iter().enumerate() {
+                let r = ui.selectable_value(&mut self.flight, i, &c.flight.name);
+                self.widget_rects
+                    .push((format!("flight_{}", c.flight.name), r.rect));
+            }
+        });
+        if self.session.results_are_stale() {
+            ui.colored_label(
+                ui.visuals().warn_fg_color,
+                "showing the last valid model (the current one does not compute)",
+            );
+        }
+        let Some(c) = report.conditions.get(self.flight) else {
+            return;
+        };
+        ui.small(format!(
+            "{}: thrust at {}°, rated at the {}",
+            c.flight.name,
+            c.flight.incidence_deg,
+            report.contact.node()
+        ));
+        for (i, o) in c.occupants.iter().enumerate() {
+            let frame = egui::Frame::group(ui.style()).stroke(egui::Stroke::new(
+                if i == self.occupant { 2.0 } else { 1.0 },
+                views::level_color(o.a_v_m_s2),
+            ));
+            let r = frame
+                .show(ui, |ui| {
+                    ui.strong(&o.occupant);
+                    ui.label(
+                        egui::RichText::new(format!(
+                            "a_v = {:.3} m/s²  ({:.4} g)",
+                            o.a_v_m_s2, o.a_v_g
+                        ))
+                        .size(16.0)
+                        .color(views::level_color(o.a_v_m_s2)),
+                    );
+                    ui.label(
+                        egui::RichText::new(format!("paper: {}", o.paper_level))
+                            .color(views::level_color(o.a_v_m_s2)),
+                    );
+                    ui.label(format!("ISO 2631-1: {}", o.iso_label));
+                    ui.monospace(format!(
+                        "a_w x {:.3}  y {:.3}  z {:.3}",
+                        o.a_w_m_s2[0], o.a_w_m_s2[1], o.a_w_m_s2[2]
+                    ));
+                    if o.dominant_freq_hz.is_finite() {
+                        ui.small(format!(
+                            "dominant: {:.2} Hz, {} axis{}",
+                            o.dominant_freq_hz,
+                            o.dominant_axis,
+                            o.dominant_mode.as_ref().map_or(String::new(), |m| format!(
+                                "; nearest mode {:.2} Hz ({})",
+                                m.frequency_hz, m.label
+                            ))
+                        ));
+                    }
+                })
+                .response;
+            if r.interact(egui::Sense::click()).clicked() {
+                self.occupant = i;
+            }
+            self.widget_rects
+                .push((format!("verdict_{}", o.occupant), r.rect));
+        }
+    }
+
+    fn weightings_tab(&mut self, ui: &mut egui::Ui) {
+        help::button(ui, help::Topic::Weighting);
+        ui.horizontal_wrapped(|ui| {
+            ui.label("ISO 2631-1 weighting");
             for w in Weighting::ALL {
                 let r = ui.selectable_value(&mut self.weighting, w, w.name());
                 self.widget_rects
-                    .push((format!("weighting_{}", w.name()), r.rect.into()));
+                    .push((format!("weighting_{}", w.name()), r.rect));
             }
         });
-        ui.add_space(8.0);
-        let r = ui.add(
-            egui::Slider::new(&mut self.freq_hz, FREQ_SLIDER_RANGE_HZ)
-                .logarithmic(true)
-                .suffix(" Hz")
-                .text("frequency"),
-        );
-        self.widget_rects
-            .push(("freq_slider".to_owned(), r.rect.into()));
-        ui.add_space(8.0);
-        let h = self.weighting.response(self.freq_hz);
-        ui.label(format!(
-            "|{}({:.3} Hz)| = {:.4}",
-            self.weighting.name(),
-            self.freq_hz,
-            h.norm()
-        ));
-        ui.label(format!("phase = {:.1}°", h.arg().to_degrees()));
-        ui.add_space(8.0);
-        ui.small(format!("renderer: wgpu on {}", self.backend));
+        ui.horizontal(|ui| {
+            let r = ui.add(
+                egui::Slider::new(&mut self.freq_hz, FREQ_SLIDER_RANGE_HZ)
+                    .logarithmic(true)
+                    .suffix(" Hz")
+                    .text("frequency"),
+            );
+            self.widget_rects.push(("freq_slider".to_owned(), r.rect));
+            let h = self.weighting.response(self.freq_hz);
+            ui.label(format!(
+                "|{}({:.3} Hz)| = {:.4}, phase {:.1}°",
+                self.weighting.name(),
+                self.freq_hz,
+                h.norm(),
+                h.arg().to_degrees()
+            ));
+        });
+        let rect = self.weighting_plot(ui);
+        self.rect("plot", rect);
     }
 
-    fn plot_ui(&self, ui: &mut egui::Ui) -> egui::Rect {
+    fn weighting_plot(&mut self, ui: &mut egui::Ui) -> egui::Rect {
         use egui_plot::{Line, Plot, PlotPoints, Points};
         let (f0, f1) = PLOT_FREQ_RANGE_HZ;
         let n = 400;
-        let curve: PlotPoints = (0..=n)
-            .map(|i| {
-                let lg = f0.log10() + (f1 / f0).log10() * i as f64 / n as f64;
-                [lg, self.weighting.magnitude(10f64.powf(lg))]
-            })
-            .collect();
+        let curve = |w: Weighting| -> PlotPoints<'static> {
+            (0..=n)
+                .map(|i| {
+                    let lg = f0.log10() + (f1 / f0).log10() * i as f64 / n as f64;
+                    [lg, w.magnitude(10f64.powf(lg))]
+                })
+                .collect()
+        };
+        let mut data = PlotData {
+            columns: vec![
+                "freq_hz".into(),
+                format!("{}_magnitude", self.weighting.name()),
+            ],
+            rows: Vec::new(),
+        };
+        for i in 0..=n {
+            let f = 10f64.powf(f0.log10() + (f1 / f0).log10() * i as f64 / n as f64);
+            data.rows.push(vec![f, self.weighting.magnitude(f)]);
+        }
+        self.plot_data = data;
         let marker = Points::new(
             "evaluation frequency",
             vec![[self.freq_hz.log10(), self.weighting_magnitude()]],
         )
         .radius(5.0);
+        let selected = self.weighting;
         Plot::new("weighting_plot")
-            .height(ui.available_height() * 0.5)
+            .height(ui.available_height() - 8.0)
+            .legend(egui_plot::Legend::default())
             .x_axis_label("frequency, Hz (log scale)")
             .y_axis_label("|W|")
             .x_axis_formatter(|mark, _range| format_log_hz(mark.value))
-            .label_formatter(|hover| {
-                let p = match hover {
-                    egui_plot::HoverPosition::NearDataPoint { position, .. } => position,
-                    egui_plot::HoverPosition::Elsewhere { position } => position,
-                };
-                Some(format!("{:.3} Hz\n|W| = {:.4}", 10f64.powf(p.x), p.y))
-            })
             .allow_scroll(false)
             .show(ui, |plot_ui| {
-                plot_ui.line(Line::new(self.weighting.name(), curve));
+                for w in Weighting::ALL {
+                    let line = Line::new(format!("|{}|", w.name()), curve(w));
+                    plot_ui.line(if w == selected {
+                        line.width(3.0)
+                    } else {
+                        line.width(1.0)
+                    });
+                }
                 plot_ui.points(marker);
             })
             .response
             .rect
+    }
+
+    fn modes_tab(&mut self, ui: &mut egui::Ui) {
+        help::button(ui, help::Topic::Modes);
+        let Some(results) = &self.session.results else {
+            return;
+        };
+        let modes = &results.modal.modes;
+        let mut clicked = None;
+        ui.columns(2, |cols| {
+            egui::ScrollArea::vertical()
+                .id_salt("mode_table")
+                .show(&mut cols[0], |ui| {
+                    egui::Grid::new("modes_grid").striped(true).show(ui, |ui| {
+                        ui.strong("#");
+                        ui.strong("f, Hz");
+                        ui.strong("ζ");
+                        ui.strong("label");
+                        ui.end_row();
+                        for m in modes {
+                            let sel = m.index == self.selected_mode;
+                            let r = ui.selectable_label(sel, format!("{}", m.index + 1));
+                            if r.clicked() {
+                                clicked = Some(m.index);
+                            }
+                            self.widget_rects
+                                .push((format!("mode_{}", m.index), r.rect));
+                            ui.label(format!("{:.3}", m.frequency_hz));
+                            ui.label(
+                                m.damping_ratio
+                                    .map_or("–".to_owned(), |z| format!("{z:.3}")),
+                            );
+                            ui.label(if m.rigid_body {
+                                "rigid body"
+                            } else {
+                                m.label.as_str()
+                            });
+                            ui.end_row();
+                        }
+                    });
+                });
+            let time_s = cols[1].input(|i| i.time);
+            let rect = view::mode_view_ui(&mut cols[1], self.view_ready, time_s);
+            self.widget_rects.push(("mode_view".to_owned(), rect));
+        });
+        if let Some(i) = clicked {
+            self.selected_mode = i;
+        }
+        self.plot_data = PlotData {
+            columns: vec!["mode".into(), "freq_hz".into(), "damping_ratio".into()],
+            rows: modes
+                .iter()
+                .map(|m| {
+                    vec![
+                        (m.index + 1) as f64,
+                        m.frequency_hz,
+                        m.damping_ratio.unwrap_or(f64::NAN),
+                    ]
+                })
+                .collect(),
+        };
+    }
+
+    fn desync_studies(&mut self) -> Result<Vec<Desync>, String> {
+        let spec = self.session.spec.clone();
+        if let Some((s, f, r)) = &self.desync_cache
+            && *s == spec
+            && *f == self.flight
+        {
+            return r.clone();
+        }
+        let result = (|| {
+            let results = self.session.results.as_ref().ok_or("no results")?;
+            let op = spec.operation_or_default();
+            let fl = op.flights.get(self.flight).ok_or("no flight condition")?;
+            let first = op.engines.first().ok_or("no engines")?;
+            let flight = FlightCondition {
+                name: fl.name.clone(),
+                incidence_deg: fl.incidence_deg,
+                thrust_amplitude_n: first.thrust_1p_n,
+            };
+            let engines: Vec<NodeRef> = op
+                .engines
+                .iter()
+                .filter_map(|e| e.node.split_once('/').map(|(c, n)| NodeRef::new(c, n)))
+                .collect();
+            DESYNC_DELTAS
+                .iter()
+                .map(|d| desync(&results.system, &engines, &flight, first.speed_hz, *d))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| e.to_string())
+        })();
+        self.desync_cache = Some((spec, self.flight, result.clone()));
+        result
+    }
+
+    fn measured_tab(&mut self, ui: &mut egui::Ui) {
+        help::button(ui, help::Topic::Measured);
+        let Some(m) = &self.measured else {
+            ui.label("Drop an accelerometer CSV (columns t, ax, ay, az; m/s²) onto the page, or use Open….");
+            return;
+        };
+        let r = &m.rating;
+        ui.label(format!(
+            "{}: {:.1} s at {:.1} Hz — a_v = {:.3} m/s² ({}, paper: {})",
+            m.name,
+            r.duration_s,
+            r.sample_rate_hz,
+            r.a_v_m_s2,
+            r.iso_comfort.label(),
+            r.paper_level.label()
+        ));
+        for a in &r.axes {
+            ui.monospace(format!(
+                "{:?} ({:?}, k = {}): a_w {:.4} m/s², VDV {:.4} m/s^1.75, MTVV {}",
+                a.axis,
+                a.weighting,
+                a.k,
+                a.metrics.a_w,
+                a.metrics.vdv,
+                a.metrics
+                    .mtvv
+                    .map_or("–".to_owned(), |v| format!("{v:.4} m/s²"))
+            ));
+        }
+        let fs = m.sample_rate_hz;
+        let axes = m.axes.clone();
+        let h = (ui.available_height() - 16.0) / 2.0;
+        let mut data = PlotData {
+            columns: vec![
+                "time_s".into(),
+                "ax_m_s2".into(),
+                "ay_m_s2".into(),
+                "az_m_s2".into(),
+            ],
+            rows: Vec::new(),
+        };
+        let n = axes.iter().flatten().map(Vec::len).max().unwrap_or(0);
+        let step = (n / 4000).max(1);
+        egui_plot::Plot::new("measured_time")
+            .height(h)
+            .legend(egui_plot::Legend::default())
+            .x_axis_label("time, s")
+            .y_axis_label("m/s²")
+            .show(ui, |p| {
+                for (i, a) in axes.iter().enumerate() {
+                    if let Some(v) = a {
+                        let pts: egui_plot::PlotPoints = v
+                            .iter()
+                            .enumerate()
+                            .step_by(step)
+                            .map(|(k, x)| [k as f64 / fs, *x])
+                            .collect();
+                        p.line(egui_plot::Line::new(
+                            format!("a{}", ["x", "y", "z"][i]),
+                            pts,
+                        ));
+                    }
+                }
+            });
+        for k in (0..n).step_by(step) {
+            data.rows.push(
+                std::iter::once(k as f64 / fs)
+                    .chain(axes.iter().map(|a| {
+                        a.as_ref()
+                            .and_then(|v| v.get(k).copied())
+                            .unwrap_or(f64::NAN)
+                    }))
+                    .collect(),
+            );
+        }
+        let spectrum =
+            amplitude_spectrum(axes.iter().flatten().next_back().map_or(&[][..], |v| v), fs);
+        egui_plot::Plot::new("measured_spectrum")
+            .height(h)
+            .x_axis_label("frequency, Hz")
+            .y_axis_label("amplitude, m/s² (last axis)")
+            .show(ui, |p| {
+                p.line(egui_plot::Line::new(
+                    "amplitude spectrum",
+                    egui_plot::PlotPoints::from(spectrum),
+                ));
+            });
+        self.plot_data = data;
+    }
+
+    fn central(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            for t in Tab::ALL {
+                let r = ui.selectable_value(&mut self.tab, t, t.title());
+                self.widget_rects
+                    .push((format!("tab_{}", t.name()), r.rect));
+            }
+        });
+        ui.separator();
+        let sel = Selection {
+            flight: self.flight,
+            occupant: self.occupant,
+        };
+        let top = ui.cursor().min;
+        match self.tab {
+            Tab::Weightings => self.weightings_tab(ui),
+            Tab::Modes => self.modes_tab(ui),
+            Tab::Measured => self.measured_tab(ui),
+            Tab::Desync => {
+                help::button(ui, help::Topic::Beating);
+                match self.desync_studies() {
+                    Ok(studies) => self.plot_data = views::desync_bars(ui, &studies),
+                    Err(e) => {
+                        ui.colored_label(ui.visuals().error_fg_color, e);
+                    }
+                }
+            }
+            tab => {
+                let Some(results) = &self.session.results else {
+                    ui.label("no results yet");
+                    return;
+                };
+                self.plot_data = match tab {
+                    Tab::Response => {
+                        help::button(ui, help::Topic::Weighting);
+                        views::response(ui, results, &sel)
+                    }
+                    Tab::SeatVsFloor => {
+                        help::button(ui, help::Topic::SeatFloor);
+                        views::seat_vs_floor(ui, results, &sel)
+                    }
+                    Tab::WeightedVsUnweighted => views::weighted_vs_unweighted(ui, results, &sel),
+                    Tab::Flights => views::flights(ui, results, &sel),
+                    _ => {
+                        help::button(ui, help::Topic::Beating);
+                        views::time_history(ui, results, &sel)
+                    }
+                };
+            }
+        }
+        let area = egui::Rect::from_min_max(top, ui.max_rect().max);
+        self.plot_rect = Some(area);
+        if self.tab != Tab::Weightings {
+            self.rect("plot", area);
+        }
+    }
+
+    fn handle_screenshot(&mut self, ctx: &egui::Context) {
+        let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
+        let Some(image) = shot else {
+            return;
+        };
+        let ppp = ctx.pixels_per_point();
+        let rect = self.plot_rect.unwrap_or(ctx.content_rect());
+        let [w, h] = image.size;
+        let x0 = ((rect.min.x * ppp) as usize).min(w);
+        let y0 = ((rect.min.y * ppp) as usize).min(h);
+        let x1 = ((rect.max.x * ppp) as usize).clamp(x0, w);
+        let y1 = ((rect.max.y * ppp) as usize).clamp(y0, h);
+        let mut rgba = Vec::with_capacity((x1 - x0) * (y1 - y0) * 4);
+        for y in y0..y1 {
+            for x in x0..x1 {
+                rgba.extend_from_slice(&image.pixels[y * w + x].to_array());
+            }
+        }
+        self.status = png::encode_rgba((x1 - x0) as u32, (y1 - y0) as u32, &rgba)
+            .and_then(|bytes| {
+                platform::save_bytes(&format!("{}.png", self.tab.name()), "image/png", &bytes)
+            })
+            .unwrap_or_else(|e| format!("PNG export: {e}"));
+    }
+
+    fn shortcuts(&mut self, ctx: &egui::Context) {
+        let now = platform::now_ms;
+        let (undo, redo) = ctx.input_mut(|i| {
+            let redo = i.consume_key(
+                egui::Modifiers::COMMAND | egui::Modifiers::SHIFT,
+                egui::Key::Z,
+            );
+            let undo = i.consume_key(egui::Modifiers::COMMAND, egui::Key::Z);
+            (undo, redo)
+        });
+        if redo {
+            self.session.redo(&now);
+        } else if undo {
+            self.session.undo(&now);
+        }
+    }
+}
+
+/// Amplitude spectrum (single-sided, peak) of `x` sampled at `fs`, as [f, |X|] points, by rustfft.
+fn amplitude_spectrum(x: &[f64], fs: f64) -> Vec<[f64; 2]> {
+    let n = x.len().min(1 << 16);
+    if n < 4 {
+        return Vec::new();
+    }
+    let mut buf: Vec<rustfft::num_complex::Complex<f64>> = x[..n]
+        .iter()
+        .map(|v| rustfft::num_complex::Complex::new(*v, 0.0))
+        .collect();
+    rustfft::FftPlanner::new()
+        .plan_fft_forward(n)
+        .process(&mut buf);
+    (1..n / 2)
+        .map(|k| [k as f64 * fs / n as f64, 2.0 * buf[k].norm() / n as f64])
+        .collect()
+}
+
+fn empty_spec() -> VehicleSpec {
+    VehicleSpec {
+        version: crate::model::SCENARIO_VERSION,
+        title: String::new(),
+        components: Vec::new(),
+        connections: Vec::new(),
+        bases: Vec::new(),
+        inputs: Vec::new(),
+        outputs: Vec::new(),
+        operation: None,
     }
 }
 
@@ -179,22 +1064,49 @@ fn backend_name(backend: eframe::egui_wgpu::wgpu::Backend) -> String {
 
 impl eframe::App for UamComfortApp {
     fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+        let ctx = ui.ctx().clone();
         self.widget_rects.clear();
+        self.handle_dropped_files(&ctx);
+        self.handle_screenshot(&ctx);
+        self.shortcuts(&ctx);
+        egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));
+        egui::Panel::bottom("status").show(ui, |ui| {
+            ui.horizontal_wrapped(|ui| {
+                let s = &self.session;
+                ui.small(format!(
+                    "recompute {:.1} ms · {} recomputes · {} · renderer wgpu on {}",
+                    s.recompute_ms, s.recomputes, s.origin, self.backend
+                ));
+                if let Some(e) = &s.error {
+                    ui.colored_label(ui.visuals().error_fg_color, format!("model refused: {e}"));
+                } else if !self.status.is_empty() {
+                    ui.small(&self.status);
+                }
+            });
+        });
         egui::Panel::left("parameters")
             .resizable(true)
+            .default_size(340.0)
+            .show(ui, |ui| self.parameters(ui));
+        egui::Panel::right("verdict")
+            .resizable(true)
             .default_size(260.0)
-            .show(ui, |ui| self.parameters_ui(ui));
-        egui::CentralPanel::default().show(ui, |ui| {
-            let plot_rect = self.plot_ui(ui);
-            self.widget_rects
-                .push(("plot".to_owned(), plot_rect.into()));
-            ui.separator();
-            let time_s = ui.input(|i| i.time);
-            let rect = view::mode_view_ui(ui, self.view_ready, time_s);
-            self.widget_rects
-                .push(("mode_view".to_owned(), rect.into()));
-        });
+            .show(ui, |ui| {
+                egui::ScrollArea::vertical().show(ui, |ui| self.verdict(ui));
+            });
+        egui::CentralPanel::default().show(ui, |ui| self.central(ui));
+        help::window(&ctx);
+        // Recompute at once on every change; record an undo step when the interaction ends.
+        let now = platform::now_ms;
+        self.session.refresh(&now);
+        if !ctx.input(|i| i.pointer.any_down()) {
+            self.session.commit();
+            self.autosave();
+        }
+        if self.tab == Tab::Modes || self.tab == Tab::TimeHistory {
+            ctx.request_repaint();
+        }
         self.frame_count += 1;
-        hook::publish(&self.report(ui.ctx().pixels_per_point()));
+        hook::publish(&self.report(ctx.pixels_per_point()));
     }
 }

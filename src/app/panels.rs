@@ -1,0 +1,761 @@
+//! Parameter panels: every field with its unit, a slider plus numeric entry, and a reset to the
+//! preset's value. A value the physics cannot take (non-finite, negative mass or stiffness…) is
+//! refused inline with the reason and never reaches the model.
+
+use super::help;
+use crate::model::components::{BeamSpec, CushionTopology, DampingSpec, OccupantSpec, SeatSpec};
+use crate::model::operation::{Contact, OperationSpec};
+use crate::model::{ComponentSpec, VehicleSpec};
+use eframe::egui;
+use std::collections::BTreeMap;
+
+/// Refusals of the current frame's fields: field id → reason.
+pub type FieldErrors = BTreeMap<String, String>;
+
+/// What a field accepts.
+#[derive(Clone, Copy)]
+pub enum Accept {
+    /// Finite and > 0.
+    Positive,
+    /// Finite and ≥ 0.
+    NonNegative,
+    /// Finite, within the closed range.
+    Within(f64, f64),
+}
+
+impl Accept {
+    fn check(self, v: f64) -> Result<(), String> {
+        match self {
+            Accept::Positive if v.is_finite() && v > 0.0 => Ok(()),
+            Accept::Positive => Err(format!("must be finite and > 0, got {v}")),
+            Accept::NonNegative if v.is_finite() && v >= 0.0 => Ok(()),
+            Accept::NonNegative => Err(format!("must be finite and >= 0, got {v}")),
+            Accept::Within(lo, hi) if v.is_finite() && (lo..=hi).contains(&v) => Ok(()),
+            Accept::Within(lo, hi) => Err(format!("must be between {lo} and {hi}, got {v}")),
+        }
+    }
+}
+
+/// One numeric field.
+pub struct Field<'a> {
+    /// Stable id (also the name of its published rectangle, `field_<id>`).
+    pub id: String,
+    /// Label.
+    pub label: &'a str,
+    /// Unit shown after the number.
+    pub unit: &'a str,
+    /// Slider range.
+    pub range: (f64, f64),
+    /// Logarithmic slider.
+    pub log: bool,
+    /// What the model accepts (the numeric entry may go beyond the slider range).
+    pub accept: Accept,
+    /// The preset's value, for the reset button.
+    pub baseline: Option<f64>,
+}
+
+/// Context shared by the fields of one frame.
+pub struct PanelCtx<'a> {
+    /// Refusals.
+    pub errors: &'a mut FieldErrors,
+    /// Drafts of refused entries, so that the user sees what was typed: id → text value.
+    pub drafts: &'a mut BTreeMap<String, f64>,
+    /// Widget rectangles for the results hook.
+    pub rects: &'a mut Vec<(String, egui::Rect)>,
+}
+
+/// Draws `field` editing `value`; returns true when the model value changed.
+pub fn number(ui: &mut egui::Ui, cx: &mut PanelCtx<'_>, field: Field<'_>, value: &mut f64) -> bool {
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        let error = cx.errors.get(&field.id).cloned();
+        let label = egui::RichText::new(field.label);
+        let label_id = ui
+            .label(if error.is_some() {
+                label.color(ui.visuals().error_fg_color)
+            } else {
+                label
+            })
+            .id;
+        let mut slider_v = *value;
+        let slider = ui
+            .add(
+                egui::Slider::new(&mut slider_v, field.range.0..=field.range.1)
+                    .logarithmic(field.log)
+                    .show_value(false),
+            )
+            .labelled_by(label_id);
+        if slider.changed() && slider_v != *value {
+            *value = slider_v;
+            cx.errors.remove(&field.id);
+            cx.drafts.remove(&field.id);
+            changed = true;
+        }
+        let mut typed = cx.drafts.get(&field.id).copied().unwrap_or(*value);
+        let speed = if field.log {
+            (typed.abs() * 0.005).max(1e-6)
+        } else {
+            (field.range.1 - field.range.0) / 500.0
+        };
+        let entry = ui
+            .add(
+                egui::DragValue::new(&mut typed)
+                    .speed(speed)
+                    .max_decimals(6)
+                    .suffix(format!(" {}", field.unit)),
+            )
+            .labelled_by(label_id);
+        cx.rects.push((format!("field_{}", field.id), entry.rect));
+        if entry.changed() {
+            match field.accept.check(typed) {
+                Ok(()) => {
+                    *value = typed;
+                    cx.errors.remove(&field.id);
+                    cx.drafts.remove(&field.id);
+                    changed = true;
+                }
+                Err(reason) => {
+                    cx.errors.insert(field.id.clone(), reason);
+                    cx.drafts.insert(field.id.clone(), typed);
+                }
+            }
+        }
+        if let Some(b) = field.baseline
+            && b != *value
+        {
+            let reset = ui
+                .small_button("reset")
+                .on_hover_text(format!("reset to the preset's {b} {}", field.unit));
+            if reset.clicked() {
+                *value = b;
+                cx.errors.remove(&field.id);
+                cx.drafts.remove(&field.id);
+                changed = true;
+            }
+        }
+    });
+    if let Some(reason) = cx.errors.get(&field.id) {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            format!("refused: {reason} (the model keeps {})", value),
+        );
+    }
+    changed
+}
+
+fn seat_mut<'s>(spec: &'s mut VehicleSpec, name: &str) -> Option<&'s mut SeatSpec> {
+    spec.components
+        .iter_mut()
+        .find(|c| c.name == name)
+        .and_then(|c| match &mut c.model {
+            ComponentSpec::Seat(s) => Some(s),
+            _ => None,
+        })
+}
+
+fn seat_ref<'s>(spec: &'s VehicleSpec, name: &str) -> Option<&'s SeatSpec> {
+    spec.components
+        .iter()
+        .find(|c| c.name == name)
+        .and_then(|c| match &c.model {
+            ComponentSpec::Seat(s) => Some(s),
+            _ => None,
+        })
+}
+
+fn beam_mut<'s>(spec: &'s mut VehicleSpec, name: &str) -> Option<&'s mut BeamSpec> {
+    spec.components
+        .iter_mut()
+        .find(|c| c.name == name)
+        .and_then(|c| match &mut c.model {
+            ComponentSpec::Beam(b) => Some(b),
+            _ => None,
+        })
+}
+
+fn beam_ref<'s>(spec: &'s VehicleSpec, name: &str) -> Option<&'s BeamSpec> {
+    spec.components
+        .iter()
+        .find(|c| c.name == name)
+        .and_then(|c| match &c.model {
+            ComponentSpec::Beam(b) => Some(b),
+            _ => None,
+        })
+}
+
+/// Seat, cushion and occupant of the seat component `name`.
+pub fn seat_panel(
+    ui: &mut egui::Ui,
+    cx: &mut PanelCtx<'_>,
+    spec: &mut VehicleSpec,
+    baseline: &VehicleSpec,
+    name: &str,
+) {
+    let base = seat_ref(baseline, name).cloned();
+    let Some(seat) = seat_mut(spec, name) else {
+        ui.label(format!("no seat component '{name}'"));
+        return;
+    };
+    let b = |f: fn(&SeatSpec) -> f64| base.as_ref().map(f);
+    egui::CollapsingHeader::new(format!("Occupant ({name})"))
+        .default_open(true)
+        .show(ui, |ui| {
+            help::button(ui, help::Topic::Occupant);
+            let current = match seat.occupant {
+                OccupantSpec::WanSchimmels => 0,
+                OccupantSpec::BoileauRakheja => 1,
+                OccupantSpec::Rigid { .. } => 2,
+            };
+            let mut choice = current;
+            let combo = egui::ComboBox::new(format!("occupant_model_{name}"), "model")
+                .selected_text(["Wan-Schimmels (paper)", "Boileau-Rakheja", "rigid mass"][current])
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut choice, 0, "Wan-Schimmels (paper, Table 3)");
+                    ui.selectable_value(&mut choice, 1, "Boileau-Rakheja (unverified values)");
+                    ui.selectable_value(&mut choice, 2, "rigid mass (Fig. 8 comparison)");
+                });
+            cx.rects
+                .push(("occupant_model".to_owned(), combo.response.rect));
+            if choice != current {
+                seat.occupant = match choice {
+                    0 => OccupantSpec::WanSchimmels,
+                    1 => OccupantSpec::BoileauRakheja,
+                    _ => OccupantSpec::Rigid { mass_kg: 75.0 },
+                };
+            }
+            if let OccupantSpec::Rigid { mass_kg } = &mut seat.occupant {
+                number(
+                    ui,
+                    cx,
+                    Field {
+                        id: "occupant_mass_kg".into(),
+                        label: "mass",
+                        unit: "kg",
+                        range: (20.0, 150.0),
+                        log: false,
+                        accept: Accept::Positive,
+                        baseline: None,
+                    },
+                    mass_kg,
+                );
+            } else {
+                ui.small(
+                    "Segment masses, springs and dampers: paper Table 3 (fixed in this build).",
+                );
+            }
+        });
+    egui::CollapsingHeader::new("Seat")
+        .default_open(true)
+        .show(ui, |ui| {
+            help::button(ui, help::Topic::Seat);
+            number(
+                ui,
+                cx,
+                Field {
+                    id: "seat_mass_kg".into(),
+                    label: "mass",
+                    unit: "kg",
+                    range: (1.0, 60.0),
+                    log: true,
+                    accept: Accept::Positive,
+                    baseline: b(|s| s.seat_mass_kg),
+                },
+                &mut seat.seat_mass_kg,
+            );
+            number(
+                ui,
+                cx,
+                Field {
+                    id: "seat_stiffness_n_m".into(),
+                    label: "stiffness",
+                    unit: "N/m",
+                    range: (2e3, 1e6),
+                    log: true,
+                    accept: Accept::Positive,
+                    baseline: b(|s| s.seat_stiffness_n_m),
+                },
+                &mut seat.seat_stiffness_n_m,
+            );
+            number(
+                ui,
+                cx,
+                Field {
+                    id: "seat_damping_n_s_m".into(),
+                    label: "damping",
+                    unit: "N s/m",
+                    range: (10.0, 1e4),
+                    log: true,
+                    accept: Accept::NonNegative,
+                    baseline: b(|s| s.seat_damping_n_s_m),
+                },
+                &mut seat.seat_damping_n_s_m,
+            );
+        });
+    egui::CollapsingHeader::new("Cushion")
+        .default_open(true)
+        .show(ui, |ui| {
+            help::button(ui, help::Topic::Cushion);
+            number(
+                ui,
+                cx,
+                Field {
+                    id: "cushion_stiffness_n_m".into(),
+                    label: "stiffness",
+                    unit: "N/m",
+                    range: (2e3, 1e6),
+                    log: true,
+                    accept: Accept::Positive,
+                    baseline: b(|s| s.cushion_stiffness_n_m),
+                },
+                &mut seat.cushion_stiffness_n_m,
+            );
+            number(
+                ui,
+                cx,
+                Field {
+                    id: "cushion_damping_n_s_m".into(),
+                    label: "damping",
+                    unit: "N s/m",
+                    range: (1.0, 1e4),
+                    log: true,
+                    accept: Accept::NonNegative,
+                    baseline: b(|s| s.cushion_damping_n_s_m),
+                },
+                &mut seat.cushion_damping_n_s_m,
+            );
+            ui.horizontal(|ui| {
+                ui.label("topology");
+                for (t, label) in [
+                    (CushionTopology::Series, "series"),
+                    (CushionTopology::Replace, "replace"),
+                    (CushionTopology::Parallel, "parallel"),
+                ] {
+                    let r = ui.selectable_value(&mut seat.cushion_topology, t, label);
+                    cx.rects.push((format!("topology_{label}"), r.rect));
+                }
+            });
+        });
+}
+
+/// Engines: thrust, speed (Hz and rpm), phase, blades, blade-passage load; the engine's mass on
+/// its wing.
+pub fn engines_panel(
+    ui: &mut egui::Ui,
+    cx: &mut PanelCtx<'_>,
+    spec: &mut VehicleSpec,
+    baseline: &VehicleSpec,
+) {
+    help::button(ui, help::Topic::Engines);
+    let base_op = baseline.operation_or_default();
+    let mut op = spec.operation_or_default();
+    let mut changed = false;
+    let mut masses: Vec<(String, String, f64, Option<f64>)> = Vec::new();
+    for e in &op.engines {
+        if let Some((comp, node)) = e.node.split_once('/')
+            && let Some(beam) = beam_ref(spec, comp)
+            && let Some(pm) = beam.point_masses.iter().find(|p| p.node == node)
+        {
+            let base = beam_ref(baseline, comp)
+                .and_then(|b| b.point_masses.iter().find(|p| p.node == node))
+                .map(|p| p.mass_kg);
+            masses.push((comp.to_owned(), node.to_owned(), pm.mass_kg, base));
+        }
+    }
+    for (i, e) in op.engines.iter_mut().enumerate() {
+        let base = base_op.engines.get(i);
+        egui::CollapsingHeader::new(format!("{} ({:.0} rpm)", e.node, e.speed_rpm()))
+            .id_salt(format!("engine_{i}"))
+            .default_open(i == 0)
+            .show(ui, |ui| {
+                changed |= number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_thrust_1p_n"),
+                        label: "1P thrust",
+                        unit: "N",
+                        range: (0.0, 1000.0),
+                        log: false,
+                        accept: Accept::NonNegative,
+                        baseline: base.map(|b| b.thrust_1p_n),
+                    },
+                    &mut e.thrust_1p_n,
+                );
+                changed |= number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_speed_hz"),
+                        label: "speed",
+                        unit: "Hz",
+                        range: (2.0, 40.0),
+                        log: true,
+                        accept: Accept::Within(0.01, 1000.0),
+                        baseline: base.map(|b| b.speed_hz),
+                    },
+                    &mut e.speed_hz,
+                );
+                let mut rpm = e.speed_rpm();
+                if number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_speed_rpm"),
+                        label: "speed",
+                        unit: "rpm",
+                        range: (120.0, 2400.0),
+                        log: true,
+                        accept: Accept::Within(0.6, 60_000.0),
+                        baseline: None,
+                    },
+                    &mut rpm,
+                ) {
+                    e.speed_hz = rpm / 60.0;
+                    changed = true;
+                }
+                changed |= number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_phase_deg"),
+                        label: "phase",
+                        unit: "°",
+                        range: (-180.0, 180.0),
+                        log: false,
+                        accept: Accept::Within(-360.0, 360.0),
+                        baseline: base.map(|b| b.phase_deg),
+                    },
+                    &mut e.phase_deg,
+                );
+                let mut blades = f64::from(e.blades);
+                if number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_blades"),
+                        label: "blades",
+                        unit: "",
+                        range: (1.0, 12.0),
+                        log: false,
+                        accept: Accept::Within(1.0, 12.0),
+                        baseline: base.map(|b| f64::from(b.blades)),
+                    },
+                    &mut blades,
+                ) {
+                    e.blades = blades.round() as u32;
+                    changed = true;
+                }
+                changed |= number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("engine{i}_blade_passage_thrust_n"),
+                        label: "N_b/rev thrust",
+                        unit: "N",
+                        range: (0.0, 500.0),
+                        log: false,
+                        accept: Accept::NonNegative,
+                        baseline: base.map(|b| b.blade_passage_thrust_n),
+                    },
+                    &mut e.blade_passage_thrust_n,
+                );
+                if let Some((comp, node, mass, base)) = masses.get(i).cloned() {
+                    let mut m = mass;
+                    if number(
+                        ui,
+                        cx,
+                        Field {
+                            id: format!("engine{i}_mass_kg"),
+                            label: "mass",
+                            unit: "kg",
+                            range: (5.0, 500.0),
+                            log: true,
+                            accept: Accept::Positive,
+                            baseline: base,
+                        },
+                        &mut m,
+                    ) && let Some(beam) = beam_mut(spec, &comp)
+                        && let Some(pm) = beam.point_masses.iter_mut().find(|p| p.node == node)
+                    {
+                        pm.mass_kg = m;
+                    }
+                }
+            });
+    }
+    if ui.button("all engines like the first").clicked()
+        && let Some(first) = op.engines.first().cloned()
+    {
+        for e in op.engines.iter_mut().skip(1) {
+            e.thrust_1p_n = first.thrust_1p_n;
+            e.speed_hz = first.speed_hz;
+            e.phase_deg = first.phase_deg;
+            e.blades = first.blades;
+            e.blade_passage_thrust_n = first.blade_passage_thrust_n;
+        }
+        changed = true;
+    }
+    if changed || spec.operation.is_none() {
+        spec.operation = Some(op);
+    }
+}
+
+/// Flight conditions (incidence of each) and the analysis settings.
+pub fn flight_panel(
+    ui: &mut egui::Ui,
+    cx: &mut PanelCtx<'_>,
+    spec: &mut VehicleSpec,
+    baseline: &VehicleSpec,
+) {
+    help::button(ui, help::Topic::Flight);
+    let base_op = baseline.operation_or_default();
+    let mut op: OperationSpec = spec.operation_or_default();
+    let mut changed = false;
+    for (i, f) in op.flights.iter_mut().enumerate() {
+        let label = format!("{} incidence", f.name);
+        changed |= number(
+            ui,
+            cx,
+            Field {
+                id: format!("flight{i}_incidence_deg"),
+                label: &label,
+                unit: "°",
+                range: (0.0, 90.0),
+                log: false,
+                accept: Accept::Within(-90.0, 90.0),
+                baseline: base_op.flights.get(i).map(|b| b.incidence_deg),
+            },
+            &mut f.incidence_deg,
+        );
+    }
+    ui.separator();
+    ui.label("Analysis");
+    let a = &mut op.analysis;
+    let ba = &base_op.analysis;
+    changed |= number(
+        ui,
+        cx,
+        Field {
+            id: "freq_min_hz".into(),
+            label: "from",
+            unit: "Hz",
+            range: (0.1, 10.0),
+            log: true,
+            accept: Accept::Within(0.01, 100.0),
+            baseline: Some(ba.freq_min_hz),
+        },
+        &mut a.freq_min_hz,
+    );
+    changed |= number(
+        ui,
+        cx,
+        Field {
+            id: "freq_max_hz".into(),
+            label: "to",
+            unit: "Hz",
+            range: (10.0, 400.0),
+            log: true,
+            accept: Accept::Within(1.0, 1000.0),
+            baseline: Some(ba.freq_max_hz),
+        },
+        &mut a.freq_max_hz,
+    );
+    let mut points = a.points as f64;
+    if number(
+        ui,
+        cx,
+        Field {
+            id: "points".into(),
+            label: "points",
+            unit: "",
+            range: (50.0, 4000.0),
+            log: true,
+            accept: Accept::Within(2.0, 20_000.0),
+            baseline: Some(ba.points as f64),
+        },
+        &mut points,
+    ) {
+        a.points = points.round() as usize;
+        changed = true;
+    }
+    changed |= number(
+        ui,
+        cx,
+        Field {
+            id: "exposure_s".into(),
+            label: "exposure",
+            unit: "s",
+            range: (60.0, 8.0 * 3600.0),
+            log: true,
+            accept: Accept::Positive,
+            baseline: Some(ba.exposure_s),
+        },
+        &mut a.exposure_s,
+    );
+    ui.horizontal(|ui| {
+        ui.label("rated at");
+        for (c, label) in [(Contact::SeatPad, "seat pad"), (Contact::Floor, "floor")] {
+            if ui.selectable_value(&mut a.contact, c, label).changed() {
+                changed = true;
+            }
+        }
+    });
+    if a.freq_max_hz <= a.freq_min_hz {
+        cx.errors.insert(
+            "freq_max_hz".into(),
+            format!("must be above the lowest frequency ({} Hz)", a.freq_min_hz),
+        );
+        return;
+    }
+    if changed {
+        spec.operation = Some(op);
+    }
+}
+
+/// Wings (section properties, both wings alike) and airframe modal damping.
+pub fn structure_panel(
+    ui: &mut egui::Ui,
+    cx: &mut PanelCtx<'_>,
+    spec: &mut VehicleSpec,
+    baseline: &VehicleSpec,
+) {
+    help::button(ui, help::Topic::Structure);
+    let wings: Vec<String> = spec
+        .components
+        .iter()
+        .filter(|c| matches!(c.model, ComponentSpec::Beam(_)))
+        .map(|c| c.name.clone())
+        .collect();
+    if let Some(first) = wings.first() {
+        let base = beam_ref(baseline, first).and_then(|b| b.sections.first().cloned());
+        if let Some(mut s) = beam_ref(spec, first).and_then(|b| b.sections.first().cloned()) {
+            ui.label(format!(
+                "Wings ({}): every section, both wings",
+                wings.join(", ")
+            ));
+            let mut changed = false;
+            for (id, label, unit, range, value, bv) in [
+                (
+                    "wing_mass_per_length",
+                    "mass/length",
+                    "kg/m",
+                    (10.0, 500.0),
+                    &mut s.mass_per_length_kg_m,
+                    base.as_ref().map(|b| b.mass_per_length_kg_m),
+                ),
+                (
+                    "wing_ei_flap",
+                    "EI flap",
+                    "N m²",
+                    (1e5, 1e9),
+                    &mut s.ei_flap_n_m2,
+                    base.as_ref().map(|b| b.ei_flap_n_m2),
+                ),
+                (
+                    "wing_ei_chord",
+                    "EI chord",
+                    "N m²",
+                    (1e5, 1e9),
+                    &mut s.ei_chord_n_m2,
+                    base.as_ref().map(|b| b.ei_chord_n_m2),
+                ),
+                (
+                    "wing_gj",
+                    "GJ",
+                    "N m²",
+                    (1e5, 1e9),
+                    &mut s.gj_n_m2,
+                    base.as_ref().map(|b| b.gj_n_m2),
+                ),
+            ] {
+                changed |= number(
+                    ui,
+                    cx,
+                    Field {
+                        id: id.into(),
+                        label,
+                        unit,
+                        range,
+                        log: true,
+                        accept: Accept::Positive,
+                        baseline: bv,
+                    },
+                    value,
+                );
+            }
+            if changed {
+                for w in &wings {
+                    if let Some(beam) = beam_mut(spec, w) {
+                        for sec in &mut beam.sections {
+                            sec.mass_per_length_kg_m = s.mass_per_length_kg_m;
+                            sec.ei_flap_n_m2 = s.ei_flap_n_m2;
+                            sec.ei_chord_n_m2 = s.ei_chord_n_m2;
+                            sec.gj_n_m2 = s.gj_n_m2;
+                        }
+                    }
+                }
+            }
+            if let Some(DampingSpec::Modal { ratio }) =
+                beam_ref(spec, first).map(|b| b.damping.clone())
+            {
+                let mut r = ratio;
+                if number(
+                    ui,
+                    cx,
+                    Field {
+                        id: "wing_damping_ratio".into(),
+                        label: "wing modal damping",
+                        unit: "",
+                        range: (0.001, 0.2),
+                        log: true,
+                        accept: Accept::Within(0.0, 1.0),
+                        baseline: beam_ref(baseline, first).and_then(|b| match b.damping {
+                            DampingSpec::Modal { ratio } => Some(ratio),
+                            _ => None,
+                        }),
+                    },
+                    &mut r,
+                ) {
+                    for w in &wings {
+                        if let Some(beam) = beam_mut(spec, w) {
+                            beam.damping = DampingSpec::Modal { ratio: r };
+                        }
+                    }
+                }
+            }
+        }
+    }
+    for c in spec.components.iter_mut() {
+        if let ComponentSpec::Modal(m) = &mut c.model
+            && let Some(first) = m.modes.first()
+        {
+            let mut zeta = first.damping_ratio;
+            let base = baseline
+                .components
+                .iter()
+                .find(|b| b.name == c.name)
+                .and_then(|b| match &b.model {
+                    ComponentSpec::Modal(bm) => bm.modes.first().map(|m| m.damping_ratio),
+                    _ => None,
+                });
+            let label = format!("{} modal damping", c.name);
+            if number(
+                ui,
+                cx,
+                Field {
+                    id: format!("{}_damping_ratio", c.name),
+                    label: &label,
+                    unit: "",
+                    range: (0.001, 0.2),
+                    log: true,
+                    accept: Accept::Within(0.0, 1.0),
+                    baseline: base,
+                },
+                &mut zeta,
+            ) {
+                for mode in &mut m.modes {
+                    mode.damping_ratio = zeta;
+                }
+            }
+        }
+    }
+}

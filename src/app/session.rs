@@ -1,0 +1,295 @@
+//! The model being explored: the edited scenario, its preset baseline, undo/redo, and the last
+//! valid results. UI-free (no egui), so it is unit-tested natively.
+//!
+//! Every edit recomputes through the core: assembly (component reductions memoised by
+//! [`Assembler`], so a seat edit does not re-reduce the wings), coupled modes, and
+//! [`crate::analyses::report::evaluate`]. A failed recompute keeps the previous results and
+//! reports the error; the scenario being edited is never lost.
+
+use crate::analyses::report::{Evaluation, evaluate};
+use crate::analyses::seat_response::CoupledMode;
+use crate::dynamics::SecondOrderSystem;
+use crate::dynamics::assembly::Assembler;
+use crate::dynamics::modes::{ModalAnalysis, ModeOptions, modal_analysis};
+use crate::model::VehicleSpec;
+
+/// The scenario files shipped in `assets/scenarios/`, embedded: (file name, JSON).
+pub const PRESETS: [(&str, &str); 6] = [
+    (
+        "paper-uam.json",
+        include_str!("../../assets/scenarios/paper-uam.json"),
+    ),
+    (
+        "paper-uam-rigid-pilot.json",
+        include_str!("../../assets/scenarios/paper-uam-rigid-pilot.json"),
+    ),
+    (
+        "paper-uam-passengers.json",
+        include_str!("../../assets/scenarios/paper-uam-passengers.json"),
+    ),
+    (
+        "paper-uam-cushion-replace.json",
+        include_str!("../../assets/scenarios/paper-uam-cushion-replace.json"),
+    ),
+    (
+        "paper-uam-cushion-parallel.json",
+        include_str!("../../assets/scenarios/paper-uam-cushion-parallel.json"),
+    ),
+    (
+        "seat-rig.json",
+        include_str!("../../assets/scenarios/seat-rig.json"),
+    ),
+];
+
+/// Deepest undo history kept.
+const MAX_HISTORY: usize = 200;
+
+/// Results of one successful recompute.
+pub struct Results {
+    /// The assembled system.
+    pub system: SecondOrderSystem,
+    /// Coupled modes (undamped shapes, damped poles, labels).
+    pub modal: ModalAnalysis,
+    /// Report and spectra.
+    pub evaluation: Evaluation,
+    /// The scenario these results belong to.
+    pub spec: VehicleSpec,
+}
+
+/// Parses a scenario from JSON, naming the file in the error.
+pub fn parse_scenario(name: &str, json: &str) -> Result<VehicleSpec, String> {
+    serde_json::from_str(json).map_err(|e| format!("{name}: {e}"))
+}
+
+/// The edited scenario and what was computed from it.
+pub struct Session {
+    /// The scenario as edited.
+    pub spec: VehicleSpec,
+    /// Where it came from (preset file name, "file", "link", "autosave").
+    pub origin: String,
+    /// The scenario as loaded: "reset to preset" restores fields from it.
+    pub baseline: VehicleSpec,
+    undo: Vec<VehicleSpec>,
+    redo: Vec<VehicleSpec>,
+    /// The last committed state (the top of the history).
+    committed: VehicleSpec,
+    assembler: Assembler,
+    /// Last valid results (kept when a later recompute fails).
+    pub results: Option<Results>,
+    /// Why the last recompute failed, if it did.
+    pub error: Option<String>,
+    /// Duration of the last recompute, ms.
+    pub recompute_ms: f64,
+    /// Number of recomputes.
+    pub recomputes: u64,
+}
+
+impl Session {
+    /// A session on `spec`, computed once.
+    pub fn new(spec: VehicleSpec, origin: &str, now_ms: &dyn Fn() -> f64) -> Self {
+        let mut s = Self {
+            baseline: spec.clone(),
+            committed: spec.clone(),
+            spec,
+            origin: origin.to_owned(),
+            undo: Vec::new(),
+            redo: Vec::new(),
+            assembler: Assembler::default(),
+            results: None,
+            error: None,
+            recompute_ms: 0.0,
+            recomputes: 0,
+        };
+        s.recompute(now_ms);
+        s
+    }
+
+    /// The first preset (the paper's UAM).
+    pub fn paper(now_ms: &dyn Fn() -> f64) -> Result<Self, String> {
+        let (name, json) = PRESETS[0];
+        Ok(Self::new(parse_scenario(name, json)?, name, now_ms))
+    }
+
+    /// Replaces the scenario (a preset, an opened file, a link); undoable.
+    pub fn load(&mut self, spec: VehicleSpec, origin: &str, now_ms: &dyn Fn() -> f64) {
+        self.push_undo(self.committed.clone());
+        self.baseline = spec.clone();
+        self.spec = spec;
+        self.committed = self.spec.clone();
+        self.origin = origin.to_owned();
+        self.recompute(now_ms);
+    }
+
+    fn push_undo(&mut self, spec: VehicleSpec) {
+        self.undo.push(spec);
+        if self.undo.len() > MAX_HISTORY {
+            self.undo.remove(0);
+        }
+        self.redo.clear();
+    }
+
+    /// Records the current scenario as one undo step if it differs from the last committed one
+    /// (called when an interaction ends, so a slider drag is one step).
+    pub fn commit(&mut self) {
+        if self.spec != self.committed {
+            self.push_undo(self.committed.clone());
+            self.committed = self.spec.clone();
+        }
+    }
+
+    /// Undo one step; returns whether there was one.
+    pub fn undo(&mut self, now_ms: &dyn Fn() -> f64) -> bool {
+        self.commit();
+        let Some(prev) = self.undo.pop() else {
+            return false;
+        };
+        self.redo.push(std::mem::replace(&mut self.committed, prev));
+        self.spec = self.committed.clone();
+        self.recompute(now_ms);
+        true
+    }
+
+    /// Redo one step; returns whether there was one.
+    pub fn redo(&mut self, now_ms: &dyn Fn() -> f64) -> bool {
+        let Some(next) = self.redo.pop() else {
+            return false;
+        };
+        self.undo.push(std::mem::replace(&mut self.committed, next));
+        self.spec = self.committed.clone();
+        self.recompute(now_ms);
+        true
+    }
+
+    /// Undo and redo depths.
+    pub fn history_depth(&self) -> (usize, usize) {
+        (self.undo.len(), self.redo.len())
+    }
+
+    /// Recomputes if the scenario changed since the last results (or the last failure).
+    pub fn refresh(&mut self, now_ms: &dyn Fn() -> f64) {
+        let stale = match &self.results {
+            Some(r) => r.spec != self.spec,
+            None => true,
+        };
+        if stale {
+            self.recompute(now_ms);
+        }
+    }
+
+    /// Assembly, modes and evaluation; on failure the previous results stay and `error` says why.
+    pub fn recompute(&mut self, now_ms: &dyn Fn() -> f64) {
+        let t0 = now_ms();
+        match self.compute() {
+            Ok(results) => {
+                self.results = Some(results);
+                self.error = None;
+            }
+            Err(e) => {
+                self.error = Some(e);
+                // Mark the failed spec as seen so that it is not recomputed every frame.
+                if let Some(r) = &mut self.results {
+                    r.spec = self.spec.clone();
+                }
+            }
+        }
+        self.recompute_ms = now_ms() - t0;
+        self.recomputes += 1;
+    }
+
+    fn compute(&mut self) -> Result<Results, String> {
+        let spec = self.spec.clone();
+        let assembly = self.assembler.assemble(&spec).map_err(|e| e.to_string())?;
+        let options = ModeOptions {
+            expected_rigid_body_modes: assembly.system.base.as_ref().map(|_| 0),
+            ..ModeOptions::default()
+        };
+        let modal = modal_analysis(&assembly.system, &options).map_err(|e| e.to_string())?;
+        let modes: Vec<CoupledMode> = modal
+            .modes
+            .iter()
+            .filter(|m| !m.rigid_body)
+            .map(|m| CoupledMode {
+                frequency_hz: m.frequency_hz,
+                label: m.label.clone(),
+            })
+            .collect();
+        let evaluation = evaluate(&spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
+        Ok(Results {
+            system: assembly.system,
+            modal,
+            evaluation,
+            spec,
+        })
+    }
+
+    /// Whether the shown results belong to an older scenario (the current one failed).
+    pub fn results_are_stale(&self) -> bool {
+        self.error.is_some()
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::model::ComponentSpec;
+
+    fn clock() -> impl Fn() -> f64 {
+        let t0 = std::time::Instant::now();
+        move || t0.elapsed().as_secs_f64() * 1e3
+    }
+
+    fn seat_mut(spec: &mut VehicleSpec) -> &mut crate::model::components::SeatSpec {
+        spec.components
+            .iter_mut()
+            .find_map(|c| match &mut c.model {
+                ComponentSpec::Seat(s) => Some(s),
+                _ => None,
+            })
+            .unwrap()
+    }
+
+    #[test]
+    fn every_preset_parses() {
+        for (name, json) in PRESETS {
+            parse_scenario(name, json).unwrap();
+        }
+    }
+
+    #[test]
+    fn a_failed_edit_keeps_the_last_valid_results_and_undo_restores() {
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        let a_v = s.results.as_ref().unwrap().evaluation.report.conditions[0].occupants[0].a_v_m_s2;
+        seat_mut(&mut s.spec).cushion_stiffness_n_m = -5.0;
+        s.refresh(&now);
+        s.commit();
+        assert!(s.error.is_some(), "a negative stiffness must be refused");
+        let kept =
+            s.results.as_ref().unwrap().evaluation.report.conditions[0].occupants[0].a_v_m_s2;
+        assert_eq!(kept, a_v, "the last valid results stay on screen");
+        assert!(s.undo(&now));
+        assert!(s.error.is_none());
+        assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, 37_700.0);
+        assert!(s.redo(&now));
+        assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, -5.0);
+    }
+
+    #[test]
+    fn an_edit_changes_the_verdict_as_the_core_says() {
+        // The session's number equals a fresh report on the edited scenario.
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        seat_mut(&mut s.spec).cushion_stiffness_n_m = 20_000.0;
+        s.refresh(&now);
+        let got = s.results.as_ref().unwrap().evaluation.report.clone();
+        let sys = crate::dynamics::assembly::assemble(&s.spec).unwrap().system;
+        let modes = crate::analyses::seat_response::coupled_modes(&sys).unwrap();
+        let want = crate::analyses::report::report(&s.spec, &sys, &modes).unwrap();
+        let (a, b) = (
+            got.conditions[0].occupants[0].a_v_m_s2,
+            want.conditions[0].occupants[0].a_v_m_s2,
+        );
+        assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+    }
+}

@@ -796,6 +796,15 @@ fn mechanism_names_the_unconnected_part_and_labels_order() {
         label_from_shares(&parts, 0.25),
         "wing_left + airframe + pilot (pelvis)"
     );
+    // A symmetric pair differing by round-off only is named in alphabetical order, whichever side
+    // the last bits favour (the browser and the CLI must agree).
+    for eps in [1e-12, -1e-12] {
+        let pair = vec![
+            ("wing_right".to_string(), 0.5 + eps),
+            ("wing_left".to_string(), 0.5 - eps),
+        ];
+        assert_eq!(label_from_shares(&pair, 0.25), "wing_left + wing_right");
+    }
 }
 
 /// Two 6-DOF bodies at the same point joined by translational and rotational spring-dampers

@@ -1,9 +1,13 @@
 // End-to-end test of the built web app (dist/) in Debian's headless Chromium, driven by
 // playwright-core. Serves dist/ on 127.0.0.1, runs once per graphics backend (WebGPU through
-// SwiftShader Vulkan, WebGL2 through ANGLE/SwiftShader), and checks: no console errors, the app
-// reports ready on the expected backend, the core's value read through the hook is right, a click
-// on an egui widget (coordinates published by the app) changes the state, and the wgpu view is
-// neither blank nor frozen. Screenshots are kept in web/artifacts/.
+// SwiftShader Vulkan, WebGL2 through ANGLE/SwiftShader), and checks: the page loads without
+// console errors on the expected backend; the paper's UAM computed in the page equals the native
+// CLI's `report --json` to 1e-9; a UI edit (cushion topology) gives the CLI's numbers for the
+// matching preset; an impossible typed value is refused inline; every view draws; a click on the
+// weighting tab gives ISO 2631-1 Table 3 values; the wgpu view draws and animates; reload
+// restores the autosave; a share link reproduces the state in a fresh page; a broken link is
+// reported. Clicks use the widget rectangles the app publishes. Screenshots and the measured
+// timings (load, edit recompute, .wasm size) go to web/artifacts/.
 //
 // Usage: node web/e2e.mjs [--dist DIR] [--backend webgpu|webgl]   (prints "N passed, N failed")
 import { chromium } from 'playwright-core';
@@ -12,6 +16,7 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
+import { execFileSync } from 'node:child_process';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -99,6 +104,18 @@ function nonBackground(img, r, scale) {
   return { n, total, bg };
 }
 
+// Distinct colours (quantised to 5 bits per channel) covering at least 0.1 % of a rectangle.
+function colourCount(img, r, scale) {
+  const counts = new Map(); let total = 0;
+  for (let y = Math.floor(r.y * scale); y < Math.min(img.height, (r.y + r.h) * scale); y++)
+    for (let x = Math.floor(r.x * scale); x < Math.min(img.width, (r.x + r.w) * scale); x++) {
+      const i = (y * img.width + x) * 4; total++;
+      const k = ((img.rgba[i] >> 3) << 10) | ((img.rgba[i + 1] >> 3) << 5) | (img.rgba[i + 2] >> 3);
+      counts.set(k, (counts.get(k) || 0) + 1);
+    }
+  return [...counts.values()].filter((n) => n >= 0.001 * total).length;
+}
+
 function diffCount(a, b, r, scale) {
   let n = 0;
   for (let y = Math.floor(r.y * scale); y < Math.min(a.height, (r.y + r.h) * scale); y++)
@@ -115,71 +132,218 @@ function check(name, ok, detail) {
   else { failed++; console.log(`FAIL ${name}${detail ? ' - ' + detail : ''}`); }
 }
 
-async function runBackend(base, name) {
+// The native CLI's report of a scenario (the reference the browser must match to 1e-9).
+function cliReport(file) {
+  const repo = path.join(here, '..');
+  const out = execFileSync('cargo', ['run', '-q', '--locked', '--bin', 'uam-comfort', '--', 'report', path.join(repo, file), '--json'],
+    { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 });
+  return JSON.parse(out);
+}
+
+// Largest relative difference between the numbers of two JSON values of the same shape
+// (Infinity if the shapes or strings differ); keys in `skip` are ignored.
+let lastMismatch = '';
+function maxRelDiff(a, b, skip = new Set(), at = '$') {
+  if (typeof a === 'number' && typeof b === 'number') {
+    const s = Math.max(Math.abs(a), Math.abs(b));
+    return s === 0 ? 0 : Math.abs(a - b) / s;
+  }
+  const mismatch = (why) => { lastMismatch = `${at}: ${why}`; return Infinity; };
+  if (Array.isArray(a) && Array.isArray(b)) {
+    if (a.length !== b.length) return mismatch(`lengths ${a.length} vs ${b.length}`);
+    return a.reduce((m, x, i) => Math.max(m, maxRelDiff(x, b[i], skip, `${at}[${i}]`)), 0);
+  }
+  if (a && b && typeof a === 'object' && typeof b === 'object') {
+    const ka = Object.keys(a).filter((k) => !skip.has(k)).sort(), kb = Object.keys(b).filter((k) => !skip.has(k)).sort();
+    if (ka.join() !== kb.join()) return mismatch(`keys ${ka} vs ${kb}`);
+    return ka.reduce((m, k) => Math.max(m, maxRelDiff(a[k], b[k], skip, `${at}.${k}`)), 0);
+  }
+  return a === b ? 0 : mismatch(`${JSON.stringify(a)} vs ${JSON.stringify(b)}`);
+}
+const diffNote = (d) => `max rel diff ${d.toExponential(2)}${d === Infinity ? ' at ' + lastMismatch : ''}`;
+
+const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
+const pilotAv = (st, flight = 0) => st.report && st.report.conditions[flight].occupants[0].a_v_m_s2;
+
+async function openApp(browser, url, cfg) {
+  const context = await browser.newContext({ viewport: { width: 1400, height: 860 }, deviceScaleFactor: 1 });
+  const page = await context.newPage();
+  const errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
+  page.on('pageerror', (e) => errors.push(String(e)));
+  const t0 = Date.now();
+  await page.goto(url, { waitUntil: 'load' });
+  const st = await waitState(page, (s) => s.ready && !!s.report, 90_000);
+  return { context, page, errors, st, loadMs: Date.now() - t0 };
+}
+
+const readState = (page) => page.evaluate(() => window.wasmBindings && window.wasmBindings.app_state_json
+  ? JSON.parse(window.wasmBindings.app_state_json()) : { ready: false });
+
+async function waitState(page, pred, ms = 10_000) {
+  let st = { ready: false };
+  const deadline = Date.now() + ms;
+  while (Date.now() < deadline) { st = await readState(page); if (pred(st)) return st; await page.waitForTimeout(100); }
+  return st;
+}
+
+async function clickWidget(page, st, key) {
+  const w = st.widgets[key];
+  if (!w) throw new Error(`no published widget '${key}'`);
+  const box = await page.locator('#the_canvas_id').boundingBox();
+  const dpr = await page.evaluate(() => window.devicePixelRatio);
+  const s = st.pixels_per_point / dpr;
+  await page.mouse.click(box.x + (w.x + w.w / 2) * s, box.y + (w.y + w.h / 2) * s);
+}
+
+function cssRect(st, key, box, dpr) {
+  const r = st.widgets[key]; const s = st.pixels_per_point / dpr;
+  return { x: box.x + r.x * s, y: box.y + r.y * s, w: r.w * s, h: r.h * s };
+}
+
+async function runBackend(base, name, reference) {
   const cfg = BACKENDS[name];
-  // playwright's launch() gives every browser a fresh temporary profile (--user-data-dir).
+  // playwright's launch() gives every browser a fresh temporary profile (--user-data-dir); each
+  // newContext() has its own storage, so autosave does not leak between the "fresh page" checks.
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true,
     args: [...BASE_FLAGS, ...cfg.flags] });
+  const timings = { backend: name };
   try {
-    const page = await browser.newPage({ viewport: { width: 1280, height: 800 }, deviceScaleFactor: 1 });
-    const errors = [];
-    page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
-    page.on('pageerror', (e) => errors.push(String(e)));
-    const t0 = Date.now();
-    await page.goto(`${base}/index.html${cfg.query}`, { waitUntil: 'load' });
-    const readState = () => page.evaluate(() => window.wasmBindings && window.wasmBindings.app_state_json
-      ? JSON.parse(window.wasmBindings.app_state_json()) : { ready: false });
-    let st = { ready: false };
-    const deadline = Date.now() + 90_000;
-    while (Date.now() < deadline) { st = await readState(); if (st.ready && st.frame > 3) break; await page.waitForTimeout(250); }
-    const loadMs = Date.now() - t0;
-    check(`[${name}] app reports ready`, st.ready && st.frame > 3, `after ${loadMs} ms, frame ${st.frame}`);
-    if (!st.ready) { check(`[${name}] console clean`, false, errors.join(' | ')); return; }
+    const url = `${base}/index.html${cfg.query}`;
+    const { context, page, errors, st, loadMs } = await openApp(browser, url, cfg);
+    timings.load_to_first_frame_ms = loadMs;
+    check(`[${name}] app reports ready with results`, st.ready && !!st.report, `after ${loadMs} ms (first frame with the paper's UAM computed), frame ${st.frame}`);
+    if (!st.ready) { check(`[${name}] console clean`, false, errors.join(' | ')); return timings; }
     check(`[${name}] backend`, st.backend === cfg.expect, `${st.backend}`);
     check(`[${name}] wgpu view pipeline`, st.view_ready === true);
-    check(`[${name}] hook: core value |Wk(4 Hz)| vs ISO 2631-1 Table 3`, st.weighting === 'Wk'
-      && Math.abs(st.freq_hz - 4) < 1e-12 && Math.abs(st.weighting_magnitude - TABLE.Wk) <= TABLE_TOL,
-      `${st.weighting_magnitude} vs ${TABLE.Wk}`);
+    check(`[${name}] paper UAM computed in the page`, st.origin === 'paper-uam.json' && st.report && !st.error,
+      `recompute ${st.recompute_ms} ms, error ${st.error}`);
+    const d0 = maxRelDiff(st.report, reference.paper);
+    check(`[${name}] browser report = native CLI 'report --json' (1e-9 relative)`, d0 <= 1e-9, diffNote(d0));
     const dom = JSON.parse(await page.textContent('#app-state'));
-    check(`[${name}] hidden element mirrors the state`, dom.weighting === st.weighting && dom.ready === true);
+    check(`[${name}] hidden element mirrors the state`, dom.ready === true && maxRelDiff(dom.report, st.report) === 0);
 
     const dpr = await page.evaluate(() => window.devicePixelRatio);
-    const canvasBox = await page.locator('#the_canvas_id').boundingBox();
-    const toCss = (r) => { const s = st.pixels_per_point / dpr; return { x: canvasBox.x + r.x * s, y: canvasBox.y + r.y * s, w: r.w * s, h: r.h * s }; };
+    const box = await page.locator('#the_canvas_id').boundingBox();
+    const scale = 1;
     const shot1 = path.join(artifacts, `e2e-${name}.png`);
     const img1 = decodePng(await page.screenshot({ path: shot1 }));
-    const view = toCss(st.widgets.mode_view);
-    const nb = nonBackground(img1, view, img1.width / 1280);
-    check(`[${name}] wgpu view not blank`, nb.n > 0.01 * nb.total, `${nb.n} of ${nb.total} px differ from background rgb(${nb.bg})`);
-    // The plot's frame: grid, curve and marker on the plot background; neither empty nor a solid fill.
-    const np = nonBackground(img1, toCss(st.widgets.plot), img1.width / 1280);
-    check(`[${name}] plot drawn`, np.n > 0.005 * np.total && np.n < 0.5 * np.total, `${np.n} of ${np.total} px`);
+    const pr = cssRect(st, 'plot', box, dpr);
+    const np = nonBackground(img1, pr, scale);
+    const nc = colourCount(img1, pr, scale);
+    check(`[${name}] response plot drawn (ISO bands, curves, marks)`, np.n > 0.005 * np.total && nc >= 8,
+      `${np.n} of ${np.total} px differ from the corner, ${nc} distinct colours`);
+
+    // A parameter changed through the UI: the cushion topology → the cushion-replace preset's numbers.
+    await clickWidget(page, st, 'topology_replace');
+    let st2 = await waitState(page, (s) => s.report && Math.abs(pilotAv(s) - pilotAv(st)) > 1e-6);
+    const d1 = maxRelDiff(st2.report, reference.replace, new Set(['title']));
+    check(`[${name}] UI edit (cushion 'replace') = CLI report of paper-uam-cushion-replace.json`, d1 <= 1e-9,
+      `a_v ${pilotAv(st).toFixed(4)} → ${pilotAv(st2).toFixed(4)} m/s², ${diffNote(d1)}`);
+    // Recompute time after edits of the seat model, measured in the page (performance.now around the core).
+    const recompute = [st2.recompute_ms];
+    for (let i = 0; i < 4; i++) for (const t of ['topology_parallel', 'topology_series', 'topology_replace']) {
+      const before = st2.recomputes;
+      await clickWidget(page, st2, t);
+      st2 = await waitState(page, (s) => s.recomputes > before);
+      recompute.push(st2.recompute_ms);
+    }
+    timings.edit_recompute_ms = { median: median(recompute), min: Math.min(...recompute), max: Math.max(...recompute), n: recompute.length };
+    check(`[${name}] edit recompute time measured`, recompute.every((x) => x > 0),
+      `median ${median(recompute).toFixed(1)} ms (min ${Math.min(...recompute).toFixed(1)}, max ${Math.max(...recompute).toFixed(1)}, n ${recompute.length})`);
+    const edited = st2.report;
+
+    // An impossible value typed into a field is refused inline; the model keeps the last valid one.
+    await clickWidget(page, st2, 'field_cushion_stiffness_n_m');
+    await page.keyboard.press('Control+A');
+    await page.keyboard.type('-5');
+    await page.keyboard.press('Enter');
+    const st3 = await waitState(page, (s) => s.field_errors && s.field_errors.cushion_stiffness_n_m);
+    check(`[${name}] negative stiffness refused inline, model kept`, !!(st3.field_errors || {}).cushion_stiffness_n_m
+      && maxRelDiff(st3.report, edited) === 0, JSON.stringify(st3.field_errors));
+    await page.screenshot({ path: path.join(artifacts, `e2e-${name}-refused.png`) });
+
+    // Views: each tab draws something.
+    for (const tab of ['seat_vs_floor', 'weighted', 'flights', 'desync', 'time']) {
+      const s = await readState(page);
+      await clickWidget(page, s, `tab_${tab}`);
+      const s2 = await waitState(page, (x) => x.tab === tab);
+      await page.waitForTimeout(300);
+      const img = decodePng(await page.screenshot({ path: path.join(artifacts, `e2e-${name}-${tab}.png`) }));
+      const n = nonBackground(img, cssRect(s2, 'plot', box, dpr), scale);
+      const c = colourCount(img, cssRect(s2, 'plot', box, dpr), scale);
+      check(`[${name}] view '${tab}' drawn`, s2.tab === tab && n.n > 0.003 * n.total && c >= 4, `${n.n} of ${n.total} px, ${c} colours`);
+    }
+
+    // The weighting tab: a click on an egui widget changes the core value (ISO 2631-1 Table 3).
+    let s = await readState(page);
+    await clickWidget(page, s, 'tab_weightings');
+    s = await waitState(page, (x) => x.tab === 'weightings' && x.widgets.weighting_Wd);
+    check(`[${name}] hook: |Wk(4 Hz)| vs ISO 2631-1 Table 3`, Math.abs(s.weighting_magnitude - TABLE.Wk) <= TABLE_TOL, `${s.weighting_magnitude}`);
+    await clickWidget(page, s, 'weighting_Wd');
+    s = await waitState(page, (x) => x.weighting === 'Wd');
+    check(`[${name}] click on 'Wd' → |Wd(4 Hz)| vs Table 3`, s.weighting === 'Wd' && Math.abs(s.weighting_magnitude - TABLE.Wd) <= TABLE_TOL, `${s.weighting_magnitude}`);
+
+    // The mode view: wgpu draws and animates.
+    await clickWidget(page, s, 'tab_modes');
+    s = await waitState(page, (x) => x.tab === 'modes' && x.widgets.mode_view);
+    await page.waitForTimeout(300);
+    const m1 = decodePng(await page.screenshot({ path: path.join(artifacts, `e2e-${name}-modes.png`) }));
+    const view = cssRect(s, 'mode_view', box, dpr);
+    const nb = nonBackground(m1, view, scale);
+    check(`[${name}] wgpu view not blank`, nb.n > 0.01 * nb.total, `${nb.n} of ${nb.total} px`);
     await page.waitForTimeout(700);
-    const img2 = decodePng(await page.screenshot());
-    const moved = diffCount(img1, img2, view, img1.width / 1280);
+    const m2 = decodePng(await page.screenshot());
+    const moved = diffCount(m1, m2, view, scale);
     check(`[${name}] wgpu view animates`, moved > 50, `${moved} px changed in 0.7 s`);
 
-    const btn = toCss(st.widgets.weighting_Wd);
-    await page.mouse.click(btn.x + btn.w / 2, btn.y + btn.h / 2);
-    let st2 = st;
-    for (let i = 0; i < 40 && st2.weighting !== 'Wd'; i++) { await page.waitForTimeout(100); st2 = await readState(); }
-    check(`[${name}] click on egui widget changes the state`, st2.weighting === 'Wd'
-      && Math.abs(st2.weighting_magnitude - TABLE.Wd) <= TABLE_TOL, `${st2.weighting} |W| = ${st2.weighting_magnitude}`);
-    await page.screenshot({ path: path.join(artifacts, `e2e-${name}-after-click.png`) });
+    // Reload: the autosave restores the edited model.
+    await page.reload({ waitUntil: 'load' });
+    const r = await waitState(page, (x) => x.ready && !!x.report, 60_000);
+    check(`[${name}] reload restores the edited state (autosave)`, r.origin === 'autosave' && maxRelDiff(r.report, edited) <= 1e-12,
+      `origin ${r.origin}`);
+    // Share link: made through the UI, opened in a fresh context (no autosave there).
+    await clickWidget(page, r, 'share');
+    s = await waitState(page, (x) => !!x.share_link);
+    check(`[${name}] share link made`, !!s.share_link && s.share_link.includes('#s='), `${(s.share_link || '').length} chars`);
     check(`[${name}] no console errors`, errors.length === 0, errors.join(' | '));
-    fs.writeFileSync(path.join(artifacts, `e2e-${name}.json`), JSON.stringify({ load_ms: loadMs, state: st2 }, null, 2));
+    await context.close();
+
+    if (s.share_link) {
+      const linkUrl = s.share_link.replace(/^https?:\/\/[^/]+/, base);
+      const fresh = await openApp(browser, linkUrl, cfg);
+      check(`[${name}] share link reproduces the state in a fresh page`, fresh.st.origin === 'share link'
+        && maxRelDiff(fresh.st.report, edited) <= 1e-12, `origin ${fresh.st.origin}`);
+      // A broken link: the app says so and opens the default model.
+      await fresh.page.goto(`${base}/index.html${cfg.query}${cfg.query ? '&' : '?'}x=1#s=broken*link`, { waitUntil: 'load' });
+      const b = await waitState(fresh.page, (x) => x.ready && !!x.report, 60_000);
+      check(`[${name}] broken share link: message, no crash`, b.ready && /share link/.test(b.status || ''), b.status);
+      check(`[${name}] no console errors (fresh page)`, fresh.errors.length === 0, fresh.errors.join(' | '));
+      await fresh.context.close();
+    }
   } finally {
     await browser.close();
   }
+  return timings;
 }
 
 if (!fs.existsSync(path.join(dist, 'index.html'))) { console.error(`no ${dist}/index.html: run trunk build first`); process.exit(2); }
 const server = await serve(dist);
 const base = `http://127.0.0.1:${server.address().port}`;
+const reference = {
+  paper: cliReport('assets/scenarios/paper-uam.json'),
+  replace: cliReport('assets/scenarios/paper-uam-cushion-replace.json'),
+};
+const allTimings = [];
 try {
   for (const name of only ? [only] : Object.keys(BACKENDS)) {
-    try { await runBackend(base, name); } catch (e) { check(`[${name}] run`, false, String(e && e.stack || e)); }
+    try { allTimings.push(await runBackend(base, name, reference)); } catch (e) { check(`[${name}] run`, false, String(e && e.stack || e)); }
   }
 } finally { server.close(); }
+const wasm = fs.readdirSync(dist).filter((f) => f.endsWith('.wasm')).map((f) => {
+  const b = fs.readFileSync(path.join(dist, f)); return { file: f, raw_bytes: b.length, gzip_bytes: zlib.gzipSync(b, { level: 9 }).length };
+});
+fs.writeFileSync(path.join(artifacts, 'timings.json'), JSON.stringify({ backends: allTimings, wasm }, null, 2));
+console.log(`timings: ${JSON.stringify({ backends: allTimings, wasm })}`);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

@@ -16,8 +16,8 @@
 use super::AnalysesError;
 use super::seat_response::{CoupledMode, seat_comfort_factors};
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::frf::{Frf, frf_fast, log_grid};
-use crate::dynamics::state_space::{Axis, Input, NodeRef, Output, build_state_space};
+use crate::dynamics::frf::{Frf, HessenbergFrf, frf_fast, log_grid};
+use crate::dynamics::state_space::{Axis, Input, NodeRef, Output, Signal, build_state_space};
 use crate::iso2631::comfort::{IsoComfort, PaperLevel, STANDARD_GRAVITY_M_S2};
 use crate::iso2631::evaluation::{AxisFactors, SpectralLine, vector_sum, weighted_rms};
 use crate::model::operation::{Contact, EngineSpec, FlightSpec, OperationSpec};
@@ -245,23 +245,47 @@ fn evaluate_with(
     all_freqs.extend_from_slice(&grid);
     let factors = seat_comfort_factors()?;
 
+    // One state space for every flight condition: per engine a unit force along x and along z;
+    // a flight's unit thrust is `cos α · H_x + sin α · H_z` (linearity), so A is factored once.
+    let inputs: Vec<Input> = hubs
+        .iter()
+        .flat_map(|h| [Axis::X, Axis::Z].map(|axis| Input::nodal(&h.component, &h.node, axis)))
+        .collect();
+    let ss = build_state_space(system, &inputs, &outputs)?;
+    // A free vehicle's A is defective (rigid-body Jordan blocks): the modal method would be tried
+    // and refused, so go straight to the Hessenberg method.
+    let frf_xz = if system.base.is_none() {
+        HessenbergFrf::new(&ss)?.evaluate(&all_freqs)?
+    } else {
+        frf_fast(&ss, &all_freqs)?.0
+    };
+    let n_e = hubs.len();
     let mut conditions = Vec::with_capacity(op.flights.len());
     let mut spectra = Vec::with_capacity(op.flights.len());
     for flight in &op.flights {
         let a = flight.incidence_deg.to_radians();
-        let load = [a.cos(), 0.0, a.sin(), 0.0, 0.0, 0.0];
-        let inputs: Vec<Input> = hubs
-            .iter()
-            .map(|h| {
-                Input::combination(
-                    &format!("{}/{}/thrust", h.component, h.node),
-                    "N",
-                    vec![(h.clone(), load)],
-                )
-            })
-            .collect();
-        let ss = build_state_space(system, &inputs, &outputs)?;
-        let (frf, _) = frf_fast(&ss, &all_freqs)?;
+        let (cx, cz) = (a.cos(), a.sin());
+        let n_out = outputs.len();
+        let mut values = Vec::with_capacity(all_freqs.len() * n_out * n_e);
+        for k in 0..all_freqs.len() {
+            for o in 0..n_out {
+                for e in 0..n_e {
+                    values.push(cx * frf_xz.get(k, o, 2 * e) + cz * frf_xz.get(k, o, 2 * e + 1));
+                }
+            }
+        }
+        let frf = Frf {
+            frequencies_hz: all_freqs.clone(),
+            inputs: hubs
+                .iter()
+                .map(|h| Signal {
+                    name: format!("{}/{}/thrust", h.component, h.node),
+                    unit: "N".to_owned(),
+                })
+                .collect(),
+            outputs: frf_xz.outputs.clone(),
+            values,
+        };
         let occupant_reports = seats
             .iter()
             .enumerate()

@@ -1098,8 +1098,9 @@ impl eframe::App for UamComfortApp {
         help::window(&ctx);
         // Recompute at once on every change; record an undo step when the interaction ends.
         let now = platform::now_ms;
-        self.session.refresh(&now);
-        if !ctx.input(|i| i.pointer.any_down()) {
+        let dragging = ctx.input(|i| i.pointer.any_down());
+        self.session.refresh_with(&now, dragging);
+        if !dragging {
             self.session.commit();
             self.autosave();
         }

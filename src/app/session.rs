@@ -54,7 +54,13 @@ pub struct Results {
     pub evaluation: Evaluation,
     /// The scenario these results belong to.
     pub spec: VehicleSpec,
+    /// Computed on the coarse preview grid (during a drag); the report is exact either way.
+    pub coarse: bool,
 }
+
+/// Points of the preview grid used while a slider is being dragged (the report does not depend
+/// on the grid; only the spectra are coarser until the drag ends).
+pub const PREVIEW_POINTS: usize = 100;
 
 /// Parses a scenario from JSON, naming the file in the error.
 pub fn parse_scenario(name: &str, json: &str) -> Result<VehicleSpec, String> {
@@ -167,19 +173,31 @@ impl Session {
 
     /// Recomputes if the scenario changed since the last results (or the last failure).
     pub fn refresh(&mut self, now_ms: &dyn Fn() -> f64) {
-        let stale = match &self.results {
-            Some(r) => r.spec != self.spec,
-            None => true,
+        self.refresh_with(now_ms, false);
+    }
+
+    /// As [`Session::refresh`]; with `interacting` (a drag in progress) the spectra use the
+    /// coarse preview grid, and the full grid follows when the interaction ends.
+    pub fn refresh_with(&mut self, now_ms: &dyn Fn() -> f64, interacting: bool) {
+        let (stale, coarse) = match &self.results {
+            Some(r) => (r.spec != self.spec, r.coarse),
+            None => (true, false),
         };
         if stale {
-            self.recompute(now_ms);
+            self.recompute_with(now_ms, interacting);
+        } else if coarse && !interacting {
+            self.recompute_with(now_ms, false);
         }
     }
 
     /// Assembly, modes and evaluation; on failure the previous results stay and `error` says why.
     pub fn recompute(&mut self, now_ms: &dyn Fn() -> f64) {
+        self.recompute_with(now_ms, false);
+    }
+
+    fn recompute_with(&mut self, now_ms: &dyn Fn() -> f64, coarse: bool) {
         let t0 = now_ms();
-        match self.compute() {
+        match self.compute(coarse) {
             Ok(results) => {
                 self.results = Some(results);
                 self.error = None;
@@ -196,8 +214,15 @@ impl Session {
         self.recomputes += 1;
     }
 
-    fn compute(&mut self) -> Result<Results, String> {
+    fn compute(&mut self, coarse: bool) -> Result<Results, String> {
         let spec = self.spec.clone();
+        let mut eval_spec = spec.clone();
+        let mut op = spec.operation_or_default();
+        let coarse = coarse && op.analysis.points > PREVIEW_POINTS;
+        if coarse {
+            op.analysis.points = PREVIEW_POINTS;
+            eval_spec.operation = Some(op);
+        }
         let assembly = self.assembler.assemble(&spec).map_err(|e| e.to_string())?;
         let options = ModeOptions {
             expected_rigid_body_modes: assembly.system.base.as_ref().map(|_| 0),
@@ -213,12 +238,14 @@ impl Session {
                 label: m.label.clone(),
             })
             .collect();
-        let evaluation = evaluate(&spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
+        let evaluation =
+            evaluate(&eval_spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
         Ok(Results {
             system: assembly.system,
             modal,
             evaluation,
             spec,
+            coarse,
         })
     }
 
@@ -273,6 +300,26 @@ mod tests {
         assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, 37_700.0);
         assert!(s.redo(&now));
         assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, -5.0);
+    }
+
+    #[test]
+    fn a_drag_previews_on_the_coarse_grid_with_the_exact_report_then_refines() {
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        seat_mut(&mut s.spec).seat_stiffness_n_m = 30_000.0;
+        s.refresh_with(&now, true);
+        let r = s.results.as_ref().unwrap();
+        assert!(r.coarse);
+        assert_eq!(r.evaluation.frequencies_hz.len(), PREVIEW_POINTS);
+        let coarse_report = r.evaluation.report.clone();
+        s.refresh_with(&now, false);
+        let r = s.results.as_ref().unwrap();
+        assert!(!r.coarse);
+        assert_eq!(r.evaluation.frequencies_hz.len(), 400);
+        assert_eq!(
+            r.evaluation.report, coarse_report,
+            "the verdict does not depend on the grid"
+        );
     }
 
     #[test]

@@ -154,7 +154,10 @@ pub fn label_from_shares(shares: &[(String, f64)], threshold: f64) -> String {
             None => components.push((c, *share)),
         }
     }
-    components.sort_by(|a, b| b.1.total_cmp(&a.1));
+    // Shares equal to 1e-3 (a symmetric pair of wings: 50/50 up to round-off) are ordered by name,
+    // so that the label does not depend on the last bits of the eigenvector (native vs WASM).
+    let key = |s: f64| (s * 1e3).round();
+    components.sort_by(|a, b| key(b.1).total_cmp(&key(a.1)).then_with(|| a.0.cmp(&b.0)));
     let mut picked: Vec<&(String, f64)> =
         components.iter().filter(|(_, s)| *s >= threshold).collect();
     if picked.is_empty() {
@@ -167,7 +170,7 @@ pub fn label_from_shares(shares: &[(String, f64)], threshold: f64) -> String {
             let dominant = shares
                 .iter()
                 .filter(|(n, _)| n.starts_with(&prefix))
-                .max_by(|a, b| a.1.total_cmp(&b.1));
+                .max_by(|a, b| key(a.1).total_cmp(&key(b.1)).then_with(|| b.0.cmp(&a.0)));
             match dominant {
                 Some((n, s)) if *s >= 0.5 * total => format!("{c} ({})", &n[prefix.len()..]),
                 _ => c.clone(),

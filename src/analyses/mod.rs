@@ -5,13 +5,22 @@
 //! - [`seat_vs_floor`]: seat pad vs floor at the seat attachment, and the SEAT value (Fig. 8);
 //! - [`desync`]: one engine detuned by ±δ about the nominal speed (Figs. 11, 12).
 //!
+//! Beyond the paper: [`speed_sweep`] (comfort vs rotor speed, Campbell-like), [`phases`] (relative
+//! engine phases), [`harmonics`] (N_b/rev blade passage), [`seat_map`] (seat locations),
+//! [`loads`] (1P loads from the flight condition).
+//!
 //! All responses are steady-state sinusoidal: complex peak accelerations (m/s²) per newton of
 //! thrust amplitude, scaled by the flight's thrust amplitude.
 
 pub mod desync;
 pub mod flight;
+pub mod harmonics;
+pub mod loads;
+pub mod phases;
+pub mod seat_map;
 pub mod seat_response;
 pub mod seat_vs_floor;
+pub mod speed_sweep;
 
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::assembly::AssemblyError;

@@ -2,16 +2,23 @@
 //! which assumes a fixed 1P thrust of 10 % of the rotor thrust and names it its main weakness).
 //!
 //! **Blade-element thrust in edgewise flow** (Leishman, *Principles of Helicopter Aerodynamics*,
-//! 2nd ed., §3.3 and Eq. 3.64 for the rotor; Johnson, *Helicopter Theory*, §5.3): untwisted blades
-//! of constant chord c and lift slope a at collective θ, uniform inflow. With the free stream V at
+//! 2nd ed., Ch. 3 (hover) and Ch. 4 (forward flight); Johnson, *Helicopter Theory*, §5.3): blades of
+//! constant chord c and lift slope a, linear twist `θ(r) = θ₀ + θ_tw r/R`, uniform inflow. With the free stream V at
 //! the angle α between the rotor shaft and the flight path, the edgewise (in-plane) component is
 //! `V sin α` and the axial one `V cos α`; in rotor units `μ = V sin α/(ΩR)`,
 //! `λ = (V cos α + v_i)/(ΩR)`. A blade at azimuth ψ sees `U_T = Ωr + μΩR sin ψ`, `U_P = λΩR`, and
-//! carries `T_b(ψ) = ½ρca ∫₀^R (θ U_T² − U_P U_T) dr`, whence
+//! carries `T_b(ψ) = ½ρca ∫₀^R (θ(r) U_T² − U_P U_T) dr`, whence
 //!
-//! - steady, rotor: `C_T = (σa/2) [θ (1/3 + μ²/2) − λ/2]` (the textbook relation; σ = N_b c/(πR));
-//! - first harmonic, per blade: `T_1P,b = ½ρca V sin α · ΩR² (θ − λ)`, i.e.
-//!   `T_1P,b / T_0,b = μ(θ − λ) / [θ(1/3 + μ²/2) − λ/2]` (≈ 3μ for small λ and μ).
+//! - steady, rotor: `C_T = (σa/2) [θ₀ (1/3 + μ²/2) + θ_tw (1/4 + μ²/4) − λ/2]` (the textbook
+//!   relation; σ = N_b c/(πR));
+//! - first harmonic (sin ψ), per blade: `T_1P,b = ½ρca μ Ω²R³ (θ₀ + 2θ_tw/3 − λ)`, i.e.
+//!   `T_1P,b / T_0,b = μ(θ₀ + 2θ_tw/3 − λ) / [θ₀(1/3 + μ²/2) + θ_tw(1/4 + μ²/4) − λ/2]`
+//!   (≈ 3μ for an untwisted, lightly loaded rotor with λ ≪ θ).
+//!
+//! For a propeller in cruise (λ large, C_T/σ small) the denominator is a small difference, so the
+//! ratio is large: the edgewise velocity changes the blade angle of attack by a sizeable fraction of
+//! its small mean. That is the physics (the 1P "P-factor" loads of propellers at incidence), but
+//! it also makes the estimate sensitive to the twist and inflow model.
 //!
 //! The induced velocity follows Glauert's momentum relation `λ_i = C_T / (2 √(μ² + λ²))`, solved
 //! by fixed point, and θ is the collective that gives the requested thrust.
@@ -26,7 +33,7 @@
 //! `F = m_u e Ω²`; from a balance quality grade G (ISO 21940-11, `e Ω = G`) and rotor mass m:
 //! `F = m G Ω`.
 //!
-//! Limits: linear lift, no stall or compressibility, uniform inflow (the real inflow distortion of
+//! Limits: linear lift, linear twist, no stall or compressibility, uniform inflow (the real inflow distortion of
 //! a propeller at incidence adds 1P of the same order), rigid blades (no flapping relief).
 
 use super::harmonics::check_positive;
@@ -45,6 +52,8 @@ pub struct RotorSpec {
     pub solidity: f64,
     /// Blade lift-curve slope a, 1/rad.
     pub lift_slope_per_rad: f64,
+    /// Linear twist θ_tw (tip minus root pitch), rad (negative: washout).
+    pub twist_rad: f64,
     /// Fractional lift dissimilarity ε of one blade (0 = perfectly tracked).
     pub dissimilarity: f64,
     /// Residual unbalance m_u e, kg m.
@@ -52,14 +61,16 @@ pub struct RotorSpec {
 }
 
 impl RotorSpec {
-    /// XV-15-like: R = 3.81 m, 3 blades, σ = 0.089, a = 5.7 /rad, ε = 2 %, no unbalance.
-    /// Public XV-15 figures (NASA TM-81244); ε is an assumption.
+    /// XV-15-like: R = 3.81 m, 3 blades, σ = 0.089, a = 5.7 /rad, twist −41° (linear equivalent
+    /// of the XV-15 blade's non-linear twist), ε = 2 %, no unbalance. Public XV-15 figures (NASA
+    /// TM-81244); a, the linear twist and ε are assumptions.
     pub fn xv15_like() -> Self {
         Self {
             radius_m: 3.81,
             blades: 3,
             solidity: 0.089,
             lift_slope_per_rad: 5.7,
+            twist_rad: -41f64.to_radians(),
             dissimilarity: 0.02,
             unbalance_kg_m: 0.0,
         }
@@ -90,7 +101,7 @@ pub struct VibratoryLoads {
     pub inflow_ratio: f64,
     /// Thrust coefficient C_T.
     pub thrust_coefficient: f64,
-    /// Collective θ giving the thrust, rad.
+    /// Root collective θ₀ giving the thrust, rad.
     pub collective_rad: f64,
     /// First-harmonic thrust of one blade, N (amplitude).
     pub blade_1p_thrust_n: f64,
@@ -169,8 +180,10 @@ pub fn vibratory_loads(
     }
     let lambda = lambda_c + lambda_i;
     let sa = rotor.solidity * rotor.lift_slope_per_rad;
-    let theta = (2.0 * c_t / sa + lambda / 2.0) / (1.0 / 3.0 + mu * mu / 2.0);
-    // per blade: T_1P,b = ½ρca μΩR·ΩR²(θ − λ), c = σπR/N_b
+    let tw = rotor.twist_rad;
+    let theta = (2.0 * c_t / sa + lambda / 2.0 - tw * (0.25 + mu * mu / 4.0))
+        / (1.0 / 3.0 + mu * mu / 2.0);
+    // per blade: T_1P,b = ½ρca μΩR·ΩR²(θ₀ + 2θ_tw/3 − λ), c = σπR/N_b
     let chord = rotor.solidity * PI * r / rotor.blades as f64;
     let blade_1p = 0.5
         * op.air_density_kg_m3
@@ -180,7 +193,7 @@ pub fn vibratory_loads(
         * omega
         * r
         * r
-        * (theta - lambda);
+        * (theta + 2.0 * tw / 3.0 - lambda);
     let hub = rotor.dissimilarity * blade_1p.abs();
     Ok(VibratoryLoads {
         advance_ratio: mu,
@@ -220,7 +233,7 @@ mod tests {
     }
 
     /// Blade thrust T_b(ψ) by Gauss-Legendre quadrature of the blade-element integrand (exact for
-    /// the quadratic integrand with 3 points; 5 used).
+    /// the cubic integrand with 2 points; 5 used).
     fn blade_thrust(rotor: &RotorSpec, o: &OperatingPoint, l: &VibratoryLoads, psi: f64) -> f64 {
         let r = rotor.radius_m;
         let omega = 2.0 * PI * o.rotor_hz;
@@ -244,7 +257,8 @@ mod tests {
             let rr = 0.5 * r * (xi + 1.0);
             let ut = omega * rr + l.advance_ratio * omega * r * psi.sin();
             let up = l.inflow_ratio * omega * r;
-            s += wi * 0.5 * r * (l.collective_rad * ut * ut - up * ut);
+            let theta = l.collective_rad + rotor.twist_rad * rr / r;
+            s += wi * 0.5 * r * (theta * ut * ut - up * ut);
         }
         0.5 * o.air_density_kg_m3 * chord * rotor.lift_slope_per_rad * s
     }

@@ -7,6 +7,8 @@ mod analyses;
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
+#[cfg(not(target_arch = "wasm32"))]
+mod studies;
 
 #[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};
@@ -37,6 +39,18 @@ enum Command {
     SeatResponse(analyses::SeatResponseArgs),
     /// One engine detuned by ±δ: comfort and beating MTVV (paper Figs. 11, 12).
     Desync(analyses::DesyncArgs),
+    /// Seat pad vs floor (z) and the SEAT value (paper Fig. 8).
+    SeatVsFloor(studies::SeatVsFloorArgs),
+    /// Comfort value over a sweep of the rotor speed, with mode crossings (Campbell-like).
+    SpeedSweep(studies::SpeedSweepArgs),
+    /// Best, worst and average comfort over the engines' relative phases.
+    Phases(studies::PhasesArgs),
+    /// 1P plus the N_b/rev blade-passage line.
+    BladePassage(studies::BladePassageArgs),
+    /// Comfort value with the seat moved over floor points.
+    SeatMap(studies::SeatMapArgs),
+    /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
+    VibratoryLoads(studies::VibratoryLoadsArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -62,6 +76,12 @@ fn main() -> std::process::ExitCode {
         Command::ExportSs(args) => dynamics::export_ss(&args),
         Command::SeatResponse(args) => analyses::seat_response_cmd(&args),
         Command::Desync(args) => analyses::desync_cmd(&args),
+        Command::SeatVsFloor(args) => studies::seat_vs_floor_cmd(&args),
+        Command::SpeedSweep(args) => studies::speed_sweep_cmd(&args),
+        Command::Phases(args) => studies::phases_cmd(&args),
+        Command::BladePassage(args) => studies::blade_passage_cmd(&args),
+        Command::SeatMap(args) => studies::seat_map_cmd(&args),
+        Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
     };
     match result {
         Ok(text) => {

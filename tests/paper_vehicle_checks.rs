@@ -1,0 +1,139 @@
+//! The assembled paper vehicle against its parts: full rigid-body mass properties (mass, CG,
+//! inertia) equal the sum of the parts', and the seat mode (frequency and label) is stable under
+//! the wings' Craig-Bampton settings.
+#![allow(clippy::unwrap_used, clippy::needless_range_loop)]
+
+use faer::Mat;
+use uam_comfort::analyses::seat_response::coupled_modes;
+use uam_comfort::dynamics::assembly::{assemble, rigid_body_coordinates};
+use uam_comfort::dynamics::linalg::skew;
+use uam_comfort::model::components::ReductionSpec;
+use uam_comfort::model::{ComponentSpec, SCENARIO_VERSION, VehicleSpec};
+use uam_comfort::presets::{self, PaperOptions, bo105};
+
+/// 6 × 6 rigid-body mass matrix about `p` of a body of mass m, CG c, inertia about the CG I:
+/// `[m 1, −m[d]×; m[d]×, I − m[d]×²]`, d = c − p (the parallel-axis theorem in matrix form).
+fn rigid_mass(m: f64, c: [f64; 3], i_cg: [[f64; 3]; 3], p: [f64; 3]) -> Mat<f64> {
+    let d = [c[0] - p[0], c[1] - p[1], c[2] - p[2]];
+    let s = skew(d);
+    Mat::from_fn(6, 6, |r, k| match (r < 3, k < 3) {
+        (true, true) => {
+            if r == k {
+                m
+            } else {
+                0.0
+            }
+        }
+        (true, false) => -m * s[r][k - 3],
+        (false, true) => m * s[r - 3][k],
+        (false, false) => {
+            let s2: f64 = (0..3).map(|j| s[r - 3][j] * s[j][k - 3]).sum();
+            i_cg[r - 3][k - 3] - m * s2
+        }
+    })
+}
+
+#[test]
+fn vehicle_rigid_mass_matrix_is_the_sum_of_its_parts() {
+    // Fact: rigid-body mass properties are additive about a common point. The vehicle's
+    // Φ_rᵀ M Φ_r (assembled: Craig-Bampton wings, rigid offset connections) equals the airframe's
+    // *declared* mass, CG and inertia (parallel-axis theorem) plus each other part assembled alone
+    // and unreduced. Tolerance 1e-9 of the largest entry: both sides are exact bookkeeping, the
+    // least-squares rigid coordinates add round-off ~1e-12.
+    let spec = presets::paper_vehicle("t", PaperOptions::default()).unwrap();
+    let p = bo105::CG_M;
+    let sys = assemble(&spec).unwrap().system;
+    let phi = rigid_body_coordinates(&sys, p).unwrap();
+    let vehicle = phi.transpose() * &sys.mass * &phi;
+    let mut sum = Mat::<f64>::zeros(6, 6);
+    for c in &spec.components {
+        let part = match &c.model {
+            ComponentSpec::Modal(m) => rigid_mass(m.mass_kg, m.cg_m, m.inertia_kg_m2, p),
+            other => {
+                let mut model = other.clone();
+                if let ComponentSpec::Beam(b) = &mut model {
+                    b.reduction = ReductionSpec::None;
+                }
+                let alone = VehicleSpec {
+                    version: SCENARIO_VERSION,
+                    title: String::new(),
+                    components: vec![uam_comfort::model::ComponentEntry {
+                        name: c.name.clone(),
+                        model,
+                    }],
+                    connections: vec![],
+                    bases: vec![],
+                    inputs: vec![],
+                    outputs: vec![],
+                };
+                let s = assemble(&alone).unwrap().system;
+                let ph = rigid_body_coordinates(&s, p).unwrap();
+                ph.transpose() * &s.mass * &ph
+            }
+        };
+        sum += part;
+    }
+    let scale = (0..6)
+        .flat_map(|i| (0..6).map(move |j| (i, j)))
+        .map(|(i, j)| vehicle[(i, j)].abs())
+        .fold(0.0, f64::max);
+    for i in 0..6 {
+        for j in 0..6 {
+            let d = (vehicle[(i, j)] - sum[(i, j)]).abs();
+            assert!(
+                d <= 1e-9 * scale,
+                "R[{i},{j}]: vehicle {} vs parts {}",
+                vehicle[(i, j)],
+                sum[(i, j)]
+            );
+        }
+    }
+    eprintln!(
+        "mass {:.4} kg, Ixx {:.1}, Iyy {:.1}, Izz {:.1} kg m² about the airframe CG",
+        vehicle[(0, 0)],
+        vehicle[(3, 3)],
+        vehicle[(4, 4)],
+        vehicle[(5, 5)]
+    );
+}
+
+#[test]
+fn seat_mode_frequency_and_label_are_stable_across_wing_reductions() {
+    // Facts: Craig-Bampton is a Rayleigh-Ritz reduction with nested subspaces, so each coupled
+    // frequency decreases monotonically with more fixed-interface modes towards the unreduced
+    // value (1e-9 slack for round-off). The seat mode (lowest elastic, label "pilot (pelvis)")
+    // has a small wing energy share, so 6 → 12 → 20 modes and the unreduced wings move it by less
+    // than 0.1 % and keep its label.
+    let base = presets::paper_vehicle("t", PaperOptions::default()).unwrap();
+    let mut freqs = Vec::new();
+    for modes in [Some(6), Some(12), Some(20), None] {
+        let mut spec = base.clone();
+        for c in &mut spec.components {
+            if let ComponentSpec::Beam(b) = &mut c.model {
+                b.reduction = match modes {
+                    Some(n) => ReductionSpec::CraigBampton {
+                        boundary: vec!["root".into()],
+                        modes: Some(n),
+                        cutoff_hz: None,
+                    },
+                    None => ReductionSpec::None,
+                };
+            }
+        }
+        let sys = assemble(&spec).unwrap().system;
+        let m = coupled_modes(&sys).unwrap();
+        eprintln!(
+            "wing modes {modes:?}: seat mode {:.6} Hz '{}'; next {:.4} Hz '{}'",
+            m[0].frequency_hz, m[0].label, m[1].frequency_hz, m[1].label
+        );
+        assert_eq!(m[0].label, "pilot (pelvis)", "{modes:?}");
+        freqs.push(m[0].frequency_hz);
+    }
+    for w in freqs.windows(2) {
+        assert!(w[1] <= w[0] * (1.0 + 1e-9), "{freqs:?} not monotone");
+    }
+    let full = freqs[3];
+    for f in &freqs {
+        assert!((f / full - 1.0).abs() < 1e-3, "{freqs:?}");
+    }
+}

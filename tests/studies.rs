@@ -1,0 +1,198 @@
+//! Studies beyond the paper (speed sweep, engine phases, blade passage, seat map, load estimate)
+//! on the paper preset, each against an independent fact: the seat-response route, the
+//! mean-square identity of random phases, a time-domain synthesis, linearity.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use num_complex::Complex64;
+use uam_comfort::analyses::engine_frf;
+use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
+use uam_comfort::analyses::harmonics::blade_passage;
+use uam_comfort::analyses::loads::{OperatingPoint, RotorSpec, vibratory_loads};
+use uam_comfort::analyses::phases::{a_v_at_phases, phase_sensitivity, weighted_engine_vectors};
+use uam_comfort::analyses::seat_map::{nearest_airframe_node, seat_map};
+use uam_comfort::analyses::seat_response::{seat_comfort_factors, seat_response};
+use uam_comfort::analyses::speed_sweep::speed_sweep;
+use uam_comfort::dynamics::SecondOrderSystem;
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::dynamics::frf::linear_grid;
+use uam_comfort::dynamics::state_space::NodeRef;
+use uam_comfort::iso2631::beating::synthesize;
+use uam_comfort::iso2631::evaluation::{SpectralLine, vector_sum, weighted_rms};
+use uam_comfort::model::VehicleSpec;
+
+fn spec() -> VehicleSpec {
+    let path = format!(
+        "{}/assets/scenarios/paper-uam.json",
+        env!("CARGO_MANIFEST_DIR")
+    );
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+fn load() -> (SecondOrderSystem, Vec<NodeRef>) {
+    let s = spec();
+    let engines = engine_nodes(&s);
+    (assemble(&s).unwrap().system, engines)
+}
+
+#[test]
+fn speed_sweep_is_the_seat_response_read_against_rotor_speed_and_peaks_sit_at_modes() {
+    // (a) The sweep's 1P a_v at speed f equals seat_response's a_v at frequency f (same physics,
+    //     another code path): 1e-12 relative. (b) Every local maximum of a_v lies near a coupled
+    //     mode: within max(2 grid steps, 4 %) — the half-power band of a 2 %-damped mode is ±2 %,
+    //     the Wk/Wd slopes and neighbouring modes shift the peak a little more. (c) A 1P crossing
+    //     speed equals its mode's frequency.
+    let (sys, engines) = load();
+    let flight = FlightCondition::cruise();
+    let speeds = linear_grid(2.0, 20.0, 181).unwrap();
+    let sw = speed_sweep(&sys, &engines, &flight, &speeds, None).unwrap();
+    let sr = seat_response(&sys, &engines, &flight, &speeds).unwrap();
+    for (a, b) in sw.one_p_a_v_m_s2.iter().zip(&sr.a_v_m_s2) {
+        assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+    }
+    assert_eq!(sw.one_p_a_v_m_s2, sw.total_a_v_m_s2);
+    assert!(!sw.peaks.is_empty());
+    let step = speeds[1] - speeds[0];
+    for p in &sw.peaks {
+        let d = (p.nearest_mode_hz - p.speed_hz).abs();
+        assert!(
+            d <= (2.0 * step).max(0.04 * p.speed_hz),
+            "peak at {} Hz, nearest mode {} Hz",
+            p.speed_hz,
+            p.nearest_mode_hz
+        );
+    }
+    for c in &sw.crossings {
+        assert_eq!(c.order, 1);
+        assert!((c.speed_hz - c.mode_hz).abs() < 1e-12);
+    }
+}
+
+#[test]
+fn blade_passage_line_adds_in_mean_square_as_a_time_history_shows() {
+    // Independent check: synthesise the weighted seat-pad time history of the 1P (10 Hz) and
+    // 3/rev (30 Hz) lines over 2 s (an integer number of periods of both) at 1 kHz; its RMS per
+    // axis is the long-term a_w. Discrete sums of sinusoids over whole periods are exact, so
+    // 1e-9 relative (round-off of 2000 samples). Also a_v² = a_v,1P² + a_v,bp² (1e-12).
+    let (sys, engines) = load();
+    let flight = FlightCondition::cruise();
+    let t_b = 400.0;
+    let r = blade_passage(&sys, &engines, &flight, 10.0, 3, t_b).unwrap();
+    let sum = (r.one_p.a_v_m_s2.powi(2) + r.blade_passage.a_v_m_s2.powi(2)).sqrt();
+    assert!((r.total_a_v_m_s2 - sum).abs() <= 1e-12 * sum);
+    let frf = engine_frf(&sys, &engines, &flight, &[10.0, 30.0]).unwrap();
+    let factors = seat_comfort_factors().unwrap();
+    let lines: Vec<SpectralLine> = [(0, flight.thrust_amplitude_n), (1, t_b)]
+        .iter()
+        .map(|&(k, t)| {
+            let f = frf.frequencies_hz[k];
+            SpectralLine {
+                freq_hz: f,
+                amplitude: std::array::from_fn(|i| {
+                    frf.all[k][i] * t * factors.weighting[i].response(f)
+                }),
+            }
+        })
+        .collect();
+    let series = synthesize(&lines, 1000.0, 2.0).unwrap();
+    for i in 0..3 {
+        let rms = (series[i].iter().map(|x| x * x).sum::<f64>() / series[i].len() as f64).sqrt();
+        let want = r.total_a_w_m_s2[i];
+        assert!((rms - want).abs() <= 1e-9 * want, "axis {i}: {rms} vs {want}");
+    }
+    // the blade-passage line matters: with 400 N at 30 Hz it is not negligible against 1P
+    assert!(r.blade_passage.a_v_m_s2 > 1e-4 * r.one_p.a_v_m_s2);
+}
+
+#[test]
+fn engine_phases_mean_square_is_the_rss_of_single_engines() {
+    // (a) Over independent uniform phases E[a_v²] = Σ_e a_v,e² (cross terms vanish; exact on the
+    //     grid): 1e-12 relative. (b) All phases 0 is the synchronised seat-response value
+    //     (1e-12). (c) best ≤ RMS ≤ worst ≤ coherent bound Σ|w_e| (triangle inequality).
+    // (d) The worst is a local maximum: any single phase moved by ±1e-3 rad does not raise it.
+    // (e) a_v_at_phases equals the ISO evaluation of the phased line (independent route through
+    //     weighted_rms/vector_sum): 1e-12.
+    let (sys, engines) = load();
+    let flight = FlightCondition::transition();
+    let r = phase_sensitivity(&sys, &engines, &flight, 10.0, 12).unwrap();
+    assert!((r.rms_a_v_m_s2 - r.rss_single_a_v_m_s2).abs() <= 1e-12 * r.rss_single_a_v_m_s2);
+    let sr = seat_response(&sys, &engines, &flight, &[10.0]).unwrap();
+    assert!((r.synchronised.a_v_m_s2 - sr.a_v_m_s2[0]).abs() <= 1e-12 * sr.a_v_m_s2[0]);
+    assert!(r.best.a_v_m_s2 <= r.rms_a_v_m_s2);
+    assert!(r.rms_a_v_m_s2 <= r.worst.a_v_m_s2);
+    assert!(r.worst.a_v_m_s2 <= r.coherent_bound_a_v_m_s2 * (1.0 + 1e-12));
+    assert!(r.synchronised.a_v_m_s2 <= r.worst.a_v_m_s2 * (1.0 + 1e-12));
+    let w = weighted_engine_vectors(&sys, &engines, &flight, 10.0).unwrap();
+    let worst: Vec<f64> = r.worst.phases_deg.iter().map(|p| p.to_radians()).collect();
+    for e in 1..w.len() {
+        for d in [-1e-3, 1e-3] {
+            let mut p = worst.clone();
+            p[e] += d;
+            assert!(a_v_at_phases(&w, &p) <= r.worst.a_v_m_s2 * (1.0 + 1e-12));
+        }
+    }
+    let frf = engine_frf(&sys, &engines, &flight, &[10.0]).unwrap();
+    let factors = seat_comfort_factors().unwrap();
+    let phases = [0.0, 1.1, -2.3, 0.4];
+    let line = SpectralLine {
+        freq_hz: 10.0,
+        amplitude: std::array::from_fn(|i| {
+            frf.per_engine
+                .iter()
+                .zip(phases)
+                .map(|(h, p)| h[0][i] * Complex64::from_polar(flight.thrust_amplitude_n, p))
+                .sum()
+        }),
+    };
+    let iso = vector_sum(&weighted_rms(&[line], &factors).unwrap(), &factors.k);
+    let ours = a_v_at_phases(&w, &phases);
+    assert!((iso - ours).abs() <= 1e-12 * iso, "{iso} vs {ours}");
+}
+
+#[test]
+fn seat_map_at_the_pilot_station_is_the_seat_response_and_attaches_to_the_nearest_floor_node() {
+    // (a) The seat at its own station re-attaches to airframe/pilot_floor with zero offset and
+    //     gives seat_response's a_v at 10 Hz (a re-assembled copy of the same vehicle: 1e-9).
+    // (b) The nearest floor node of (−2.0, 0.45, 0.35) is pax_left_floor at distance 0, of
+    //     (−1.4, 0.3, 0.35) pilot_floor (0.4 m away) — plain Euclidean distance.
+    let s = spec();
+    let (sys, engines) = load();
+    let flight = FlightCondition::cruise();
+    let m = seat_map(&s, "pilot", "airframe", &[[-1.0, 0.33, 0.35]], &flight, 10.0).unwrap();
+    let l = &m.locations[0];
+    assert_eq!(l.attached_to, "airframe/pilot_floor");
+    assert!(l.offset_m < 1e-12);
+    let sr = seat_response(&sys, &engines, &flight, &[10.0]).unwrap();
+    assert!((l.a_v_m_s2 - sr.a_v_m_s2[0]).abs() <= 1e-9 * sr.a_v_m_s2[0]);
+    let (n, d) = nearest_airframe_node(&s, "airframe", [-2.0, 0.45, 0.35]).unwrap();
+    assert_eq!((n.as_str(), d), ("pax_left_floor", 0.0));
+    let (n, d) = nearest_airframe_node(&s, "airframe", [-1.4, 0.3, 0.35]).unwrap();
+    assert_eq!(n, "pilot_floor");
+    assert!((d - (0.4f64.powi(2) + 0.03f64.powi(2)).sqrt()).abs() < 1e-12);
+    assert!(seat_map(&s, "nobody", "airframe", &[[0.0; 3]], &flight, 10.0).is_err());
+}
+
+#[test]
+fn estimated_1p_thrust_scales_the_seat_response_linearly() {
+    // Linearity of the vehicle: replacing the paper's 160 N by the estimator's hub 1P thrust
+    // scales a_v by T_est/160 (1e-12 relative).
+    let (sys, engines) = load();
+    let flight = FlightCondition::cruise();
+    let loads = vibratory_loads(
+        &RotorSpec::xv15_like(),
+        &OperatingPoint {
+            airspeed_m_s: 60.0,
+            incidence_deg: flight.incidence_deg,
+            rotor_hz: 10.0,
+            thrust_n: 9000.0,
+            air_density_kg_m3: 1.225,
+        },
+    )
+    .unwrap();
+    let est = loads.apply_to(&flight);
+    assert_eq!(est.thrust_amplitude_n, loads.hub_1p_thrust_n);
+    let a = seat_response(&sys, &engines, &flight, &[10.0]).unwrap().a_v_m_s2[0];
+    let b = seat_response(&sys, &engines, &est, &[10.0]).unwrap().a_v_m_s2[0];
+    let want = a * loads.hub_1p_thrust_n / flight.thrust_amplitude_n;
+    assert!((b - want).abs() <= 1e-12 * want);
+}

@@ -7,8 +7,10 @@ use faer::Mat;
 use uam_comfort::analyses::seat_response::coupled_modes;
 use uam_comfort::dynamics::assembly::{assemble, rigid_body_coordinates};
 use uam_comfort::dynamics::linalg::skew;
-use uam_comfort::model::components::ReductionSpec;
-use uam_comfort::model::{ComponentSpec, SCENARIO_VERSION, VehicleSpec};
+use uam_comfort::model::components::{ModalNodeSpec, ModalSpec, ReductionSpec};
+use uam_comfort::model::{
+    ComponentEntry, ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec,
+};
 use uam_comfort::presets::{self, PaperOptions, bo105};
 
 /// 6 × 6 rigid-body mass matrix about `p` of a body of mass m, CG c, inertia about the CG I:
@@ -54,21 +56,54 @@ fn vehicle_rigid_mass_matrix_is_the_sum_of_its_parts() {
                 if let ComponentSpec::Beam(b) = &mut model {
                     b.reduction = ReductionSpec::None;
                 }
+                let mut components = vec![ComponentEntry {
+                    name: c.name.clone(),
+                    model: model.clone(),
+                }];
+                let mut connections = vec![];
+                // A seat's floor node is massless: alone it would be a mechanism, so it rides
+                // on a known 1 kg carrier body whose rigid mass is subtracted again.
+                let mut carrier = None;
+                if let ComponentSpec::Seat(seat) = &model {
+                    let f = seat.floor_position_m;
+                    let i1 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+                    components.push(ComponentEntry {
+                        name: "carrier".into(),
+                        model: ComponentSpec::Modal(ModalSpec {
+                            free: true,
+                            mass_kg: 1.0,
+                            cg_m: f,
+                            inertia_kg_m2: i1,
+                            reference_point_m: None,
+                            nodes: vec![ModalNodeSpec {
+                                name: "floor".into(),
+                                position_m: f,
+                            }],
+                            modes: vec![],
+                        }),
+                    });
+                    connections.push(ConnectionSpec::Rigid {
+                        master: "carrier/floor".into(),
+                        slave: format!("{}/floor", c.name),
+                    });
+                    carrier = Some(rigid_mass(1.0, f, i1, p));
+                }
                 let alone = VehicleSpec {
                     version: SCENARIO_VERSION,
                     title: String::new(),
-                    components: vec![uam_comfort::model::ComponentEntry {
-                        name: c.name.clone(),
-                        model,
-                    }],
-                    connections: vec![],
+                    components,
+                    connections,
                     bases: vec![],
                     inputs: vec![],
                     outputs: vec![],
                 };
                 let s = assemble(&alone).unwrap().system;
                 let ph = rigid_body_coordinates(&s, p).unwrap();
-                ph.transpose() * &s.mass * &ph
+                let r = ph.transpose() * &s.mass * &ph;
+                match carrier {
+                    Some(c) => r - c,
+                    None => r,
+                }
             }
         };
         sum += part;

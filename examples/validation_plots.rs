@@ -8,8 +8,8 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use uam_comfort::analyses::desync::{desync, desync_lines};
-use uam_comfort::analyses::seat_response::seat_comfort_factors;
 use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
+use uam_comfort::analyses::seat_response::seat_comfort_factors;
 use uam_comfort::analyses::seat_response::{CoupledMode, seat_response};
 use uam_comfort::analyses::seat_vs_floor::seat_vs_floor;
 use uam_comfort::analyses::speed_sweep::speed_sweep;
@@ -344,14 +344,41 @@ fn main() -> Res<()> {
     );
     p.log_x = true;
     p.log_y = true;
-    p.line(&freqs, &a.floor_weighted_z_m_s2, "#7f7f7f", false, "floor (Wan-Schimmels pilot)");
-    p.line(&freqs, &a.seat_weighted_z_m_s2, COLORS[0], false, "seat pad, Wan-Schimmels (series)");
-    p.line(&freqs, &c.seat_weighted_z_m_s2, COLORS[2], true, "seat pad, cushion replaces k1");
-    p.line(&freqs, &b.seat_weighted_z_m_s2, COLORS[1], false, "seat pad, rigid pilot");
+    p.line(
+        &freqs,
+        &a.floor_weighted_z_m_s2,
+        "#7f7f7f",
+        false,
+        "floor (Wan-Schimmels pilot)",
+    );
+    p.line(
+        &freqs,
+        &a.seat_weighted_z_m_s2,
+        COLORS[0],
+        false,
+        "seat pad, Wan-Schimmels (series)",
+    );
+    p.line(
+        &freqs,
+        &c.seat_weighted_z_m_s2,
+        COLORS[2],
+        true,
+        "seat pad, cushion replaces k1",
+    );
+    p.line(
+        &freqs,
+        &b.seat_weighted_z_m_s2,
+        COLORS[1],
+        false,
+        "seat pad, rigid pilot",
+    );
     p.vline(7.87, "#d62728", "paper 7.87 Hz (human)", 0);
     p.vline(47.5, "#d62728", "paper 47.5 Hz (human)", 0);
     p.write(&dir, "validation-fig8.svg")?;
-    println!("\n## Fig. 8: SEAT at 10 Hz: biodynamic {:.4}, rigid pilot {:.4}, cushion-replace {:.4}", a.seat_value, b.seat_value, c.seat_value);
+    println!(
+        "\n## Fig. 8: SEAT at 10 Hz: biodynamic {:.4}, rigid pilot {:.4}, cushion-replace {:.4}",
+        a.seat_value, b.seat_value, c.seat_value
+    );
     for f in [7.87, 12.4, 19.2, 34.0, 47.5] {
         let sa = seat_vs_floor(&sys, &engines, &cruise, &[f], 10.0)?;
         let sb = seat_vs_floor(&rigid, &rigid_engines, &cruise, &[f], 10.0)?;
@@ -404,7 +431,9 @@ fn main() -> Res<()> {
                 .map(|i| {
                     let s: f64 = ls
                         .iter()
-                        .map(|l| fac.k[i] * fac.weighting[i].magnitude(l.freq_hz) * l.amplitude[i].norm())
+                        .map(|l| {
+                            fac.k[i] * fac.weighting[i].magnitude(l.freq_hz) * l.amplitude[i].norm()
+                        })
                         .sum();
                     s * s / 2.0
                 })
@@ -425,9 +454,12 @@ fn main() -> Res<()> {
     }
     p.hline(sync, "black", "synchronised a_v");
     p.hline(LIMIT_M_S2, "#d62728", "comfort limit 0.03 g");
-    p.legend.push(("a_v: hollow −δ, filled +δ".into(), COLORS[0].into(), false));
-    p.legend.push(("beating MTVV (1 s)".into(), COLORS[4].into(), false));
-    p.legend.push(("in-phase envelope".into(), COLORS[2].into(), false));
+    p.legend
+        .push(("a_v: hollow −δ, filled +δ".into(), COLORS[0].into(), false));
+    p.legend
+        .push(("beating MTVV (1 s)".into(), COLORS[4].into(), false));
+    p.legend
+        .push(("in-phase envelope".into(), COLORS[2].into(), false));
     p.write(&dir, "validation-fig11-12.svg")?;
 
     // Speed sweep with crossings (beyond the paper).
@@ -441,10 +473,21 @@ fn main() -> Res<()> {
         (1e-2, 1.0),
     );
     p.log_y = true;
-    p.line(&speeds, &sw.one_p_a_v_m_s2, COLORS[0], false, "a_v, 1P 160 N");
+    p.line(
+        &speeds,
+        &sw.one_p_a_v_m_s2,
+        COLORS[0],
+        false,
+        "a_v, 1P 160 N",
+    );
     p.hline(LIMIT_M_S2, "#d62728", "0.03 g");
     for (i, cr) in sw.crossings.iter().enumerate() {
-        p.vline(cr.speed_hz, "#555", &format!("{:.2} {}", cr.mode_hz, cr.label), i % 2);
+        p.vline(
+            cr.speed_hz,
+            "#555",
+            &format!("{:.2} {}", cr.mode_hz, cr.label),
+            i % 2,
+        );
     }
     p.write(&dir, "validation-speed-sweep.svg")?;
     println!("\n## speed sweep peaks (cruise)");

@@ -102,7 +102,13 @@ fn studies_json_has_their_invariants() {
     assert!((t * t - a * a - b * b).abs() <= 1e-12 * t * t);
     assert_eq!(v["blade_passage"]["freq_hz"].as_f64().unwrap(), 30.0);
     let v = json(&[
-        "seat-map", PAPER, "--at", "-1,0.33,0.35", "--at", "-2,-0.45,0.35", "--json",
+        "seat-map",
+        PAPER,
+        "--at",
+        "-1,0.33,0.35",
+        "--at",
+        "-2,-0.45,0.35",
+        "--json",
     ]);
     let locs = v["locations"].as_array().unwrap();
     assert_eq!(locs.len(), 2);

@@ -2,7 +2,7 @@
 //! on the paper preset, each against an independent fact: the seat-response route, the
 //! mean-square identity of random phases, a time-domain synthesis, linearity.
 
-#![allow(clippy::unwrap_used, clippy::expect_used)]
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::needless_range_loop)]
 
 use num_complex::Complex64;
 use uam_comfort::analyses::engine_frf;
@@ -98,7 +98,10 @@ fn blade_passage_line_adds_in_mean_square_as_a_time_history_shows() {
     for i in 0..3 {
         let rms = (series[i].iter().map(|x| x * x).sum::<f64>() / series[i].len() as f64).sqrt();
         let want = r.total_a_w_m_s2[i];
-        assert!((rms - want).abs() <= 1e-9 * want, "axis {i}: {rms} vs {want}");
+        assert!(
+            (rms - want).abs() <= 1e-9 * want,
+            "axis {i}: {rms} vs {want}"
+        );
     }
     // the blade-passage line matters: with 400 N at 30 Hz it is not negligible against 1P
     assert!(r.blade_passage.a_v_m_s2 > 1e-4 * r.one_p.a_v_m_s2);
@@ -158,7 +161,15 @@ fn seat_map_at_the_pilot_station_is_the_seat_response_and_attaches_to_the_neares
     let s = spec();
     let (sys, engines) = load();
     let flight = FlightCondition::cruise();
-    let m = seat_map(&s, "pilot", "airframe", &[[-1.0, 0.33, 0.35]], &flight, 10.0).unwrap();
+    let m = seat_map(
+        &s,
+        "pilot",
+        "airframe",
+        &[[-1.0, 0.33, 0.35]],
+        &flight,
+        10.0,
+    )
+    .unwrap();
     let l = &m.locations[0];
     assert_eq!(l.attached_to, "airframe/pilot_floor");
     assert!(l.offset_m < 1e-12);
@@ -191,8 +202,12 @@ fn estimated_1p_thrust_scales_the_seat_response_linearly() {
     .unwrap();
     let est = loads.apply_to(&flight);
     assert_eq!(est.thrust_amplitude_n, loads.hub_1p_thrust_n);
-    let a = seat_response(&sys, &engines, &flight, &[10.0]).unwrap().a_v_m_s2[0];
-    let b = seat_response(&sys, &engines, &est, &[10.0]).unwrap().a_v_m_s2[0];
+    let a = seat_response(&sys, &engines, &flight, &[10.0])
+        .unwrap()
+        .a_v_m_s2[0];
+    let b = seat_response(&sys, &engines, &est, &[10.0])
+        .unwrap()
+        .a_v_m_s2[0];
     let want = a * loads.hub_1p_thrust_n / flight.thrust_amplitude_n;
     assert!((b - want).abs() <= 1e-12 * want);
 }

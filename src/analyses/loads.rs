@@ -181,8 +181,8 @@ pub fn vibratory_loads(
     let lambda = lambda_c + lambda_i;
     let sa = rotor.solidity * rotor.lift_slope_per_rad;
     let tw = rotor.twist_rad;
-    let theta = (2.0 * c_t / sa + lambda / 2.0 - tw * (0.25 + mu * mu / 4.0))
-        / (1.0 / 3.0 + mu * mu / 2.0);
+    let theta =
+        (2.0 * c_t / sa + lambda / 2.0 - tw * (0.25 + mu * mu / 4.0)) / (1.0 / 3.0 + mu * mu / 2.0);
     // per blade: T_1P,b = ½ρca μΩR·ΩR²(θ₀ + 2θ_tw/3 − λ), c = σπR/N_b
     let chord = rotor.solidity * PI * r / rotor.blades as f64;
     let blade_1p = 0.5
@@ -316,7 +316,10 @@ mod tests {
                 s1 += 2.0 * hub * psi.sin() / n as f64;
             }
             let want = eps * l.blade_1p_thrust_n;
-            assert!((s1 - want).abs() < 1e-9 * l.blade_1p_thrust_n, "{s1} {want}");
+            assert!(
+                (s1 - want).abs() < 1e-9 * l.blade_1p_thrust_n,
+                "{s1} {want}"
+            );
         }
         assert!((l.hub_1p_thrust_n - 0.05 * l.blade_1p_thrust_n).abs() < 1e-12 * l.hub_1p_thrust_n);
     }
@@ -368,8 +371,20 @@ mod tests {
     fn bad_inputs_are_rejected() {
         let rotor = RotorSpec::xv15_like();
         assert!(vibratory_loads(&rotor, &op(60.0, 95.0)).is_err());
-        assert!(vibratory_loads(&rotor, &OperatingPoint { thrust_n: 0.0, ..op(60.0, 10.0) }).is_err());
-        let one = RotorSpec { blades: 1, ..RotorSpec::xv15_like() };
+        assert!(
+            vibratory_loads(
+                &rotor,
+                &OperatingPoint {
+                    thrust_n: 0.0,
+                    ..op(60.0, 10.0)
+                }
+            )
+            .is_err()
+        );
+        let one = RotorSpec {
+            blades: 1,
+            ..RotorSpec::xv15_like()
+        };
         assert!(vibratory_loads(&one, &op(60.0, 10.0)).is_err());
     }
 }

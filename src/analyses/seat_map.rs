@@ -15,9 +15,9 @@
 //! The seat adds its mass where it is placed, so each point is a different vehicle (as moving the
 //! seat would be); the wing reductions are reused between points ([`Assembler`] cache).
 
+use super::AnalysesError;
 use super::flight::{FlightCondition, all_engines_input, engine_nodes};
 use super::harmonics::{check_positive, comfort_of};
-use super::AnalysesError;
 use crate::dynamics::assembly::Assembler;
 use crate::dynamics::frf::frf_fast;
 use crate::dynamics::state_space::{Axis, Output, build_state_space};
@@ -76,13 +76,17 @@ pub fn nearest_airframe_node(
         .ok_or_else(|| {
             AnalysesError::InvalidParameter(format!("no modal component named '{airframe}'"))
         })?;
-    let floor: Vec<_> = nodes.iter().filter(|n| n.name.ends_with("_floor")).collect();
+    let floor: Vec<_> = nodes
+        .iter()
+        .filter(|n| n.name.ends_with("_floor"))
+        .collect();
     let candidates: Vec<_> = if floor.is_empty() {
         nodes.iter().collect()
     } else {
         floor
     };
-    let dist = |q: Vec3| ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt();
+    let dist =
+        |q: Vec3| ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt();
     candidates
         .into_iter()
         .map(|n| (n.name.clone(), dist(n.position_m)))
@@ -121,7 +125,10 @@ pub fn move_seat(
     let master = format!("{airframe}/{node}");
     let mut found = false;
     for c in &mut out.connections {
-        if let ConnectionSpec::Rigid { master: m, slave: s } = c
+        if let ConnectionSpec::Rigid {
+            master: m,
+            slave: s,
+        } = c
             && *s == slave
         {
             *m = master.clone();
@@ -155,7 +162,8 @@ pub fn seat_map(
     for &p in points {
         let (moved, attached_to, offset_m) = move_seat(spec, seat, airframe, p)?;
         let sys = assembler.assemble(&moved)?.system;
-        let outputs = [Axis::X, Axis::Y, Axis::Z].map(|a| Output::acceleration(seat, "seat_pad", a));
+        let outputs =
+            [Axis::X, Axis::Y, Axis::Z].map(|a| Output::acceleration(seat, "seat_pad", a));
         let ss = build_state_space(&sys, &[all_engines_input(&engines, flight)], &outputs)?;
         let (frf, _) = frf_fast(&ss, &[speed_hz])?;
         let line = SpectralLine {

@@ -53,7 +53,9 @@ fn positive(option: &str, v: f64) -> Result<(), UserError> {
     if v.is_finite() && v > 0.0 {
         Ok(())
     } else {
-        Err(UserError(format!("{option}: must be finite and > 0, got {v}")))
+        Err(UserError(format!(
+            "{option}: must be finite and > 0, got {v}"
+        )))
     }
 }
 

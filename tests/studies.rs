@@ -211,3 +211,54 @@ fn estimated_1p_thrust_scales_the_seat_response_linearly() {
     let want = a * loads.hub_1p_thrust_n / flight.thrust_amplitude_n;
     assert!((b - want).abs() <= 1e-12 * want);
 }
+
+#[test]
+fn moved_seat_floor_follows_its_airframe_node_rigidly() {
+    // The documented attachment: a seat at p re-attached to the nearest floor node n moves as the
+    // rigid extension of n, a_floor = a_n + α_n × (p − n) (linear kinematics, exact). Checked on
+    // the moved vehicle's FRF at 4 and 10 Hz from the node's translations and rotations: 1e-9 of
+    // the largest term.
+    use uam_comfort::analyses::flight::all_engines_input;
+    use uam_comfort::analyses::seat_map::move_seat;
+    use uam_comfort::dynamics::frf::frf_fast;
+    use uam_comfort::dynamics::state_space::{Axis, Output, build_state_space};
+    let s = spec();
+    let p = [-1.5, 0.45, 0.35];
+    let (moved, node, d) = move_seat(&s, "pilot", "airframe", p).unwrap();
+    assert_eq!(node, "airframe/pax_left_floor");
+    assert!((d - 0.5).abs() < 1e-12);
+    let n = [-2.0, 0.45, 0.35];
+    let r = [p[0] - n[0], p[1] - n[1], p[2] - n[2]];
+    let sys = assemble(&moved).unwrap().system;
+    let mut outputs: Vec<Output> = [Axis::X, Axis::Y, Axis::Z]
+        .iter()
+        .map(|&a| Output::acceleration("pilot", "floor", a))
+        .collect();
+    for a in [Axis::X, Axis::Y, Axis::Z, Axis::Rx, Axis::Ry, Axis::Rz] {
+        outputs.push(Output::acceleration("airframe", "pax_left_floor", a));
+    }
+    let engines = engine_nodes(&moved);
+    let ss = build_state_space(
+        &sys,
+        &[all_engines_input(&engines, &FlightCondition::cruise())],
+        &outputs,
+    )
+    .unwrap();
+    let (frf, _) = frf_fast(&ss, &[4.0, 10.0]).unwrap();
+    for k in 0..2 {
+        let g = |o: usize| frf.get(k, o, 0);
+        let (u, al) = ([g(3), g(4), g(5)], [g(6), g(7), g(8)]);
+        let cross = [
+            al[1] * r[2] - al[2] * r[1],
+            al[2] * r[0] - al[0] * r[2],
+            al[0] * r[1] - al[1] * r[0],
+        ];
+        let scale = (0..3)
+            .map(|i| u[i].norm() + cross[i].norm())
+            .fold(0.0, f64::max);
+        for i in 0..3 {
+            let want = u[i] + cross[i];
+            assert!((g(i) - want).norm() <= 1e-9 * scale, "k={k} axis {i}");
+        }
+    }
+}

@@ -9,6 +9,7 @@ mod dynamics;
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod report;
+mod studies;
 
 #[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};
@@ -41,6 +42,18 @@ enum Command {
     Desync(analyses::DesyncArgs),
     /// Comfort verdict per flight condition and occupant (the scenario's operation).
     Report(report::ReportArgs),
+    /// Seat pad vs floor (z) and the SEAT value (paper Fig. 8).
+    SeatVsFloor(studies::SeatVsFloorArgs),
+    /// Comfort value over a sweep of the rotor speed, with mode crossings (Campbell-like).
+    SpeedSweep(studies::SpeedSweepArgs),
+    /// Best, worst and average comfort over the engines' relative phases.
+    Phases(studies::PhasesArgs),
+    /// 1P plus the N_b/rev blade-passage line.
+    BladePassage(studies::BladePassageArgs),
+    /// Comfort value with the seat moved over floor points.
+    SeatMap(studies::SeatMapArgs),
+    /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
+    VibratoryLoads(studies::VibratoryLoadsArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -67,6 +80,12 @@ fn main() -> std::process::ExitCode {
         Command::SeatResponse(args) => analyses::seat_response_cmd(&args),
         Command::Desync(args) => analyses::desync_cmd(&args),
         Command::Report(args) => report::report_cmd(&args),
+        Command::SeatVsFloor(args) => studies::seat_vs_floor_cmd(&args),
+        Command::SpeedSweep(args) => studies::speed_sweep_cmd(&args),
+        Command::Phases(args) => studies::phases_cmd(&args),
+        Command::BladePassage(args) => studies::blade_passage_cmd(&args),
+        Command::SeatMap(args) => studies::seat_map_cmd(&args),
+        Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
     };
     match result {
         Ok(text) => {

@@ -53,6 +53,9 @@ pub struct AppStateReport {
     pub pixels_per_point: f32,
     /// Rectangles of clickable widgets and of the wgpu view, by name.
     pub widgets: BTreeMap<String, WidgetRect>,
+    /// The 3-D mode viewer's state (selected mode, phase, MSAA, fallbacks).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mode_viewer: Option<crate::app::view::ModeViewReport>,
 }
 
 /// Publishes the report (web: the export and the hidden element; native: nothing).

@@ -31,19 +31,23 @@ pub struct UamComfortApp {
     pub view_ready: bool,
     /// Screen rectangles of the widgets the browser test clicks, in egui points.
     pub widget_rects: Vec<(String, WidgetRect)>,
+    /// The 3-D mode viewer (the paper vehicle until the app loads scenarios).
+    pub mode_viewer: view::ModeViewer,
 }
 
 impl UamComfortApp {
     /// Creates the app; builds the wgpu pipeline once when eframe runs on wgpu.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
+        let mut mode_viewer = view::ModeViewer::new();
         let (backend, view_ready) = match cc.wgpu_render_state.as_ref() {
             Some(rs) => {
-                view::install(rs);
+                mode_viewer.set_gpu_status(Some(view::install(rs)));
                 (backend_name(rs.adapter.get_info().backend), true)
             }
             None => ("none".to_owned(), false),
         };
+        load_paper_vehicle(&mut mode_viewer);
         Self {
             freq_hz: 4.0,
             weighting: Weighting::Wk,
@@ -51,6 +55,7 @@ impl UamComfortApp {
             backend,
             view_ready,
             widget_rects: Vec::new(),
+            mode_viewer,
         }
     }
 
@@ -72,6 +77,7 @@ impl UamComfortApp {
             weighting_magnitude: self.weighting_magnitude(),
             pixels_per_point,
             widgets: self.widget_rects.iter().cloned().collect(),
+            mode_viewer: Some(self.mode_viewer.report()),
         }
     }
 
@@ -145,6 +151,24 @@ impl UamComfortApp {
     }
 }
 
+/// Loads the paper's vehicle (`assets/scenarios/paper-uam.json`) into the viewer; a failure is
+/// logged and leaves the viewer empty (it then says "no model loaded").
+fn load_paper_vehicle(viewer: &mut view::ModeViewer) {
+    let json = include_str!("../../assets/scenarios/paper-uam.json");
+    let result = serde_json::from_str::<crate::model::VehicleSpec>(json)
+        .map_err(|e| e.to_string())
+        .and_then(|spec| {
+            let asm = crate::dynamics::assembly::assemble(&spec).map_err(|e| e.to_string())?;
+            let modes = crate::dynamics::modes::modal_analysis(&asm.system, &Default::default())
+                .map_err(|e| e.to_string())?;
+            viewer.set_model(&asm.system, &spec, &modes);
+            Ok(())
+        });
+    if let Err(e) = result {
+        log::error!("paper vehicle: {e}");
+    }
+}
+
 /// Axis label for a log10-frequency grid mark: "0.1", "1", "10", "100" at decades.
 fn format_log_hz(log10_hz: f64) -> String {
     let f = 10f64.powf(log10_hz);
@@ -189,10 +213,13 @@ impl eframe::App for UamComfortApp {
             self.widget_rects
                 .push(("plot".to_owned(), plot_rect.into()));
             ui.separator();
-            let time_s = ui.input(|i| i.time);
-            let rect = view::mode_view_ui(ui, self.view_ready, time_s);
-            self.widget_rects
-                .push(("mode_view".to_owned(), rect.into()));
+            self.mode_viewer.ui(ui);
+            self.widget_rects.extend(
+                self.mode_viewer
+                    .widget_rects()
+                    .iter()
+                    .map(|(name, r)| (name.clone(), (*r).into())),
+            );
         });
         self.frame_count += 1;
         hook::publish(&self.report(ui.ctx().pixels_per_point()));

@@ -1,37 +1,760 @@
-//! The central wgpu view, wired into egui through a paint callback.
+//! The 3-D mode viewer: egui glue around the renderer (`crate::render`).
+//!
+//! [`ModeViewer`] is the one entry point: [`ModeViewer::set_model`] when the model changes (builds
+//! the scene and the mode list; cheap enough, but not per frame), optionally
+//! [`ModeViewer::set_operating_shape`] for a forced-response operating deflection shape, then
+//! [`ModeViewer::ui`] every frame. [`install`] creates the GPU resources once per device.
+//!
+//! Per frame the CPU only re-expands the nodal motion at the current phase to vertex positions
+//! (`render::scene`) and the GPU buffers are rewritten; nothing is re-solved.
 
-use crate::render::geometry::{self, Vertex};
-use crate::render::mode_view::{ModeViewRenderer, Uniforms};
+use crate::dynamics::SecondOrderSystem;
+use crate::dynamics::complex_modes::{complex_mode, pole_from};
+use crate::dynamics::modes::ModalAnalysis;
+use crate::model::VehicleSpec;
+use crate::render::camera::{OrbitCamera, ViewPreset};
+use crate::render::colormap::{colormap, colormap_u8};
+use crate::render::scene::{
+    GpuVertex, NodeShape, Scene, display_scale, displacement_at_phase, real_shapes,
+};
+use crate::render::vehicle_view::{FrameInput, MeshUniforms, VehicleRenderer, mesh_uniforms};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
+use num_complex::Complex64;
+use serde::Serialize;
+use std::sync::Arc;
 
-/// Builds the pipeline once and stores it in egui-wgpu's callback resources.
-pub fn install(render_state: &egui_wgpu::RenderState) {
-    let renderer = ModeViewRenderer::new(&render_state.device, render_state.target_format, 1);
+/// What the GPU set-up gave: sample count and any fallback taken.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct GpuStatus {
+    /// MSAA samples of the 3-D view (4, or 1 after a fallback).
+    pub samples: u32,
+    /// Fallbacks, shown in the view.
+    pub notes: Vec<String>,
+}
+
+/// Builds the pipelines once and stores them in egui-wgpu's callback resources.
+pub fn install(render_state: &egui_wgpu::RenderState) -> GpuStatus {
+    let renderer = VehicleRenderer::new(
+        &render_state.device,
+        Some(&render_state.adapter),
+        render_state.target_format,
+        1,
+    );
+    let status = GpuStatus {
+        samples: renderer.samples(),
+        notes: renderer.notes().to_vec(),
+    };
     render_state
         .renderer
         .write()
         .callback_resources
         .insert(renderer);
+    status
 }
 
-/// Paint callback: this frame's vertices and viewport.
-struct ModeViewCallback {
-    vertices: Vec<Vertex>,
-    uniforms: Uniforms,
+/// Which shape is animated.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ShapeKind {
+    /// The undamped (real) mode shape.
+    Undamped,
+    /// The damped complex mode shape (parts move with their own phase).
+    DampedComplex,
+    /// The operating deflection shape given by [`ModeViewer::set_operating_shape`].
+    Operating,
 }
 
-impl egui_wgpu::CallbackTrait for ModeViewCallback {
+impl ShapeKind {
+    fn name(self) -> &'static str {
+        match self {
+            Self::Undamped => "undamped mode",
+            Self::DampedComplex => "damped (complex) mode",
+            Self::Operating => "operating deflection shape",
+        }
+    }
+}
+
+/// One row of the mode list.
+#[derive(Clone, Debug)]
+struct ModeEntry {
+    index: usize,
+    frequency_hz: f64,
+    damping_ratio: Option<f64>,
+    damped_frequency_hz: Option<f64>,
+    label: String,
+    rigid: bool,
+    coords_shape: Vec<f64>,
+    node_shapes: Vec<NodeShape>,
+    /// Computed on first use.
+    damped: Option<Result<Vec<NodeShape>, String>>,
+}
+
+/// What the viewer publishes to the state hook.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct ModeViewReport {
+    /// Selected mode (0-based index of the modal analysis), if any.
+    pub selected_mode: Option<usize>,
+    /// Its undamped frequency, Hz.
+    pub frequency_hz: Option<f64>,
+    /// Its label.
+    pub label: Option<String>,
+    /// Which shape is animated.
+    pub kind: ShapeKind,
+    /// Animation phase, rad.
+    pub phase_rad: f64,
+    /// Whether the animation runs.
+    pub playing: bool,
+    /// Render vertices and triangles of the scene.
+    pub vertices: usize,
+    /// Triangles.
+    pub triangles: usize,
+    /// MSAA samples (None: no GPU).
+    pub samples: Option<u32>,
+    /// Fallback notes.
+    pub notes: Vec<String>,
+    /// Node under the cursor / picked (`component/node`).
+    pub picked_node: Option<String>,
+    /// Frames the view has drawn.
+    pub frames_drawn: u64,
+}
+
+/// The 3-D mode viewer widget.
+pub struct ModeViewer {
+    sys: Option<SecondOrderSystem>,
+    scene: Option<Arc<Scene>>,
+    indices: Arc<Vec<u32>>,
+    revision: u64,
+    modes: Vec<ModeEntry>,
+    operating: Option<(Vec<NodeShape>, f64)>,
+    selected: Option<usize>,
+    kind: ShapeKind,
+    /// Largest nodal translation drawn, as a share of the model size.
+    amplitude: f32,
+    /// Animation speed, cycles per second of screen time.
+    speed_hz: f32,
+    playing: bool,
+    phase_rad: f64,
+    last_time_s: Option<f64>,
+    camera: OrbitCamera,
+    fit_pending: bool,
+    hovered: Option<usize>,
+    picked: Option<usize>,
+    colors: Vec<[f32; 3]>,
+    color_key: Option<(u64, ShapeKind, Option<usize>)>,
+    shapes: Vec<NodeShape>,
+    /// Largest vertex amplitude of the active shape, in shape units (m per unit for ODS).
+    amp_max: f64,
+    status: String,
+    gpu: Option<GpuStatus>,
+    rects: Vec<(String, egui::Rect)>,
+    frames_drawn: u64,
+}
+
+impl Default for ModeViewer {
+    fn default() -> Self {
+        Self::new()
+    }
+}
+
+impl ModeViewer {
+    /// An empty viewer (no model, no GPU status until [`Self::set_gpu_status`]).
+    pub fn new() -> Self {
+        Self {
+            sys: None,
+            scene: None,
+            indices: Arc::new(Vec::new()),
+            revision: 0,
+            modes: Vec::new(),
+            operating: None,
+            selected: None,
+            kind: ShapeKind::Undamped,
+            amplitude: 0.06,
+            speed_hz: 0.5,
+            playing: true,
+            phase_rad: 0.0,
+            last_time_s: None,
+            camera: OrbitCamera::default(),
+            fit_pending: true,
+            hovered: None,
+            picked: None,
+            colors: Vec::new(),
+            color_key: None,
+            shapes: Vec::new(),
+            amp_max: 0.0,
+            status: String::new(),
+            gpu: None,
+            rects: Vec::new(),
+            frames_drawn: 0,
+        }
+    }
+
+    /// Records what [`install`] returned (`None`: no wgpu render state, the view says so).
+    pub fn set_gpu_status(&mut self, status: Option<GpuStatus>) {
+        self.gpu = status;
+    }
+
+    /// Sets the model: builds the scene from `spec` as assembled into `sys` and the mode list
+    /// from `modes` (computed for that `sys`). Selects the first elastic mode.
+    pub fn set_model(&mut self, sys: &SecondOrderSystem, spec: &VehicleSpec, modes: &ModalAnalysis) {
+        let scene = Scene::build(sys, spec);
+        self.indices = Arc::new(scene.indices.clone());
+        self.scene = Some(Arc::new(scene));
+        self.sys = Some(sys.clone());
+        self.revision += 1;
+        self.modes = modes
+            .modes
+            .iter()
+            .map(|m| ModeEntry {
+                index: m.index,
+                frequency_hz: m.frequency_hz,
+                damping_ratio: m.damping_ratio,
+                damped_frequency_hz: m.damped_frequency_hz,
+                label: m.label.clone(),
+                rigid: m.rigid_body,
+                coords_shape: m.shape.clone(),
+                node_shapes: real_shapes(&m.node_shapes),
+                damped: None,
+            })
+            .collect();
+        self.selected = self
+            .modes
+            .iter()
+            .position(|m| !m.rigid)
+            .or(if self.modes.is_empty() { None } else { Some(0) });
+        self.operating = None;
+        if self.kind == ShapeKind::Operating {
+            self.kind = ShapeKind::Undamped;
+        }
+        self.picked = None;
+        self.hovered = None;
+        self.color_key = None;
+        self.fit_pending = true;
+    }
+
+    /// Sets the operating deflection shape (complex nodal response per `sys.nodes` entry, m per
+    /// unit load, at `freq_hz`) and shows it.
+    pub fn set_operating_shape(&mut self, shape: Vec<[Complex64; 6]>, freq_hz: f64) {
+        self.operating = Some((shape, freq_hz));
+        self.kind = ShapeKind::Operating;
+        self.color_key = None;
+    }
+
+    /// Selected mode (position in the modal analysis' list).
+    pub fn selected_mode(&self) -> Option<usize> {
+        self.selected
+    }
+
+    /// Selects a mode (keeps the mode table of the app in sync); out of range is ignored.
+    pub fn select_mode(&mut self, index: usize) {
+        if index < self.modes.len() {
+            self.selected = Some(index);
+            if self.kind == ShapeKind::Operating {
+                self.kind = ShapeKind::Undamped;
+            }
+        }
+    }
+
+    /// Rectangles of the clickable parts (`mode_view`, `mode_row_<i>`, `view_<preset>`,
+    /// `view_fit`), in egui points, from the last frame.
+    pub fn widget_rects(&self) -> &[(String, egui::Rect)] {
+        &self.rects
+    }
+
+    /// The state for the hook.
+    pub fn report(&self) -> ModeViewReport {
+        let m = self.selected.and_then(|i| self.modes.get(i));
+        let scene = self.scene.as_deref();
+        ModeViewReport {
+            selected_mode: self.selected,
+            frequency_hz: m.map(|m| m.frequency_hz),
+            label: m.map(|m| m.label.clone()),
+            kind: self.kind,
+            phase_rad: self.phase_rad,
+            playing: self.playing,
+            vertices: scene.map_or(0, |s| s.vertices.len()),
+            triangles: scene.map_or(0, |s| s.indices.len() / 3),
+            samples: self.gpu.as_ref().map(|g| g.samples),
+            notes: self.gpu.as_ref().map(|g| g.notes.clone()).unwrap_or_default(),
+            picked_node: self
+                .picked
+                .or(self.hovered)
+                .and_then(|i| scene?.nodes.get(i))
+                .map(|n| n.path()),
+            frames_drawn: self.frames_drawn,
+        }
+    }
+
+    /// Refreshes `shapes`, `colors` and `amp_max` when the shape choice changed.
+    fn refresh_shape(&mut self) {
+        let key = (self.revision, self.kind, self.selected);
+        if self.color_key == Some(key) {
+            return;
+        }
+        self.color_key = Some(key);
+        self.status.clear();
+        let Some(scene) = self.scene.clone() else {
+            return;
+        };
+        let shapes = match self.kind {
+            ShapeKind::Operating => match &self.operating {
+                Some((s, _)) => s.clone(),
+                None => Vec::new(),
+            },
+            ShapeKind::Undamped => self
+                .selected
+                .and_then(|i| self.modes.get(i))
+                .map(|m| m.node_shapes.clone())
+                .unwrap_or_default(),
+            ShapeKind::DampedComplex => self.damped_shapes(),
+        };
+        let amps = scene.vertex_amplitudes(&shapes);
+        let max = amps.iter().copied().fold(0.0f32, f32::max);
+        self.amp_max = f64::from(max);
+        self.colors = amps
+            .iter()
+            .map(|&a| colormap(if max > 0.0 { a / max } else { 0.0 }))
+            .collect();
+        self.shapes = shapes;
+    }
+
+    /// The damped complex shape of the selected mode (computed once, cached); falls back to the
+    /// undamped shape with a status line when there is no matched pole.
+    fn damped_shapes(&mut self) -> Vec<NodeShape> {
+        let Some(i) = self.selected else {
+            return Vec::new();
+        };
+        let Some(sys) = self.sys.as_ref() else {
+            return Vec::new();
+        };
+        let Some(m) = self.modes.get_mut(i) else {
+            return Vec::new();
+        };
+        if m.damped.is_none() {
+            m.damped = Some(match (m.rigid, m.damped_frequency_hz, m.damping_ratio) {
+                (false, Some(f), Some(z)) => complex_mode(sys, pole_from(f, z), &m.coords_shape)
+                    .map(|c| c.node_shapes)
+                    .map_err(|e| e.to_string()),
+                (true, _, _) => Err("rigid-body mode: no damped pole".to_owned()),
+                _ => Err("no oscillatory pole matched (overdamped)".to_owned()),
+            });
+        }
+        match &m.damped {
+            Some(Ok(s)) => s.clone(),
+            Some(Err(e)) => {
+                self.status = format!("damped shape unavailable ({e}): showing the undamped shape");
+                m.node_shapes.clone()
+            }
+            None => m.node_shapes.clone(),
+        }
+    }
+
+    /// The viewer: controls, mode list and the 3-D view. Returns the 3-D view's response.
+    pub fn ui(&mut self, ui: &mut egui::Ui) -> egui::Response {
+        self.rects.clear();
+        self.controls_ui(ui);
+        self.legend_ui(ui);
+        let avail = ui.available_size();
+        let list_w = (avail.x * 0.3).clamp(170.0, 280.0);
+        let mut response = None;
+        ui.horizontal_top(|ui| {
+            ui.allocate_ui_with_layout(
+                egui::vec2(list_w, avail.y),
+                egui::Layout::top_down(egui::Align::Min),
+                |ui| self.mode_list_ui(ui),
+            );
+            response = Some(self.view_ui(ui));
+        });
+        match response {
+            Some(r) => r,
+            None => ui.response(),
+        }
+    }
+
+    fn controls_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal_wrapped(|ui| {
+            egui::ComboBox::from_id_salt("mode_view_kind")
+                .selected_text(self.kind.name())
+                .show_ui(ui, |ui| {
+                    ui.selectable_value(&mut self.kind, ShapeKind::Undamped, ShapeKind::Undamped.name());
+                    ui.selectable_value(
+                        &mut self.kind,
+                        ShapeKind::DampedComplex,
+                        ShapeKind::DampedComplex.name(),
+                    );
+                    ui.add_enabled_ui(self.operating.is_some(), |ui| {
+                        ui.selectable_value(
+                            &mut self.kind,
+                            ShapeKind::Operating,
+                            ShapeKind::Operating.name(),
+                        )
+                    });
+                });
+            ui.add(
+                egui::Slider::new(&mut self.amplitude, 0.0..=0.25)
+                    .text("amplitude")
+                    .custom_formatter(|v, _| format!("{:.0} %", v * 100.0)),
+            )
+            .on_hover_text("largest nodal motion drawn, as a share of the model size");
+            ui.add(
+                egui::Slider::new(&mut self.speed_hz, 0.05..=2.0)
+                    .logarithmic(true)
+                    .text("speed")
+                    .suffix(" cyc/s"),
+            );
+            let play = if self.playing { "⏸ pause" } else { "▶ play" };
+            if ui.button(play).clicked() {
+                self.playing = !self.playing;
+            }
+            if !self.playing {
+                ui.add(
+                    egui::DragValue::new(&mut self.phase_rad)
+                        .speed(0.05)
+                        .range(-std::f64::consts::TAU..=std::f64::consts::TAU)
+                        .prefix("φ = ")
+                        .suffix(" rad"),
+                );
+            }
+            ui.separator();
+            for p in ViewPreset::ALL {
+                let r = ui.button(p.name());
+                if r.clicked() {
+                    self.camera.set_preset(p);
+                    self.fit_pending = true;
+                }
+                self.rects.push((format!("view_{}", p.name()), r.rect));
+            }
+            let r = ui.button("fit");
+            if r.clicked() {
+                self.fit_pending = true;
+            }
+            self.rects.push(("view_fit".to_owned(), r.rect));
+        });
+    }
+
+    fn legend_ui(&mut self, ui: &mut egui::Ui) {
+        ui.horizontal(|ui| {
+            let what = match self.kind {
+                ShapeKind::Operating => match &self.operating {
+                    Some((_, f)) => format!("ODS at {f:.2} Hz, |u|"),
+                    None => "ODS, |u|".to_owned(),
+                },
+                _ => "|u| / max".to_owned(),
+            };
+            ui.label(what);
+            let (rect, _) = ui.allocate_exact_size(egui::vec2(140.0, 12.0), egui::Sense::hover());
+            let n = 28;
+            for k in 0..n {
+                let t0 = k as f32 / n as f32;
+                let x0 = rect.left() + t0 * rect.width();
+                let x1 = rect.left() + (k + 1) as f32 / n as f32 * rect.width();
+                let [r, g, b] = colormap_u8(t0 + 0.5 / n as f32);
+                ui.painter().rect_filled(
+                    egui::Rect::from_x_y_ranges(x0..=x1 + 0.5, rect.y_range()),
+                    0.0,
+                    egui::Color32::from_rgb(r, g, b),
+                );
+            }
+            ui.painter().rect_stroke(
+                rect,
+                0.0,
+                ui.visuals().widgets.noninteractive.bg_stroke,
+                egui::StrokeKind::Outside,
+            );
+            let hi = match self.kind {
+                ShapeKind::Operating => format!("{:.3} mm", self.amp_max * 1e3),
+                _ => "1".to_owned(),
+            };
+            ui.label(format!("0 … {hi}"));
+            if !self.status.is_empty() {
+                ui.colored_label(ui.visuals().warn_fg_color, &self.status);
+            }
+        });
+    }
+
+    fn mode_list_ui(&mut self, ui: &mut egui::Ui) {
+        ui.strong("Modes");
+        egui::ScrollArea::vertical()
+            .id_salt("mode_view_list")
+            .auto_shrink([false, false])
+            .show(ui, |ui| {
+                for (i, m) in self.modes.iter().enumerate() {
+                    let zeta = m
+                        .damping_ratio
+                        .map(|z| format!("ζ {:.1} %", z * 100.0))
+                        .unwrap_or_else(|| "ζ –".to_owned());
+                    let text = if m.rigid {
+                        format!("{:>2}  rigid body", m.index + 1)
+                    } else {
+                        format!(
+                            "{:>2}  {:.2} Hz  {zeta}\n     {}",
+                            m.index + 1,
+                            m.frequency_hz,
+                            m.label
+                        )
+                    };
+                    let selected = self.selected == Some(i) && self.kind != ShapeKind::Operating;
+                    let mut rich = egui::RichText::new(text).monospace();
+                    if m.rigid {
+                        rich = rich.weak();
+                    }
+                    let r = ui.selectable_label(selected, rich);
+                    if r.clicked() {
+                        self.selected = Some(i);
+                        if self.kind == ShapeKind::Operating {
+                            self.kind = ShapeKind::Undamped;
+                        }
+                    }
+                    self.rects.push((format!("mode_row_{i}"), r.rect));
+                }
+            });
+    }
+
+    fn view_ui(&mut self, ui: &mut egui::Ui) -> egui::Response {
+        let size = ui.available_size().max(egui::vec2(64.0, 64.0));
+        let (rect, response) = ui.allocate_exact_size(size, egui::Sense::click_and_drag());
+        self.rects.push(("mode_view".to_owned(), rect));
+        let visuals = ui.visuals().clone();
+        let painter = ui.painter_at(rect);
+        painter.rect_filled(rect, 4.0, visuals.extreme_bg_color);
+        let message = |text: &str, color: egui::Color32| {
+            painter.text(
+                rect.center(),
+                egui::Align2::CENTER_CENTER,
+                text,
+                egui::FontId::proportional(14.0),
+                color,
+            );
+        };
+        let Some(gpu) = self.gpu.clone() else {
+            message(
+                "3-D view unavailable: no wgpu render state",
+                visuals.warn_fg_color,
+            );
+            return response;
+        };
+        let Some(scene) = self.scene.clone() else {
+            message("no model loaded", visuals.weak_text_color());
+            return response;
+        };
+        self.refresh_shape();
+
+        // Time and phase.
+        let now = ui.input(|i| i.time);
+        if self.playing {
+            let dt = self.last_time_s.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
+            self.phase_rad = (self.phase_rad
+                + std::f64::consts::TAU * f64::from(self.speed_hz) * dt)
+                .rem_euclid(std::f64::consts::TAU);
+            ui.ctx().request_repaint();
+        }
+        self.last_time_s = Some(now);
+
+        // Camera input.
+        let aspect = rect.width() / rect.height().max(1.0);
+        let shift = ui.input(|i| i.modifiers.shift);
+        let delta = response.drag_delta();
+        if response.dragged_by(egui::PointerButton::Primary) && !shift {
+            self.camera.orbit(-delta.x * 0.01, delta.y * 0.01);
+        } else if response.dragged_by(egui::PointerButton::Secondary)
+            || response.dragged_by(egui::PointerButton::Middle)
+            || (response.dragged_by(egui::PointerButton::Primary) && shift)
+        {
+            self.camera.pan(delta.x, delta.y, rect.height());
+        }
+        if response.hovered() {
+            let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
+            if scroll != 0.0 {
+                self.camera.zoom((scroll * 0.003).exp());
+            }
+            if pinch != 1.0 {
+                self.camera.zoom(pinch);
+            }
+        }
+        if response.double_clicked() {
+            self.fit_pending = true;
+        }
+        if self.fit_pending
+            && let Some(b) = scene.bounds
+        {
+            // Leave room for the animated motion.
+            let pts: Vec<[f32; 3]> = scene.vertices.iter().map(|v| v.base).collect();
+            self.camera
+                .fit_points(&b, &pts, aspect, 1.05 + 2.0 * self.amplitude);
+            self.fit_pending = false;
+        }
+
+        // This frame's motion.
+        let scale = display_scale(&self.shapes, scene.size_m, self.amplitude);
+        let node_disp = displacement_at_phase(&self.shapes, self.phase_rad, scale);
+        let vertices: Vec<GpuVertex> = scene.deformed_vertices(&node_disp, &self.colors);
+
+        // Picking: the nearest node within 12 points of the pointer.
+        let node_pos = scene.node_positions(&node_disp);
+        let project = |p: [f32; 3]| {
+            self.camera
+                .project_px(p, rect.width(), rect.height())
+                .map(|q| egui::pos2(rect.left() + q[0], rect.top() + q[1]))
+        };
+        self.hovered = response.hover_pos().and_then(|hp| {
+            node_pos
+                .iter()
+                .enumerate()
+                .filter_map(|(i, &p)| project(p).map(|q| (i, q.distance(hp))))
+                .filter(|(_, d)| *d < 12.0)
+                .min_by(|a, b| a.1.total_cmp(&b.1))
+                .map(|(i, _)| i)
+        });
+        if response.clicked() {
+            self.picked = self.hovered;
+        }
+
+        let ppp = ui.ctx().pixels_per_point();
+        let size_px = [
+            (rect.width() * ppp).round().max(1.0) as u32,
+            (rect.height() * ppp).round().max(1.0) as u32,
+        ];
+        let bg = visuals.extreme_bg_color;
+        painter.add(egui_wgpu::Callback::new_paint_callback(
+            rect,
+            VehicleCallback {
+                vertices,
+                indices: self.indices.clone(),
+                revision: self.revision,
+                uniforms: mesh_uniforms(&self.camera, aspect),
+                background: [
+                    f64::from(bg.r()) / 255.0,
+                    f64::from(bg.g()) / 255.0,
+                    f64::from(bg.b()) / 255.0,
+                    1.0,
+                ],
+                size_px,
+            },
+        ));
+        self.frames_drawn += 1;
+
+        // Overlays: axis triad, hovered/picked node, fallback notes.
+        let (r, u) = self.camera.right_up();
+        let origin = egui::pos2(rect.left() + 34.0, rect.bottom() - 34.0);
+        for (k, (name, color)) in [
+            ("x", egui::Color32::from_rgb(220, 70, 60)),
+            ("y", egui::Color32::from_rgb(70, 170, 70)),
+            ("z", egui::Color32::from_rgb(70, 120, 230)),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let tip = origin + egui::vec2(r[k], -u[k]) * 24.0;
+            painter.line_segment([origin, tip], egui::Stroke::new(2.0, color));
+            painter.text(
+                tip,
+                egui::Align2::CENTER_CENTER,
+                name,
+                egui::FontId::proportional(12.0),
+                visuals.text_color(),
+            );
+        }
+        let highlight = visuals.selection.stroke.color;
+        for (i, strong) in [(self.picked, true), (self.hovered, false)] {
+            let Some(i) = i else { continue };
+            if let Some(q) = node_pos.get(i).and_then(|&p| project(p)) {
+                painter.circle_stroke(q, if strong { 7.0 } else { 5.0 }, egui::Stroke::new(2.0, highlight));
+            }
+        }
+        let info_node = self.hovered.or(self.picked);
+        if let Some(n) = info_node.and_then(|i| scene.nodes.get(i).map(|n| (i, n))) {
+            let (i, node) = n;
+            let text = self.node_info(i, &node.path(), node.position_m);
+            let galley = painter.layout_no_wrap(
+                text,
+                egui::FontId::monospace(12.0),
+                visuals.text_color(),
+            );
+            let pos = rect.left_top() + egui::vec2(8.0, 8.0);
+            painter.rect_filled(
+                egui::Rect::from_min_size(pos, galley.size()).expand(4.0),
+                3.0,
+                visuals.window_fill.gamma_multiply(0.92),
+            );
+            painter.galley(pos, galley, visuals.text_color());
+        }
+        let mut notes = gpu.notes.clone();
+        notes.extend(scene.notes.iter().cloned());
+        if !notes.is_empty() {
+            painter.text(
+                rect.left_bottom() + egui::vec2(70.0, -8.0),
+                egui::Align2::LEFT_BOTTOM,
+                notes.join("\n"),
+                egui::FontId::proportional(11.0),
+                visuals.warn_fg_color,
+            );
+        }
+        response.on_hover_text_at_pointer(
+            "drag: orbit · right/middle or shift-drag: pan · scroll/pinch: zoom · double-click: fit · click a node: pick",
+        )
+    }
+
+    /// "component/node" with its displacement amplitude and phase per axis (relative for a mode,
+    /// mm for an operating shape).
+    fn node_info(&self, i: usize, path: &str, pos: [f64; 3]) -> String {
+        let Some(s) = self.shapes.get(i) else {
+            return path.to_owned();
+        };
+        let (unit, f) = match self.kind {
+            ShapeKind::Operating => ("mm", 1e3),
+            _ => {
+                let m = crate::render::scene::max_translation_amplitude(&self.shapes);
+                ("rel.", if m > 0.0 { 1.0 / m } else { 0.0 })
+            }
+        };
+        let mut out = format!(
+            "{path}  at ({:.2}, {:.2}, {:.2}) m\n",
+            pos[0], pos[1], pos[2]
+        );
+        for (k, axis) in ["ux", "uy", "uz"].iter().enumerate() {
+            out.push_str(&format!(
+                "{axis} {:>8.4} {unit} ∠ {:>6.1}°\n",
+                s[k].norm() * f,
+                s[k].arg().to_degrees()
+            ));
+        }
+        out.trim_end().to_owned()
+    }
+}
+
+/// Paint callback: this frame's vertices, uniforms and target size.
+struct VehicleCallback {
+    vertices: Vec<GpuVertex>,
+    indices: Arc<Vec<u32>>,
+    revision: u64,
+    uniforms: MeshUniforms,
+    background: [f64; 4],
+    size_px: [u32; 2],
+}
+
+impl egui_wgpu::CallbackTrait for VehicleCallback {
     fn prepare(
         &self,
         device: &wgpu::Device,
         queue: &wgpu::Queue,
         _screen_descriptor: &egui_wgpu::ScreenDescriptor,
-        _egui_encoder: &mut wgpu::CommandEncoder,
+        egui_encoder: &mut wgpu::CommandEncoder,
         resources: &mut egui_wgpu::CallbackResources,
     ) -> Vec<wgpu::CommandBuffer> {
-        if let Some(renderer) = resources.get_mut::<ModeViewRenderer>() {
-            renderer.prepare(device, queue, &self.vertices, &self.uniforms);
+        if let Some(renderer) = resources.get_mut::<VehicleRenderer>() {
+            renderer.render_offscreen(
+                device,
+                queue,
+                egui_encoder,
+                &FrameInput {
+                    size_px: self.size_px,
+                    uniforms: self.uniforms,
+                    background: self.background,
+                    vertices: &self.vertices,
+                    indices: &self.indices,
+                    index_revision: self.revision,
+                },
+            );
         }
         Vec::new()
     }
@@ -42,38 +765,8 @@ impl egui_wgpu::CallbackTrait for ModeViewCallback {
         render_pass: &mut wgpu::RenderPass<'static>,
         resources: &egui_wgpu::CallbackResources,
     ) {
-        if let Some(renderer) = resources.get::<ModeViewRenderer>() {
-            renderer.paint(render_pass);
+        if let Some(renderer) = resources.get::<VehicleRenderer>() {
+            renderer.paint_blit(render_pass);
         }
     }
-}
-
-/// The animated view: a cantilever's first bending mode (stand-in until the assembled modes drive
-/// it). Returns the rectangle it occupies.
-pub fn mode_view_ui(ui: &mut egui::Ui, view_ready: bool, time_s: f64) -> egui::Rect {
-    let size = ui.available_size();
-    let (rect, _response) = ui.allocate_exact_size(size, egui::Sense::hover());
-    let background = ui.visuals().extreme_bg_color;
-    ui.painter().rect_filled(rect, 4.0, background);
-    if !view_ready {
-        ui.painter().text(
-            rect.center(),
-            egui::Align2::CENTER_CENTER,
-            "3-D view unavailable: no wgpu render state",
-            egui::FontId::proportional(14.0),
-            ui.visuals().warn_fg_color,
-        );
-        return rect;
-    }
-    // One cycle every 2 s; the phase is the only per-frame change, the shape is fixed.
-    let phase_rad = (time_s * std::f64::consts::PI) as f32;
-    let vertices = geometry::ribbon(geometry::cantilever_first_mode, 64, 0.6, phase_rad, 0.04);
-    let ppp = ui.ctx().pixels_per_point();
-    let uniforms = Uniforms::for_viewport(rect.width() * ppp, rect.height() * ppp);
-    ui.painter().add(egui_wgpu::Callback::new_paint_callback(
-        rect,
-        ModeViewCallback { vertices, uniforms },
-    ));
-    ui.ctx().request_repaint();
-    rect
 }

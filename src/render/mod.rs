@@ -1,13 +1,23 @@
-//! wgpu rendering (feature `app`): the central 3-D/2-D view drawn by our own pipelines.
+//! wgpu rendering (feature `app`): the 3-D mode view drawn by our own pipelines.
 //!
 //! Layering: this module knows wgpu and the CPU-side geometry, never egui widgets; the app wires
 //! it into egui through a paint callback (`crate::app::view`).
 //!
-//! - [`geometry`]: pure CPU geometry (vertices, colour map); unit-testable without a GPU.
-//! - [`mode_view`]: the pipeline, its buffers and the draw call.
+//! - [`camera`]: orbit camera maths (projection, orbit, pan, zoom, presets, fit) — pure.
+//! - [`colormap`]: the displacement colour map — pure.
+//! - [`scene`]: render geometry from the scenario and the expansion of nodal shapes to vertices,
+//!   the animation phase — pure.
+//! - [`vehicle_view`]: the GPU pipelines (off-screen, depth-tested, MSAA with fallback, and the
+//!   copy into egui's pass) and WGSL.
 //! - [`offscreen`]: render to a texture and read it back (native tests, screenshots).
+//! - [`geometry`], [`mode_view`]: the earlier 2-D ribbon stand-in (kept for its off-screen
+//!   pipeline test).
 
+pub mod camera;
+pub mod colormap;
 pub mod geometry;
 pub mod mode_view;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
+pub mod scene;
+pub mod vehicle_view;

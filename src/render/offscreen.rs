@@ -3,6 +3,7 @@
 
 use super::geometry::Vertex;
 use super::mode_view::{ModeViewRenderer, Uniforms};
+use super::vehicle_view::{FrameInput, VehicleRenderer};
 use eframe::egui_wgpu::wgpu;
 
 /// Why an off-screen render failed.
@@ -72,16 +73,6 @@ pub fn render_rgba(
         vertices,
         &Uniforms::for_viewport(width as f32, height as f32),
     );
-    // Rows of a texture-to-buffer copy are padded to 256 bytes.
-    let unpadded = width * 4;
-    let padded =
-        unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
-    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
-        label: Some("offscreen readback"),
-        size: u64::from(padded) * u64::from(height),
-        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
-        mapped_at_creation: false,
-    });
     let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
     {
         let [r, g, b, a] = background;
@@ -103,9 +94,50 @@ pub fn render_rgba(
         });
         renderer.paint(&mut pass);
     }
+    queue.submit([encoder.finish()]);
+    read_rgba(device, queue, &texture, width, height)
+}
+
+/// Renders one frame of the 3-D vehicle view off-screen with `renderer` and reads back the
+/// resolved colour (`width · height · 4` bytes, RGBA8, top row first).
+pub fn render_vehicle_rgba(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    renderer: &mut VehicleRenderer,
+    frame: &FrameInput<'_>,
+) -> Result<Vec<u8>, OffscreenError> {
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
+    renderer.render_offscreen(device, queue, &mut encoder, frame);
+    queue.submit([encoder.finish()]);
+    let texture = renderer
+        .resolved_texture()
+        .ok_or_else(|| OffscreenError::Readback("no target".to_owned()))?;
+    let size = texture.size();
+    read_rgba(device, queue, texture, size.width, size.height)
+}
+
+/// Copies an `Rgba8Unorm` texture into a buffer and maps it (rows unpadded).
+pub fn read_rgba(
+    device: &wgpu::Device,
+    queue: &wgpu::Queue,
+    texture: &wgpu::Texture,
+    width: u32,
+    height: u32,
+) -> Result<Vec<u8>, OffscreenError> {
+    // Rows of a texture-to-buffer copy are padded to 256 bytes.
+    let unpadded = width * 4;
+    let padded =
+        unpadded.div_ceil(wgpu::COPY_BYTES_PER_ROW_ALIGNMENT) * wgpu::COPY_BYTES_PER_ROW_ALIGNMENT;
+    let buffer = device.create_buffer(&wgpu::BufferDescriptor {
+        label: Some("offscreen readback"),
+        size: u64::from(padded) * u64::from(height),
+        usage: wgpu::BufferUsages::COPY_DST | wgpu::BufferUsages::MAP_READ,
+        mapped_at_creation: false,
+    });
+    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
     encoder.copy_texture_to_buffer(
         wgpu::TexelCopyTextureInfo {
-            texture: &texture,
+            texture,
             mip_level: 0,
             origin: wgpu::Origin3d::ZERO,
             aspect: wgpu::TextureAspect::All,

@@ -1,0 +1,246 @@
+//! Damped (complex) mode shapes of a [`SecondOrderSystem`] with non-proportional damping.
+//!
+//! A damped pole `λ` of `M ẍ + C ẋ + K x = 0` has a right eigenvector `ψ` of the quadratic pencil
+//! `Q(λ) ψ = (λ² M + λ C + K) ψ = 0`; with non-proportional `C` (seat dampers on a lightly damped
+//! airframe) `ψ` is complex: the parts move with different phases. Given the pole (from
+//! [`super::modes::modal_analysis`]) and the undamped shape `φ` as a start vector, inverse iteration
+//! on the pencil, `ψ ← Q(σ)⁻¹ Q′(σ) ψ` with `Q′(σ) = 2σ M + C` and `σ` the pole, converges to the
+//! eigenvector of the eigenvalue nearest `σ` (two steps are ample when `σ` is the computed pole;
+//! the residual is returned so callers can check). `ψ` is scaled so that its largest coordinate is
+//! real and positive (the phase reference).
+//!
+//! Massless coordinates need no special care: `Q(σ)` is regular for `σ` off the spectrum.
+
+use super::system::SecondOrderSystem;
+use num_complex::Complex64;
+
+/// A damped mode shape.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ComplexMode {
+    /// The pole used, 1/s.
+    pub eigenvalue: Complex64,
+    /// Shape in the system's coordinates (largest entry real, positive, unit).
+    pub shape: Vec<Complex64>,
+    /// `from_coords · shape` for each entry of `sys.nodes`.
+    pub node_shapes: Vec<[Complex64; 6]>,
+    /// `‖Q(λ) ψ‖ / (‖Q(λ)‖_F ‖ψ‖)`: 0 for an exact eigenvector.
+    pub relative_residual: f64,
+}
+
+/// Why a complex mode could not be computed.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ComplexModeError {
+    /// The start vector's length differs from the system's size.
+    #[error("start vector has {got} entries, the system has {expected} coordinates")]
+    Dimension { got: usize, expected: usize },
+    /// `Q(σ)` is exactly singular or the iteration produced non-finite numbers.
+    #[error("inverse iteration failed at pole {0}: singular or non-finite pencil")]
+    Singular(Complex64),
+}
+
+/// Pole `λ = ω(−ζ + j√(1−ζ²))` from a damped natural frequency `|λ|/2π` (Hz) and damping ratio.
+pub fn pole_from(frequency_hz: f64, damping_ratio: f64) -> Complex64 {
+    let w = 2.0 * std::f64::consts::PI * frequency_hz;
+    let z = damping_ratio.clamp(0.0, 1.0);
+    Complex64::new(-z * w, w * (1.0 - z * z).sqrt())
+}
+
+/// Solves `A x = b` in place by Gaussian elimination with partial pivoting (`a` row-major n×n).
+fn solve(mut a: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<Complex64>> {
+    for k in 0..n {
+        let p = (k..n).max_by(|&i, &j| a[i * n + k].norm().total_cmp(&a[j * n + k].norm()))?;
+        if a[p * n + k].norm() == 0.0 {
+            return None;
+        }
+        if p != k {
+            for c in 0..n {
+                a.swap(k * n + c, p * n + c);
+            }
+            b.swap(k, p);
+        }
+        let piv = a[k * n + k];
+        for i in k + 1..n {
+            let f = a[i * n + k] / piv;
+            if f == Complex64::new(0.0, 0.0) {
+                continue;
+            }
+            for c in k..n {
+                let akc = a[k * n + c];
+                a[i * n + c] -= f * akc;
+            }
+            let bk = b[k];
+            b[i] -= f * bk;
+        }
+    }
+    for k in (0..n).rev() {
+        let mut s = b[k];
+        for c in k + 1..n {
+            s -= a[k * n + c] * b[c];
+        }
+        b[k] = s / a[k * n + k];
+    }
+    b.iter().all(|v| v.is_finite()).then_some(b)
+}
+
+/// The damped mode shape at `pole`, starting from `start` (e.g. the undamped shape).
+pub fn complex_mode(
+    sys: &SecondOrderSystem,
+    pole: Complex64,
+    start: &[f64],
+) -> Result<ComplexMode, ComplexModeError> {
+    let n = sys.mass.nrows();
+    if start.len() != n {
+        return Err(ComplexModeError::Dimension {
+            got: start.len(),
+            expected: n,
+        });
+    }
+    let q_at = |s: Complex64| -> Vec<Complex64> {
+        let mut q = vec![Complex64::new(0.0, 0.0); n * n];
+        for i in 0..n {
+            for j in 0..n {
+                q[i * n + j] =
+                    s * s * sys.mass[(i, j)] + s * sys.damping[(i, j)] + sys.stiffness[(i, j)];
+            }
+        }
+        q
+    };
+    // σ a hair off the pole keeps Q(σ) regular when the pole is exact to round-off.
+    let sigma = pole * (1.0 + 1e-9);
+    let q = q_at(sigma);
+    let mut psi: Vec<Complex64> = start.iter().map(|&v| Complex64::new(v, 0.0)).collect();
+    for _ in 0..3 {
+        let mut rhs = vec![Complex64::new(0.0, 0.0); n];
+        for (i, r) in rhs.iter_mut().enumerate() {
+            for j in 0..n {
+                *r += (2.0 * sigma * sys.mass[(i, j)] + sys.damping[(i, j)]) * psi[j];
+            }
+        }
+        // A start vector with no M/C content (all massless and undamped) still needs a push.
+        if rhs.iter().all(|v| v.norm() == 0.0) {
+            rhs = psi.clone();
+        }
+        psi = solve(q.clone(), rhs, n).ok_or(ComplexModeError::Singular(pole))?;
+        let big = psi
+            .iter()
+            .copied()
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .ok_or(ComplexModeError::Singular(pole))?;
+        if big.norm() == 0.0 {
+            return Err(ComplexModeError::Singular(pole));
+        }
+        // Normalise: largest entry real, positive, unit.
+        let f = big.conj() / big.norm() / big.norm();
+        for v in &mut psi {
+            *v *= f;
+        }
+    }
+    let q = q_at(pole);
+    let qn = q.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+    let pn = psi.iter().map(|v| v.norm_sqr()).sum::<f64>().sqrt();
+    let mut rn = 0.0;
+    for i in 0..n {
+        let r: Complex64 = (0..n).map(|j| q[i * n + j] * psi[j]).sum();
+        rn += r.norm_sqr();
+    }
+    let relative_residual = rn.sqrt() / (qn * pn).max(f64::MIN_POSITIVE);
+    let node_shapes = sys
+        .nodes
+        .iter()
+        .map(|nd| {
+            let mut u = [Complex64::new(0.0, 0.0); 6];
+            for (k, uk) in u.iter_mut().enumerate() {
+                *uk = (0..n).map(|i| nd.from_coords[(k, i)] * psi[i]).sum();
+            }
+            u
+        })
+        .collect();
+    Ok(ComplexMode {
+        eigenvalue: pole,
+        shape: psi,
+        node_shapes,
+        relative_residual,
+    })
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+    use crate::dynamics::modes::{ModeOptions, modal_analysis};
+    use crate::model::VehicleSpec;
+
+    fn paper() -> SecondOrderSystem {
+        let json = include_str!("../../assets/scenarios/paper-uam.json");
+        let spec: VehicleSpec = serde_json::from_str(json).unwrap();
+        crate::dynamics::assembly::assemble(&spec).unwrap().system
+    }
+
+    /// For every damped elastic mode of the paper vehicle, the shape satisfies the quadratic
+    /// eigenproblem `(λ²M + λC + K)ψ = 0` at the state-space pole (an independent eigensolver:
+    /// the modal analysis' Hessenberg/QR of A) to a relative residual below 1e-8.
+    #[test]
+    fn paper_damped_shapes_solve_the_quadratic_eigenproblem() {
+        let sys = paper();
+        let ma = modal_analysis(&sys, &ModeOptions::default()).unwrap();
+        let mut checked = 0;
+        for m in ma.modes.iter().filter(|m| !m.rigid_body) {
+            let (Some(f), Some(z)) = (m.damped_frequency_hz, m.damping_ratio) else {
+                continue;
+            };
+            let cm = complex_mode(&sys, pole_from(f, z), &m.shape).unwrap();
+            assert!(
+                cm.relative_residual < 1e-8,
+                "mode {} ({:.3} Hz): residual {:e}",
+                m.index,
+                m.frequency_hz,
+                cm.relative_residual
+            );
+            assert_eq!(cm.node_shapes.len(), sys.nodes.len());
+            checked += 1;
+        }
+        assert!(checked >= 15, "{checked} modes checked");
+    }
+
+    /// Proportional damping `C = αM + βK` leaves the modes real: the damped shape is the
+    /// undamped one up to scale (every entry in phase), checked on a 3-DOF chain.
+    #[test]
+    fn proportional_damping_gives_real_shapes() {
+        use faer::Mat;
+        let m = Mat::from_fn(3, 3, |i, j| if i == j { [2.0, 1.0, 1.5][i] } else { 0.0 });
+        let k = Mat::from_fn(3, 3, |i, j| match (i, j) {
+            (0, 0) => 3000.0,
+            (1, 1) | (2, 2) => 2000.0,
+            (0, 1) | (1, 0) | (1, 2) | (2, 1) => -1000.0,
+            _ => 0.0,
+        });
+        let c = Mat::from_fn(3, 3, |i, j| 0.5 * m[(i, j)] + 2e-3 * k[(i, j)]);
+        let sys = SecondOrderSystem {
+            mass: m.clone(),
+            damping: c,
+            stiffness: k,
+            coords: Vec::new(),
+            mass_by_part: vec![("all".to_owned(), m)],
+            nodes: Vec::new(),
+            base: None,
+        };
+        let ma = modal_analysis(&sys, &ModeOptions::default()).unwrap();
+        for md in &ma.modes {
+            let cm = complex_mode(
+                &sys,
+                pole_from(md.damped_frequency_hz.unwrap(), md.damping_ratio.unwrap()),
+                &md.shape,
+            )
+            .unwrap();
+            assert!(cm.relative_residual < 1e-10);
+            let imax = (0..3)
+                .max_by(|&i, &j| md.shape[i].abs().total_cmp(&md.shape[j].abs()))
+                .unwrap();
+            let ratio = cm.shape[imax] / md.shape[imax];
+            for (psi, phi) in cm.shape.iter().zip(&md.shape) {
+                assert!(psi.im.abs() < 1e-9, "{psi}");
+                assert!((psi - ratio * phi).norm() < 1e-8, "{psi} vs {phi}");
+            }
+        }
+    }
+}

@@ -1,0 +1,457 @@
+//! Orbit camera for the 3-D mode view: pure maths, no GPU.
+//!
+//! The camera looks at `target` from `distance` along the direction given by `yaw_rad` (about the
+//! vehicle's z axis, from +x) and `pitch_rad` (elevation above the x-y plane):
+//! `eye = target + d (cos p cos y, cos p sin y, sin p)`, up = +z (vehicle frame: x forward, y left,
+//! z up). `clip_from_world = proj · view_from_world` with a right-handed look-at view and a
+//! perspective projection mapping depth to wgpu's 0…1 (near → 0).
+//!
+//! Matrices are column-major `[[f32; 4]; 4]` (`m[col][row]`), as WGSL's `mat4x4<f32>` expects.
+
+/// A 4×4 column-major matrix.
+pub type Mat4 = [[f32; 4]; 4];
+
+/// View presets of the toolbar.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ViewPreset {
+    /// From the right side (−y), nose to the right of the screen.
+    Side,
+    /// From above (+z), nose to the right, left wing up.
+    Top,
+    /// From ahead (+x), looking aft.
+    Front,
+    /// Isometric-like view from front-right-above.
+    Iso,
+}
+
+impl ViewPreset {
+    /// Every preset, in toolbar order.
+    pub const ALL: [ViewPreset; 4] = [Self::Side, Self::Top, Self::Front, Self::Iso];
+
+    /// Toolbar label.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Side => "side",
+            Self::Top => "top",
+            Self::Front => "front",
+            Self::Iso => "iso",
+        }
+    }
+
+    /// `(yaw, pitch)` in radians.
+    pub fn angles_rad(self) -> (f32, f32) {
+        use std::f32::consts::FRAC_PI_2;
+        match self {
+            Self::Side => (-FRAC_PI_2, 0.0),
+            Self::Top => (-FRAC_PI_2, MAX_PITCH_RAD),
+            Self::Front => (0.0, 0.0),
+            Self::Iso => (-0.75, 0.5),
+        }
+    }
+}
+
+/// Pitch is clamped just short of ±90° so that the up vector (+z) never aligns with the view
+/// direction.
+pub const MAX_PITCH_RAD: f32 = 1.5698;
+
+/// An orbit camera.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct OrbitCamera {
+    /// Point looked at, m.
+    pub target: [f32; 3],
+    /// Distance from eye to target, m (> 0).
+    pub distance_m: f32,
+    /// Azimuth of the eye about +z, from +x, rad.
+    pub yaw_rad: f32,
+    /// Elevation of the eye, rad, clamped to ±[`MAX_PITCH_RAD`].
+    pub pitch_rad: f32,
+    /// Vertical field of view, rad.
+    pub fov_y_rad: f32,
+}
+
+impl Default for OrbitCamera {
+    fn default() -> Self {
+        let (yaw_rad, pitch_rad) = ViewPreset::Iso.angles_rad();
+        Self {
+            target: [0.0; 3],
+            distance_m: 10.0,
+            yaw_rad,
+            pitch_rad,
+            fov_y_rad: 35f32.to_radians(),
+        }
+    }
+}
+
+fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
+}
+fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
+    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
+}
+fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
+}
+fn normalize(a: [f32; 3]) -> [f32; 3] {
+    let n = dot(a, a).sqrt();
+    if n > 0.0 {
+        [a[0] / n, a[1] / n, a[2] / n]
+    } else {
+        a
+    }
+}
+
+/// `a · b` for column-major matrices.
+pub fn mat_mul(a: &Mat4, b: &Mat4) -> Mat4 {
+    let mut out = [[0.0f32; 4]; 4];
+    for (c, col) in out.iter_mut().enumerate() {
+        for (r, v) in col.iter_mut().enumerate() {
+            *v = (0..4).map(|k| a[k][r] * b[c][k]).sum();
+        }
+    }
+    out
+}
+
+/// `m · (p, 1)`.
+pub fn transform_point(m: &Mat4, p: [f32; 3]) -> [f32; 4] {
+    let mut out = [0.0f32; 4];
+    for (r, v) in out.iter_mut().enumerate() {
+        *v = m[0][r] * p[0] + m[1][r] * p[1] + m[2][r] * p[2] + m[3][r];
+    }
+    out
+}
+
+/// Axis-aligned bounds, m.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Bounds {
+    /// Minimum corner.
+    pub min: [f32; 3],
+    /// Maximum corner.
+    pub max: [f32; 3],
+}
+
+impl Bounds {
+    /// Bounds of `points` (`None` if empty or not finite).
+    pub fn of(points: impl IntoIterator<Item = [f32; 3]>) -> Option<Self> {
+        let mut b: Option<Self> = None;
+        for p in points {
+            if !p.iter().all(|v| v.is_finite()) {
+                return None;
+            }
+            b = Some(match b {
+                None => Self { min: p, max: p },
+                Some(b) => Self {
+                    min: [b.min[0].min(p[0]), b.min[1].min(p[1]), b.min[2].min(p[2])],
+                    max: [b.max[0].max(p[0]), b.max[1].max(p[1]), b.max[2].max(p[2])],
+                },
+            });
+        }
+        b
+    }
+
+    /// Centre, m.
+    pub fn center(&self) -> [f32; 3] {
+        [
+            0.5 * (self.min[0] + self.max[0]),
+            0.5 * (self.min[1] + self.max[1]),
+            0.5 * (self.min[2] + self.max[2]),
+        ]
+    }
+
+    /// Radius of the enclosing sphere about the centre, m.
+    pub fn radius(&self) -> f32 {
+        0.5 * dot(sub(self.max, self.min), sub(self.max, self.min)).sqrt()
+    }
+}
+
+impl OrbitCamera {
+    /// Unit vector from target to eye.
+    pub fn back(&self) -> [f32; 3] {
+        let (sp, cp) = self.pitch_rad.sin_cos();
+        let (sy, cy) = self.yaw_rad.sin_cos();
+        [cp * cy, cp * sy, sp]
+    }
+
+    /// Eye position, m.
+    pub fn eye(&self) -> [f32; 3] {
+        let b = self.back();
+        let d = self.distance_m;
+        [
+            self.target[0] + d * b[0],
+            self.target[1] + d * b[1],
+            self.target[2] + d * b[2],
+        ]
+    }
+
+    /// Screen-right and screen-up unit vectors in the vehicle frame.
+    pub fn right_up(&self) -> ([f32; 3], [f32; 3]) {
+        let forward = self.back().map(|v| -v);
+        let right = normalize(cross(forward, [0.0, 0.0, 1.0]));
+        let up = cross(right, forward);
+        (right, up)
+    }
+
+    /// Near and far clip distances, m: generous around the target so that a fitted model is never
+    /// clipped.
+    pub fn near_far_m(&self) -> (f32, f32) {
+        let d = self.distance_m.max(1e-3);
+        (d * 0.02, d * 10.0)
+    }
+
+    /// Look-at view matrix (right-handed: the camera looks along −z of view space).
+    pub fn view_from_world(&self) -> Mat4 {
+        let eye = self.eye();
+        let (r, u) = self.right_up();
+        let b = self.back();
+        [
+            [r[0], u[0], b[0], 0.0],
+            [r[1], u[1], b[1], 0.0],
+            [r[2], u[2], b[2], 0.0],
+            [-dot(r, eye), -dot(u, eye), -dot(b, eye), 1.0],
+        ]
+    }
+
+    /// Perspective projection for `aspect = width / height`, depth 0 (near) … 1 (far).
+    pub fn clip_from_view(&self, aspect: f32) -> Mat4 {
+        let (n, f) = self.near_far_m();
+        let t = 1.0 / (0.5 * self.fov_y_rad).tan();
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        [
+            [t / aspect, 0.0, 0.0, 0.0],
+            [0.0, t, 0.0, 0.0],
+            [0.0, 0.0, f / (n - f), -1.0],
+            [0.0, 0.0, n * f / (n - f), 0.0],
+        ]
+    }
+
+    /// `clip_from_view · view_from_world`.
+    pub fn clip_from_world(&self, aspect: f32) -> Mat4 {
+        mat_mul(&self.clip_from_view(aspect), &self.view_from_world())
+    }
+
+    /// Projects a world point to normalised device coordinates `(x, y, depth)` (x right, y up,
+    /// −1…1 on screen, depth 0…1); `None` behind the eye.
+    pub fn project_ndc(&self, p: [f32; 3], aspect: f32) -> Option<[f32; 3]> {
+        let c = transform_point(&self.clip_from_world(aspect), p);
+        if c[3] <= 1e-6 {
+            return None;
+        }
+        Some([c[0] / c[3], c[1] / c[3], c[2] / c[3]])
+    }
+
+    /// Projects to pixels of a `width × height` viewport (origin top-left, y down).
+    pub fn project_px(&self, p: [f32; 3], width: f32, height: f32) -> Option<[f32; 2]> {
+        let ndc = self.project_ndc(p, width / height.max(1e-3))?;
+        Some([
+            (ndc[0] + 1.0) * 0.5 * width,
+            (1.0 - ndc[1]) * 0.5 * height,
+        ])
+    }
+
+    /// Orbits by `(d_yaw, d_pitch)` radians about the target (distance unchanged).
+    pub fn orbit(&mut self, d_yaw_rad: f32, d_pitch_rad: f32) {
+        self.yaw_rad = (self.yaw_rad + d_yaw_rad).rem_euclid(std::f32::consts::TAU);
+        self.pitch_rad = (self.pitch_rad + d_pitch_rad).clamp(-MAX_PITCH_RAD, MAX_PITCH_RAD);
+    }
+
+    /// Moves the target by a screen drag of `(dx, dy)` pixels in a viewport `height_px` tall, so
+    /// that the point under the cursor at the target's depth follows the cursor.
+    pub fn pan(&mut self, dx_px: f32, dy_px: f32, height_px: f32) {
+        let m_per_px =
+            2.0 * self.distance_m * (0.5 * self.fov_y_rad).tan() / height_px.max(1.0);
+        let (r, u) = self.right_up();
+        for k in 0..3 {
+            self.target[k] += m_per_px * (-dx_px * r[k] + dy_px * u[k]);
+        }
+    }
+
+    /// Zooms by `factor` (> 1 moves closer), distance clamped to a sane range.
+    pub fn zoom(&mut self, factor: f32) {
+        if factor.is_finite() && factor > 0.0 {
+            self.distance_m = (self.distance_m / factor).clamp(1e-3, 1e6);
+        }
+    }
+
+    /// Applies a preset's angles (target and distance unchanged).
+    pub fn set_preset(&mut self, preset: ViewPreset) {
+        let (y, p) = preset.angles_rad();
+        self.yaw_rad = y;
+        self.pitch_rad = p;
+    }
+
+    /// Centres on `bounds` and sets the distance so that all eight corners of the box project
+    /// inside the viewport with `margin` (1.1 = 10 % spare), keeping the view direction. For a
+    /// corner at `(x, y, z)` in view axes relative to the target (z towards the eye) the
+    /// pinhole condition `|x| / (d − z) ≤ tan(fov_x/2) / margin` (and the same in y) gives
+    /// `d ≥ z + margin |x| / tan(fov_x/2)`; the distance is the largest such bound. Every point
+    /// inside the box is then inside the view (the view frustum is convex).
+    pub fn fit(&mut self, bounds: &Bounds, aspect: f32, margin: f32) {
+        let corners: Vec<[f32; 3]> = (0..8)
+            .map(|i| {
+                [
+                    if i & 1 == 0 { bounds.min[0] } else { bounds.max[0] },
+                    if i & 2 == 0 { bounds.min[1] } else { bounds.max[1] },
+                    if i & 4 == 0 { bounds.min[2] } else { bounds.max[2] },
+                ]
+            })
+            .collect();
+        self.fit_points(bounds, &corners, aspect, margin);
+    }
+
+    /// As [`Self::fit`], but the distance bound is taken over `points` (e.g. every vertex of the
+    /// model) instead of the box corners: tighter for a stick model, whose box corners are
+    /// empty space. The target is the centre of `bounds`.
+    pub fn fit_points(&mut self, bounds: &Bounds, points: &[[f32; 3]], aspect: f32, margin: f32) {
+        self.target = bounds.center();
+        let aspect = if aspect.is_finite() && aspect > 0.0 {
+            aspect
+        } else {
+            1.0
+        };
+        let margin = margin.max(1.0);
+        let ty = (0.5 * self.fov_y_rad).tan();
+        let tx = ty * aspect;
+        let (r, u) = self.right_up();
+        let b = self.back();
+        let mut d = 1e-3f32;
+        for &p in points {
+            let q = sub(p, self.target);
+            let (x, y, z) = (dot(q, r), dot(q, u), dot(q, b));
+            d = d.max(z + margin * x.abs() / tx).max(z + margin * y.abs() / ty);
+        }
+        // Keep every point well beyond the near plane (2 % of d) and inside far (10 d).
+        self.distance_m = d.max(1.1 * bounds.radius());
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn dist(a: [f32; 3], b: [f32; 3]) -> f32 {
+        dot(sub(a, b), sub(a, b)).sqrt()
+    }
+
+    /// The target projects to the screen centre; a point one unit along screen-right at the
+    /// target's depth projects to x = 1 / (d tan(fov/2) aspect) — the pinhole formula.
+    #[test]
+    fn projection_of_known_points() {
+        let cam = OrbitCamera {
+            target: [1.0, 2.0, 3.0],
+            distance_m: 8.0,
+            yaw_rad: 0.3,
+            pitch_rad: 0.2,
+            fov_y_rad: 40f32.to_radians(),
+        };
+        let aspect = 1.6;
+        let c = cam.project_ndc(cam.target, aspect).unwrap();
+        assert!(c[0].abs() < 1e-5 && c[1].abs() < 1e-5, "{c:?}");
+        assert!(c[2] > 0.0 && c[2] < 1.0);
+        let (r, u) = cam.right_up();
+        let p = [cam.target[0] + r[0], cam.target[1] + r[1], cam.target[2] + r[2]];
+        let q = [cam.target[0] + u[0], cam.target[1] + u[1], cam.target[2] + u[2]];
+        let t = (0.5 * cam.fov_y_rad).tan();
+        let pn = cam.project_ndc(p, aspect).unwrap();
+        let qn = cam.project_ndc(q, aspect).unwrap();
+        assert!((pn[0] - 1.0 / (8.0 * t * aspect)).abs() < 1e-5, "{pn:?}");
+        assert!(pn[1].abs() < 1e-5);
+        assert!((qn[1] - 1.0 / (8.0 * t)).abs() < 1e-5, "{qn:?}");
+        // Nearer points have smaller depth; the eye itself is not projectable.
+        let near = cam.project_ndc(
+            [
+                cam.target[0] + cam.back()[0],
+                cam.target[1] + cam.back()[1],
+                cam.target[2] + cam.back()[2],
+            ],
+            aspect,
+        );
+        assert!(near.unwrap()[2] < c[2]);
+        assert!(cam.project_ndc(cam.eye(), aspect).is_none());
+    }
+
+    /// Presets put the nose (+x) where the docs say: right of centre in side and top views; in
+    /// the side view +z is up on screen; in the top view the left wing (+y) is up.
+    #[test]
+    fn presets_orient_the_vehicle() {
+        let mut cam = OrbitCamera::default();
+        cam.set_preset(ViewPreset::Side);
+        let nose = cam.project_ndc([1.0, 0.0, 0.0], 1.0).unwrap();
+        let up = cam.project_ndc([0.0, 0.0, 1.0], 1.0).unwrap();
+        assert!(nose[0] > 0.05 && nose[1].abs() < 1e-4 && up[1] > 0.05);
+        cam.set_preset(ViewPreset::Top);
+        let nose = cam.project_ndc([1.0, 0.0, 0.0], 1.0).unwrap();
+        let left = cam.project_ndc([0.0, 1.0, 0.0], 1.0).unwrap();
+        assert!(nose[0] > 0.05 && left[1] > 0.05, "{nose:?} {left:?}");
+    }
+
+    /// Orbiting keeps the eye on the sphere about the target; panning moves eye and target
+    /// together; zoom scales the distance.
+    #[test]
+    fn orbit_keeps_the_distance_to_target() {
+        let mut cam = OrbitCamera {
+            target: [-2.0, 0.5, 1.0],
+            distance_m: 12.0,
+            ..Default::default()
+        };
+        for (dy, dp) in [(0.3, 0.2), (-1.7, 0.9), (4.0, -3.0), (0.0, 5.0)] {
+            cam.orbit(dy, dp);
+            assert!((dist(cam.eye(), cam.target) - 12.0).abs() < 1e-4);
+            assert!(cam.pitch_rad.abs() <= MAX_PITCH_RAD);
+        }
+        let (eye0, t0) = (cam.eye(), cam.target);
+        cam.pan(30.0, -12.0, 400.0);
+        let moved = sub(cam.target, t0);
+        let eye_moved = sub(cam.eye(), eye0);
+        assert!(dist(moved, eye_moved) < 1e-4 && dot(moved, moved) > 0.0);
+        // Pan moves the target perpendicular to the view direction.
+        assert!(dot(moved, cam.back()).abs() < 1e-4);
+        cam.zoom(2.0);
+        assert!((cam.distance_m - 6.0).abs() < 1e-5);
+    }
+
+    /// After `fit`, every corner of the bounds projects inside the viewport, for wide and tall
+    /// viewports and every preset, and the bounds are not tiny on screen (the fit is tight).
+    #[test]
+    fn fit_to_model_bounds_contain_all_nodes() {
+        let b = Bounds::of([[0.0, -5.9, 0.35], [-8.65, 5.9, 1.55], [-3.0, 0.0, 0.8]]).unwrap();
+        for aspect in [0.5, 1.0, 2.5] {
+            for preset in ViewPreset::ALL {
+                let mut cam = OrbitCamera::default();
+                cam.set_preset(preset);
+                cam.fit(&b, aspect, 1.05);
+                let mut extent = 0.0f32;
+                for i in 0..8 {
+                    let p = [
+                        if i & 1 == 0 { b.min[0] } else { b.max[0] },
+                        if i & 2 == 0 { b.min[1] } else { b.max[1] },
+                        if i & 4 == 0 { b.min[2] } else { b.max[2] },
+                    ];
+                    let n = cam.project_ndc(p, aspect).unwrap();
+                    assert!(
+                        n[0].abs() <= 1.0 && n[1].abs() <= 1.0 && (0.0..=1.0).contains(&n[2]),
+                        "{preset:?} aspect {aspect}: {n:?}"
+                    );
+                    extent = extent.max(n[0].abs()).max(n[1].abs());
+                }
+                assert!(extent > 0.9, "{preset:?} {aspect}: fit too loose ({extent})");
+                // Fitting on the points themselves keeps them inside and is at least as tight.
+                let pts = [[0.0, 0.0, 0.6], [-8.65, 0.0, 1.3], [-2.75, 5.9, 1.3], [-2.75, -5.9, 1.3]];
+                let mut tight = cam;
+                tight.fit_points(&b, &pts, aspect, 1.05);
+                assert!(tight.distance_m <= cam.distance_m + 1e-4);
+                for p in pts {
+                    let n = tight.project_ndc(p, aspect).unwrap();
+                    assert!(n[0].abs() <= 1.0 && n[1].abs() <= 1.0, "{preset:?} {aspect}: {n:?}");
+                }
+            }
+        }
+    }
+}

@@ -67,3 +67,65 @@ fn wgpu_view_is_drawn_in_the_frame() {
         "only {differing} of {total} pixels differ from the background"
     );
 }
+
+/// Clicking a row of the mode list selects that mode in the viewer, and the published report
+/// follows (the row text carries the core's frequency, so this also ties list and model).
+#[test]
+fn clicking_a_mode_row_selects_the_mode() {
+    let mut h = harness();
+    h.run_steps(2);
+    let before = h.state().mode_viewer.report();
+    assert_eq!(
+        before.selected_mode,
+        Some(6),
+        "first elastic mode preselected"
+    );
+    assert!(before.vertices > 1000, "{} vertices", before.vertices);
+    let f = match h.state().report(1.0).mode_viewer {
+        Some(r) => r,
+        None => panic!("no mode viewer report"),
+    };
+    assert_eq!(f.selected_mode, Some(6));
+    // Mode 9 of the paper vehicle (index 8): 6.43 Hz, airframe.
+    match h.get_all_by_label_contains("6.43 Hz").next() {
+        Some(row) => row.click(),
+        None => panic!("no mode row with 6.43 Hz"),
+    }
+    h.run_steps(2);
+    let after = h.state().mode_viewer.report();
+    assert_eq!(after.selected_mode, Some(8));
+    assert!((after.frequency_hz.unwrap_or(0.0) - 6.4275).abs() < 1e-3);
+    assert!(h.state().report(1.0).widgets.contains_key("mode_row_8"));
+}
+
+/// The animation runs: two frames a few steps apart differ inside the 3-D view.
+#[test]
+fn the_3d_view_animates() {
+    let mut h = harness();
+    h.run_steps(3);
+    let a = match h.render() {
+        Ok(i) => i,
+        Err(e) => panic!("render failed: {e}"),
+    };
+    if let Some(dir) = std::env::var_os("UAM_SAVE_FRAMES") {
+        let _ = a.save(std::path::Path::new(&dir).join("app_ui_frame.png"));
+    }
+    // egui's input time advances by the harness step (1/60 s).
+    h.run_steps(20);
+    let b = match h.render() {
+        Ok(i) => i,
+        Err(e) => panic!("render failed: {e}"),
+    };
+    let rect = h.state().report(1.0).widgets["mode_view"];
+    let ppp = a.width() as f32 / 1000.0;
+    let mut changed = 0usize;
+    for y in (rect.y * ppp) as u32..(((rect.y + rect.h) * ppp) as u32).min(a.height()) {
+        for x in (rect.x * ppp) as u32..(((rect.x + rect.w) * ppp) as u32).min(a.width()) {
+            if a.get_pixel(x, y) != b.get_pixel(x, y) {
+                changed += 1;
+            }
+        }
+    }
+    eprintln!("3-D view: {changed} pixels changed over 20 steps");
+    assert!(changed > 100, "only {changed} pixels changed");
+}

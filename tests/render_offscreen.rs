@@ -67,13 +67,17 @@ mod vehicle {
     use uam_comfort::render::camera::{OrbitCamera, ViewPreset};
     use uam_comfort::render::offscreen::{headless_device, render_vehicle_rgba};
     use uam_comfort::render::scene::{
-        GpuVertex, Scene, display_scale, displacement_at_phase, real_shapes,
+        GpuVertex, Scene, displacement_at_phase, display_scale, real_shapes,
     };
     use uam_comfort::render::vehicle_view::{FrameInput, VehicleRenderer, mesh_uniforms};
 
     const BG: [f64; 4] = [0.1, 0.1, 0.12, 1.0];
 
-    fn device() -> Option<(eframe::egui_wgpu::wgpu::Adapter, eframe::egui_wgpu::wgpu::Device, eframe::egui_wgpu::wgpu::Queue)> {
+    fn device() -> Option<(
+        eframe::egui_wgpu::wgpu::Adapter,
+        eframe::egui_wgpu::wgpu::Device,
+        eframe::egui_wgpu::wgpu::Queue,
+    )> {
         match headless_device() {
             Ok(d) => Some(d),
             Err(e) => {
@@ -109,7 +113,9 @@ mod vehicle {
     /// (CPU expansion + upload + draw + read-back wait) over 20 animated frames.
     #[test]
     fn paper_vehicle_is_drawn_where_the_camera_says() {
-        let Some((adapter, device, queue)) = device() else { return };
+        let Some((adapter, device, queue)) = device() else {
+            return;
+        };
         let info = adapter.get_info();
         eprintln!("adapter: {} ({:?})", info.name, info.backend);
         let json = include_str!("../assets/scenarios/paper-uam.json");
@@ -123,8 +129,17 @@ mod vehicle {
         cam.set_preset(ViewPreset::Side);
         let pts: Vec<[f32; 3]> = scene.vertices.iter().map(|v| v.base).collect();
         cam.fit_points(&scene.bounds.unwrap(), &pts, aspect, 1.05);
-        let mut renderer = VehicleRenderer::new(&device, Some(&adapter), eframe::egui_wgpu::wgpu::TextureFormat::Rgba8Unorm, 1);
-        eprintln!("MSAA samples: {} {:?}", renderer.samples(), renderer.notes());
+        let mut renderer = VehicleRenderer::new(
+            &device,
+            Some(&adapter),
+            eframe::egui_wgpu::wgpu::TextureFormat::Rgba8Unorm,
+            1,
+        );
+        eprintln!(
+            "MSAA samples: {} {:?}",
+            renderer.samples(),
+            renderer.notes()
+        );
         let colors = vec![[0.9, 0.8, 0.2]; scene.vertices.len()];
         let undeformed: Vec<GpuVertex> = scene.deformed_vertices(&[], &colors);
         fn frame_of<'a>(
@@ -142,14 +157,25 @@ mod vehicle {
                 index_revision: 1,
             }
         }
-        let pixels = render_vehicle_rgba(&device, &queue, &mut renderer, &frame_of(&undeformed, &cam, &scene.indices, [w, h])).unwrap();
+        let pixels = render_vehicle_rgba(
+            &device,
+            &queue,
+            &mut renderer,
+            &frame_of(&undeformed, &cam, &scene.indices, [w, h]),
+        )
+        .unwrap();
         assert_eq!(pixels.len(), (w * h * 4) as usize);
         let (n, bb) = drawn(&pixels, w, h);
         // Where the camera says: projected bounds of every vertex.
         let mut pb = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
         for v in &undeformed {
             let q = cam.project_px(v.position, w as f32, h as f32).unwrap();
-            pb = [pb[0].min(q[0]), pb[1].min(q[1]), pb[2].max(q[0]), pb[3].max(q[1])];
+            pb = [
+                pb[0].min(q[0]),
+                pb[1].min(q[1]),
+                pb[2].max(q[0]),
+                pb[3].max(q[1]),
+            ];
         }
         eprintln!("drawn {n} px, bbox {bb:?}, projected {pb:?}");
         let near = |px: u32, f: f32| (px as f32 - f).abs() <= 3.0;
@@ -166,12 +192,21 @@ mod vehicle {
         let render_at = |renderer: &mut VehicleRenderer, phase: f64| {
             let d = displacement_at_phase(&shapes, phase, s);
             let v = scene.deformed_vertices(&d, &colors);
-            render_vehicle_rgba(&device, &queue, renderer, &frame_of(&v, &cam, &scene.indices, [w, h])).unwrap()
+            render_vehicle_rgba(
+                &device,
+                &queue,
+                renderer,
+                &frame_of(&v, &cam, &scene.indices, [w, h]),
+            )
+            .unwrap()
         };
         let a = render_at(&mut renderer, 0.0);
         let b = render_at(&mut renderer, std::f64::consts::PI);
         let changed = a.chunks(4).zip(b.chunks(4)).filter(|(p, q)| p != q).count();
-        assert!(changed > 200, "only {changed} px changed between phases 0 and π");
+        assert!(
+            changed > 200,
+            "only {changed} px changed between phases 0 and π"
+        );
         let frames = 20;
         let t0 = std::time::Instant::now();
         for k in 0..frames {
@@ -196,7 +231,9 @@ mod vehicle {
     /// Depth testing: a far red quad drawn after a near green one does not cover it.
     #[test]
     fn nearer_surface_wins_whatever_the_draw_order() {
-        let Some((adapter, device, queue)) = device() else { return };
+        let Some((adapter, device, queue)) = device() else {
+            return;
+        };
         let cam = OrbitCamera {
             target: [0.0; 3],
             distance_m: 10.0,
@@ -206,7 +243,15 @@ mod vehicle {
         };
         // Camera on +x looking at the origin: quads in the y-z plane at x = +1 (near) and −1 (far).
         let quad = |x: f32, c: [f32; 3]| {
-            [[-1.0, -1.0], [1.0, -1.0], [1.0, 1.0], [-1.0, -1.0], [1.0, 1.0], [-1.0, 1.0]].map(|[y, z]| GpuVertex {
+            [
+                [-1.0, -1.0],
+                [1.0, -1.0],
+                [1.0, 1.0],
+                [-1.0, -1.0],
+                [1.0, 1.0],
+                [-1.0, 1.0],
+            ]
+            .map(|[y, z]| GpuVertex {
                 position: [x, y, z],
                 normal: [1.0, 0.0, 0.0],
                 color: c,
@@ -215,7 +260,12 @@ mod vehicle {
         let mut v = quad(1.0, [0.0, 1.0, 0.0]).to_vec();
         v.extend(quad(-1.0, [1.0, 0.0, 0.0]));
         let idx: Vec<u32> = (0..12).collect();
-        let mut renderer = VehicleRenderer::new(&device, Some(&adapter), eframe::egui_wgpu::wgpu::TextureFormat::Rgba8Unorm, 1);
+        let mut renderer = VehicleRenderer::new(
+            &device,
+            Some(&adapter),
+            eframe::egui_wgpu::wgpu::TextureFormat::Rgba8Unorm,
+            1,
+        );
         let (w, h) = (64u32, 64u32);
         let px = render_vehicle_rgba(
             &device,
@@ -232,6 +282,10 @@ mod vehicle {
         )
         .unwrap();
         let c = ((32 * w + 32) * 4) as usize;
-        assert!(px[c + 1] > 100 && px[c] < 30, "centre pixel {:?}", &px[c..c + 4]);
+        assert!(
+            px[c + 1] > 100 && px[c] < 30,
+            "centre pixel {:?}",
+            &px[c..c + 4]
+        );
     }
 }

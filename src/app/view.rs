@@ -15,7 +15,7 @@ use crate::model::VehicleSpec;
 use crate::render::camera::{OrbitCamera, ViewPreset};
 use crate::render::colormap::{colormap, colormap_u8};
 use crate::render::scene::{
-    GpuVertex, NodeShape, Scene, display_scale, displacement_at_phase, real_shapes,
+    GpuVertex, NodeShape, Scene, displacement_at_phase, display_scale, real_shapes,
 };
 use crate::render::vehicle_view::{FrameInput, MeshUniforms, VehicleRenderer, mesh_uniforms};
 use eframe::egui;
@@ -138,6 +138,7 @@ pub struct ModeViewer {
     last_time_s: Option<f64>,
     camera: OrbitCamera,
     fit_pending: bool,
+    auto_fit: bool,
     hovered: Option<usize>,
     picked: Option<usize>,
     colors: Vec<[f32; 3]>,
@@ -176,6 +177,7 @@ impl ModeViewer {
             last_time_s: None,
             camera: OrbitCamera::default(),
             fit_pending: true,
+            auto_fit: true,
             hovered: None,
             picked: None,
             colors: Vec::new(),
@@ -196,7 +198,12 @@ impl ModeViewer {
 
     /// Sets the model: builds the scene from `spec` as assembled into `sys` and the mode list
     /// from `modes` (computed for that `sys`). Selects the first elastic mode.
-    pub fn set_model(&mut self, sys: &SecondOrderSystem, spec: &VehicleSpec, modes: &ModalAnalysis) {
+    pub fn set_model(
+        &mut self,
+        sys: &SecondOrderSystem,
+        spec: &VehicleSpec,
+        modes: &ModalAnalysis,
+    ) {
         let scene = Scene::build(sys, spec);
         self.indices = Arc::new(scene.indices.clone());
         self.scene = Some(Arc::new(scene));
@@ -275,7 +282,11 @@ impl ModeViewer {
             vertices: scene.map_or(0, |s| s.vertices.len()),
             triangles: scene.map_or(0, |s| s.indices.len() / 3),
             samples: self.gpu.as_ref().map(|g| g.samples),
-            notes: self.gpu.as_ref().map(|g| g.notes.clone()).unwrap_or_default(),
+            notes: self
+                .gpu
+                .as_ref()
+                .map(|g| g.notes.clone())
+                .unwrap_or_default(),
             picked_node: self
                 .picked
                 .or(self.hovered)
@@ -376,7 +387,11 @@ impl ModeViewer {
             egui::ComboBox::from_id_salt("mode_view_kind")
                 .selected_text(self.kind.name())
                 .show_ui(ui, |ui| {
-                    ui.selectable_value(&mut self.kind, ShapeKind::Undamped, ShapeKind::Undamped.name());
+                    ui.selectable_value(
+                        &mut self.kind,
+                        ShapeKind::Undamped,
+                        ShapeKind::Undamped.name(),
+                    );
                     ui.selectable_value(
                         &mut self.kind,
                         ShapeKind::DampedComplex,
@@ -402,7 +417,7 @@ impl ModeViewer {
                     .text("speed")
                     .suffix(" cyc/s"),
             );
-            let play = if self.playing { "⏸ pause" } else { "▶ play" };
+            let play = if self.playing { "pause" } else { "play" };
             if ui.button(play).clicked() {
                 self.playing = !self.playing;
             }
@@ -465,7 +480,7 @@ impl ModeViewer {
                 ShapeKind::Operating => format!("{:.3} mm", self.amp_max * 1e3),
                 _ => "1".to_owned(),
             };
-            ui.label(format!("0 … {hi}"));
+            ui.label(format!("0 to {hi}"));
             if !self.status.is_empty() {
                 ui.colored_label(ui.visuals().warn_fg_color, &self.status);
             }
@@ -481,24 +496,29 @@ impl ModeViewer {
                 for (i, m) in self.modes.iter().enumerate() {
                     let zeta = m
                         .damping_ratio
-                        .map(|z| format!("ζ {:.1} %", z * 100.0))
-                        .unwrap_or_else(|| "ζ –".to_owned());
+                        .map(|z| format!("ζ{:>5.1}%", z * 100.0))
+                        .unwrap_or_else(|| "ζ    – ".to_owned());
                     let text = if m.rigid {
                         format!("{:>2}  rigid body", m.index + 1)
                     } else {
                         format!(
-                            "{:>2}  {:.2} Hz  {zeta}\n     {}",
+                            "{:>2} {:>6.2} Hz {zeta}  {}",
                             m.index + 1,
                             m.frequency_hz,
                             m.label
                         )
                     };
                     let selected = self.selected == Some(i) && self.kind != ShapeKind::Operating;
-                    let mut rich = egui::RichText::new(text).monospace();
+                    let mut rich = egui::RichText::new(text).monospace().size(11.0);
                     if m.rigid {
                         rich = rich.weak();
                     }
-                    let r = ui.selectable_label(selected, rich);
+                    let r = ui
+                        .add(
+                            egui::Button::selectable(selected, rich)
+                                .wrap_mode(egui::TextWrapMode::Truncate),
+                        )
+                        .on_hover_text(&m.label);
                     if r.clicked() {
                         self.selected = Some(i);
                         if self.kind == ShapeKind::Operating {
@@ -554,6 +574,10 @@ impl ModeViewer {
         let aspect = rect.width() / rect.height().max(1.0);
         let shift = ui.input(|i| i.modifiers.shift);
         let delta = response.drag_delta();
+        if response.dragged() {
+            // The user takes over the camera: stop re-fitting on resize.
+            self.auto_fit = false;
+        }
         if response.dragged_by(egui::PointerButton::Primary) && !shift {
             self.camera.orbit(-delta.x * 0.01, delta.y * 0.01);
         } else if response.dragged_by(egui::PointerButton::Secondary)
@@ -566,21 +590,29 @@ impl ModeViewer {
             let (scroll, pinch) = ui.input(|i| (i.smooth_scroll_delta.y, i.zoom_delta()));
             if scroll != 0.0 {
                 self.camera.zoom((scroll * 0.003).exp());
+                self.auto_fit = false;
             }
             if pinch != 1.0 {
                 self.camera.zoom(pinch);
+                self.auto_fit = false;
             }
         }
         if response.double_clicked() {
             self.fit_pending = true;
         }
-        if self.fit_pending
+        if self.fit_pending {
+            self.auto_fit = true;
+        }
+        // Fit on request, and keep fitting (e.g. while the panels settle or the window is
+        // resized) until the user moves the camera.
+        if (self.fit_pending || self.auto_fit)
             && let Some(b) = scene.bounds
         {
             // Leave room for the animated motion.
             let pts: Vec<[f32; 3]> = scene.vertices.iter().map(|v| v.base).collect();
             self.camera
                 .fit_points(&b, &pts, aspect, 1.05 + 2.0 * self.amplitude);
+
             self.fit_pending = false;
         }
 
@@ -658,18 +690,19 @@ impl ModeViewer {
         for (i, strong) in [(self.picked, true), (self.hovered, false)] {
             let Some(i) = i else { continue };
             if let Some(q) = node_pos.get(i).and_then(|&p| project(p)) {
-                painter.circle_stroke(q, if strong { 7.0 } else { 5.0 }, egui::Stroke::new(2.0, highlight));
+                painter.circle_stroke(
+                    q,
+                    if strong { 7.0 } else { 5.0 },
+                    egui::Stroke::new(2.0, highlight),
+                );
             }
         }
         let info_node = self.hovered.or(self.picked);
         if let Some(n) = info_node.and_then(|i| scene.nodes.get(i).map(|n| (i, n))) {
             let (i, node) = n;
             let text = self.node_info(i, &node.path(), node.position_m);
-            let galley = painter.layout_no_wrap(
-                text,
-                egui::FontId::monospace(12.0),
-                visuals.text_color(),
-            );
+            let galley =
+                painter.layout_no_wrap(text, egui::FontId::monospace(12.0), visuals.text_color());
             let pos = rect.left_top() + egui::vec2(8.0, 8.0);
             painter.rect_filled(
                 egui::Rect::from_min_size(pos, galley.size()).expand(4.0),
@@ -713,7 +746,7 @@ impl ModeViewer {
         );
         for (k, axis) in ["ux", "uy", "uz"].iter().enumerate() {
             out.push_str(&format!(
-                "{axis} {:>8.4} {unit} ∠ {:>6.1}°\n",
+                "{axis} {:>8.4} {unit} phase {:>6.1}°\n",
                 s[k].norm() * f,
                 s[k].arg().to_degrees()
             ));

@@ -25,9 +25,9 @@ pub mod occupant;
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};
+pub mod complex_modes;
 pub mod frf;
 pub mod linalg_complex;
-pub mod complex_modes;
 pub mod modes;
 pub mod signals;
 pub mod state_space;

@@ -249,10 +249,7 @@ impl OrbitCamera {
     /// Projects to pixels of a `width × height` viewport (origin top-left, y down).
     pub fn project_px(&self, p: [f32; 3], width: f32, height: f32) -> Option<[f32; 2]> {
         let ndc = self.project_ndc(p, width / height.max(1e-3))?;
-        Some([
-            (ndc[0] + 1.0) * 0.5 * width,
-            (1.0 - ndc[1]) * 0.5 * height,
-        ])
+        Some([(ndc[0] + 1.0) * 0.5 * width, (1.0 - ndc[1]) * 0.5 * height])
     }
 
     /// Orbits by `(d_yaw, d_pitch)` radians about the target (distance unchanged).
@@ -264,8 +261,7 @@ impl OrbitCamera {
     /// Moves the target by a screen drag of `(dx, dy)` pixels in a viewport `height_px` tall, so
     /// that the point under the cursor at the target's depth follows the cursor.
     pub fn pan(&mut self, dx_px: f32, dy_px: f32, height_px: f32) {
-        let m_per_px =
-            2.0 * self.distance_m * (0.5 * self.fov_y_rad).tan() / height_px.max(1.0);
+        let m_per_px = 2.0 * self.distance_m * (0.5 * self.fov_y_rad).tan() / height_px.max(1.0);
         let (r, u) = self.right_up();
         for k in 0..3 {
             self.target[k] += m_per_px * (-dx_px * r[k] + dy_px * u[k]);
@@ -296,9 +292,21 @@ impl OrbitCamera {
         let corners: Vec<[f32; 3]> = (0..8)
             .map(|i| {
                 [
-                    if i & 1 == 0 { bounds.min[0] } else { bounds.max[0] },
-                    if i & 2 == 0 { bounds.min[1] } else { bounds.max[1] },
-                    if i & 4 == 0 { bounds.min[2] } else { bounds.max[2] },
+                    if i & 1 == 0 {
+                        bounds.min[0]
+                    } else {
+                        bounds.max[0]
+                    },
+                    if i & 2 == 0 {
+                        bounds.min[1]
+                    } else {
+                        bounds.max[1]
+                    },
+                    if i & 4 == 0 {
+                        bounds.min[2]
+                    } else {
+                        bounds.max[2]
+                    },
                 ]
             })
             .collect();
@@ -320,14 +328,45 @@ impl OrbitCamera {
         let tx = ty * aspect;
         let (r, u) = self.right_up();
         let b = self.back();
-        let mut d = 1e-3f32;
-        for &p in points {
-            let q = sub(p, self.target);
-            let (x, y, z) = (dot(q, r), dot(q, u), dot(q, b));
-            d = d.max(z + margin * x.abs() / tx).max(z + margin * y.abs() / ty);
+        // Perspective makes the picture of a box-centred target lopsided: re-centre the target on
+        // the projected extents twice, then take the distance bound (so it holds exactly).
+        for pass in 0..3 {
+            let mut d = 1e-3f32;
+            let mut z_max = f32::MIN;
+            for &p in points {
+                let q = sub(p, self.target);
+                let (x, y, z) = (dot(q, r), dot(q, u), dot(q, b));
+                d = d
+                    .max(z + margin * x.abs() / tx)
+                    .max(z + margin * y.abs() / ty);
+                z_max = z_max.max(z);
+            }
+            // Keep the nearest point beyond the near plane (2 % of d): d − z_max ≥ 0.1 r.
+            self.distance_m = d.max(z_max + 0.1 * bounds.radius().max(1e-3));
+            if pass == 2 {
+                break;
+            }
+            let (mut lo, mut hi) = ([f32::MAX; 2], [f32::MIN; 2]);
+            for &p in points {
+                let q = sub(p, self.target);
+                let depth = (self.distance_m - dot(q, b)).max(1e-6);
+                let s = [dot(q, r) / depth, dot(q, u) / depth];
+                for k in 0..2 {
+                    lo[k] = lo[k].min(s[k]);
+                    hi[k] = hi[k].max(s[k]);
+                }
+            }
+            if lo[0] > hi[0] {
+                break;
+            }
+            let (cx, cy) = (
+                0.5 * (lo[0] + hi[0]) * self.distance_m,
+                0.5 * (lo[1] + hi[1]) * self.distance_m,
+            );
+            for k in 0..3 {
+                self.target[k] += cx * r[k] + cy * u[k];
+            }
         }
-        // Keep every point well beyond the near plane (2 % of d) and inside far (10 d).
-        self.distance_m = d.max(1.1 * bounds.radius());
     }
 }
 
@@ -356,8 +395,16 @@ mod tests {
         assert!(c[0].abs() < 1e-5 && c[1].abs() < 1e-5, "{c:?}");
         assert!(c[2] > 0.0 && c[2] < 1.0);
         let (r, u) = cam.right_up();
-        let p = [cam.target[0] + r[0], cam.target[1] + r[1], cam.target[2] + r[2]];
-        let q = [cam.target[0] + u[0], cam.target[1] + u[1], cam.target[2] + u[2]];
+        let p = [
+            cam.target[0] + r[0],
+            cam.target[1] + r[1],
+            cam.target[2] + r[2],
+        ];
+        let q = [
+            cam.target[0] + u[0],
+            cam.target[1] + u[1],
+            cam.target[2] + u[2],
+        ];
         let t = (0.5 * cam.fov_y_rad).tan();
         let pn = cam.project_ndc(p, aspect).unwrap();
         let qn = cam.project_ndc(q, aspect).unwrap();
@@ -441,15 +488,26 @@ mod tests {
                     );
                     extent = extent.max(n[0].abs()).max(n[1].abs());
                 }
-                assert!(extent > 0.9, "{preset:?} {aspect}: fit too loose ({extent})");
+                assert!(
+                    extent > 0.9,
+                    "{preset:?} {aspect}: fit too loose ({extent})"
+                );
                 // Fitting on the points themselves keeps them inside and is at least as tight.
-                let pts = [[0.0, 0.0, 0.6], [-8.65, 0.0, 1.3], [-2.75, 5.9, 1.3], [-2.75, -5.9, 1.3]];
+                let pts = [
+                    [0.0, 0.0, 0.6],
+                    [-8.65, 0.0, 1.3],
+                    [-2.75, 5.9, 1.3],
+                    [-2.75, -5.9, 1.3],
+                ];
                 let mut tight = cam;
                 tight.fit_points(&b, &pts, aspect, 1.05);
                 assert!(tight.distance_m <= cam.distance_m + 1e-4);
                 for p in pts {
                     let n = tight.project_ndc(p, aspect).unwrap();
-                    assert!(n[0].abs() <= 1.0 && n[1].abs() <= 1.0, "{preset:?} {aspect}: {n:?}");
+                    assert!(
+                        n[0].abs() <= 1.0 && n[1].abs() <= 1.0,
+                        "{preset:?} {aspect}: {n:?}"
+                    );
                 }
             }
         }

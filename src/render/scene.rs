@@ -213,8 +213,14 @@ impl Builder {
             let (r0, r1) = (w[0], w[1]);
             for s in 0..sides {
                 let s1 = (s + 1) % sides;
-                self.indices
-                    .extend_from_slice(&[r0 + s, r1 + s, r1 + s1, r0 + s, r1 + s1, r0 + s1]);
+                self.indices.extend_from_slice(&[
+                    r0 + s,
+                    r1 + s,
+                    r1 + s1,
+                    r0 + s,
+                    r1 + s1,
+                    r0 + s1,
+                ]);
             }
         }
     }
@@ -240,7 +246,11 @@ impl Builder {
             for j in 0..SEGS {
                 let ph = j as f32 / SEGS as f32 * std::f32::consts::TAU;
                 let d = [th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()];
-                let p = [c[0] + radii[0] * d[0], c[1] + radii[1] * d[1], c[2] + radii[2] * d[2]];
+                let p = [
+                    c[0] + radii[0] * d[0],
+                    c[1] + radii[1] * d[1],
+                    c[2] + radii[2] * d[2],
+                ];
                 let n = unit([d[0] / radii[0], d[1] / radii[1], d[2] / radii[2]]);
                 self.push(p, n, at);
             }
@@ -354,7 +364,10 @@ impl Builder {
             .map(|k| {
                 let a = k as f32 / 32.0 * std::f32::consts::TAU;
                 (
-                    add(c, add(scale(u, radius * a.cos()), scale(v, radius * a.sin()))),
+                    add(
+                        c,
+                        add(scale(u, radius * a.cos()), scale(v, radius * a.sin())),
+                    ),
                     Attach::one(n),
                 )
             })
@@ -497,7 +510,13 @@ impl Scene {
                         let s = (pm.mass_kg.max(1.0) as f32 / 100.0).cbrt();
                         let c = add(pos(i), v3(pm.offset_m));
                         b.ellipsoid(c, [0.5 * s, 0.16 * s, 0.16 * s], Attach::one(i));
-                        b.ring(add(c, [0.5 * s + 0.05, 0.0, 0.0]), [1.0, 0.0, 0.0], prop_r, 0.25 * stick_r, i);
+                        b.ring(
+                            add(c, [0.5 * s + 0.05, 0.0, 0.0]),
+                            [1.0, 0.0, 0.0],
+                            prop_r,
+                            0.25 * stick_r,
+                            i,
+                        );
                     }
                 }
                 ComponentSpec::Lumped(l) => lumped_geometry(&mut b, name, l, &lookup, &pos, node_r),
@@ -520,12 +539,22 @@ impl Scene {
                             b.stick(pos(a), pos(s), a, s, 0.5 * stick_r);
                         }
                     }
-                    _ => notes.push(format!("rigid connection {master} → {slave}: node not found")),
+                    _ => notes.push(format!(
+                        "rigid connection {master} -> {slave}: node not found"
+                    )),
                 },
                 ConnectionSpec::Spring { a, b: bb, .. } => match (split(a), split(bb)) {
                     (Some(i), Some(j)) => {
                         let len = norm(sub(pos(i), pos(j)));
-                        b.coil(pos(i), pos(j), i, j, (0.15 * len).clamp(0.01, 0.05 * size_m), 0.2 * stick_r, 6);
+                        b.coil(
+                            pos(i),
+                            pos(j),
+                            i,
+                            j,
+                            (0.15 * len).clamp(0.01, 0.05 * size_m),
+                            0.2 * stick_r,
+                            6,
+                        );
                     }
                     _ => notes.push(format!("spring connection {a} — {bb}: node not found")),
                 },
@@ -643,7 +672,12 @@ fn lumped_geometry(
                 let bottom = seat.map(Attach::one).unwrap_or(Attach::one(i));
                 let z0 = seat.map(|s| pos(s)[2] - 0.01).unwrap_or(p[2] - 0.04);
                 let c = [p[0], p[1], 0.5 * (z0 + p[2])];
-                b.cuboid(c, [0.21, 0.21, 0.5 * (p[2] - z0).max(0.01)], bottom, Attach::one(i));
+                b.cuboid(
+                    c,
+                    [0.21, 0.21, 0.5 * (p[2] - z0).max(0.01)],
+                    bottom,
+                    Attach::one(i),
+                );
             }
             _ if n.mass_kg > 0.0 => {
                 let r = 0.03 * (n.mass_kg as f32).cbrt();
@@ -757,7 +791,9 @@ mod tests {
             .map(|n| {
                 let mut u = [0.0; 6];
                 for (k, uk) in u.iter_mut().enumerate() {
-                    *uk = (0..phi.nrows()).map(|i| n.from_coords[(k, i)] * phi[(i, col)]).sum();
+                    *uk = (0..phi.nrows())
+                        .map(|i| n.from_coords[(k, i)] * phi[(i, col)])
+                        .sum();
                 }
                 u
             })
@@ -773,7 +809,12 @@ mod tests {
         assert_eq!(scene.nodes.len(), sys.nodes.len());
         assert!(scene.notes.is_empty(), "{:?}", scene.notes);
         assert!(scene.indices.len() % 3 == 0 && !scene.indices.is_empty());
-        assert!(scene.indices.iter().all(|&i| (i as usize) < scene.vertices.len()));
+        assert!(
+            scene
+                .indices
+                .iter()
+                .all(|&i| (i as usize) < scene.vertices.len())
+        );
         for v in &scene.vertices {
             assert!((v.weights[0] + v.weights[1] - 1.0).abs() < 1e-6);
             assert!((norm(v.normal) - 1.0).abs() < 1e-3);
@@ -786,17 +827,30 @@ mod tests {
         // Every component owns vertices.
         for c in ["airframe", "wing_left", "wing_right", "pilot"] {
             assert!(
-                scene.vertices.iter().any(|v| scene.nodes[v.nodes[0] as usize].component == c),
+                scene
+                    .vertices
+                    .iter()
+                    .any(|v| scene.nodes[v.nodes[0] as usize].component == c),
                 "{c} has no geometry"
             );
         }
         // The seat's springs connect nodes of different heights: some vertices hang on two
         // distinct pilot nodes.
         assert!(scene.vertices.iter().any(|v| {
-            let (a, b) = (&scene.nodes[v.nodes[0] as usize], &scene.nodes[v.nodes[1] as usize]);
-            a.component == "pilot" && b.component == "pilot" && a.node != b.node && v.weights[1] > 0.0
+            let (a, b) = (
+                &scene.nodes[v.nodes[0] as usize],
+                &scene.nodes[v.nodes[1] as usize],
+            );
+            a.component == "pilot"
+                && b.component == "pilot"
+                && a.node != b.node
+                && v.weights[1] > 0.0
         }));
-        eprintln!("{} vertices, {} triangles", scene.vertices.len(), scene.indices.len() / 3);
+        eprintln!(
+            "{} vertices, {} triangles",
+            scene.vertices.len(),
+            scene.indices.len() / 3
+        );
     }
 
     /// A rigid-body translation (from the assembly's recovery) moves every vertex by the same
@@ -823,7 +877,10 @@ mod tests {
             for v in &scene.vertices {
                 let want = cross(th, sub(v.base, v3(c)));
                 let d = scene.vertex_displacement(v, &u);
-                assert!(norm(sub(d, want)) < 1e-3 * (1.0 + norm(want)), "{d:?} vs {want:?}");
+                assert!(
+                    norm(sub(d, want)) < 1e-3 * (1.0 + norm(want)),
+                    "{d:?} vs {want:?}"
+                );
             }
         }
     }
@@ -843,7 +900,10 @@ mod tests {
         let d2 = displacement_at_phase(&shapes, 0.3, s2);
         let mut largest = 0.0f32;
         for v in &scene.vertices {
-            let (a, b) = (scene.vertex_displacement(v, &d1), scene.vertex_displacement(v, &d2));
+            let (a, b) = (
+                scene.vertex_displacement(v, &d1),
+                scene.vertex_displacement(v, &d2),
+            );
             for k in 0..3 {
                 assert!((b[k] - 2.0 * a[k]).abs() <= 1e-5 * (1.0 + b[k].abs()));
             }
@@ -905,7 +965,13 @@ mod tests {
     /// The spanning tree of n points has n − 1 edges and joins every point.
     #[test]
     fn spanning_tree_joins_all_points() {
-        let pts = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [5.0, 0.0, 0.0], [1.0, 1.0, 0.0], [5.0, 2.0, 1.0]];
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [5.0, 0.0, 0.0],
+            [1.0, 1.0, 0.0],
+            [5.0, 2.0, 1.0],
+        ];
         let e = spanning_tree(&pts);
         assert_eq!(e.len(), 4);
         let mut seen = [false; 5];

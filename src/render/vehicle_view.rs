@@ -80,7 +80,10 @@ pub struct VehicleRenderer {
 /// Sample count both formats support on `adapter` (4 or 1), and a note when falling back.
 pub fn choose_samples(adapter: Option<&wgpu::Adapter>) -> (u32, Option<String>) {
     let Some(adapter) = adapter else {
-        return (1, Some("no adapter information: anti-aliasing off".to_owned()));
+        return (
+            1,
+            Some("no adapter information: anti-aliasing off".to_owned()),
+        );
     };
     let ok = |f: wgpu::TextureFormat| {
         let feats = adapter.get_texture_format_features(f);
@@ -265,10 +268,20 @@ impl VehicleRenderer {
             sampler,
             uniform_buffer,
             uniform_bind_group,
-            vertex_buffer: buffer(device, "vehicle vertices", vertex_capacity * 36, wgpu::BufferUsages::VERTEX),
+            vertex_buffer: buffer(
+                device,
+                "vehicle vertices",
+                vertex_capacity * 36,
+                wgpu::BufferUsages::VERTEX,
+            ),
             vertex_capacity,
             vertex_count: 0,
-            index_buffer: buffer(device, "vehicle indices", index_capacity * 4, wgpu::BufferUsages::INDEX),
+            index_buffer: buffer(
+                device,
+                "vehicle indices",
+                index_capacity * 4,
+                wgpu::BufferUsages::INDEX,
+            ),
             index_capacity,
             index_count: 0,
             index_revision: None,
@@ -450,7 +463,12 @@ impl VehicleRenderer {
     }
 }
 
-fn buffer(device: &wgpu::Device, label: &str, size: usize, usage: wgpu::BufferUsages) -> wgpu::Buffer {
+fn buffer(
+    device: &wgpu::Device,
+    label: &str,
+    size: usize,
+    usage: wgpu::BufferUsages,
+) -> wgpu::Buffer {
     device.create_buffer(&wgpu::BufferDescriptor {
         label: Some(label),
         size: size.max(16) as wgpu::BufferAddress,

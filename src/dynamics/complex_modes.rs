@@ -83,6 +83,7 @@ fn solve(mut a: Vec<Complex64>, mut b: Vec<Complex64>, n: usize) -> Option<Vec<C
 }
 
 /// The damped mode shape at `pole`, starting from `start` (e.g. the undamped shape).
+#[allow(clippy::needless_range_loop)]
 pub fn complex_mode(
     sys: &SecondOrderSystem,
     pole: Complex64,

@@ -709,7 +709,7 @@ fn lumped_geometry(
                 } else {
                     [0.0, 1.0, 0.0]
                 };
-                let sign = if side % 2 == 0 { 1.0 } else { -1.0 };
+                let sign = if side.is_multiple_of(2) { 1.0 } else { -1.0 };
                 let dist = 0.16 + 0.05 * (side / 2) as f32;
                 side += 1;
                 let o = scale(lateral, sign * dist);
@@ -808,7 +808,7 @@ mod tests {
         let scene = Scene::build(&sys, &spec);
         assert_eq!(scene.nodes.len(), sys.nodes.len());
         assert!(scene.notes.is_empty(), "{:?}", scene.notes);
-        assert!(scene.indices.len() % 3 == 0 && !scene.indices.is_empty());
+        assert!(scene.indices.len().is_multiple_of(3) && !scene.indices.is_empty());
         assert!(
             scene
                 .indices

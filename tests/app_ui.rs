@@ -129,3 +129,40 @@ fn the_3d_view_animates() {
     eprintln!("3-D view: {changed} pixels changed over 20 steps");
     assert!(changed > 100, "only {changed} pixels changed");
 }
+
+/// Light theme: the view's background follows `ui.visuals()` (light) and the vehicle is still
+/// drawn with contrast against it.
+#[test]
+fn the_3d_view_is_readable_on_the_light_theme() {
+    let mut h = harness();
+    h.ctx.set_theme(eframe::egui::Theme::Light);
+    h.run_steps(3);
+    let image = match h.render() {
+        Ok(image) => image,
+        Err(e) => panic!("kittest render failed: {e}"),
+    };
+    let rect = h.state().report(1.0).widgets["mode_view"];
+    let ppp = image.width() as f32 / 1000.0;
+    let (x0, y0) = ((rect.x * ppp) as u32, (rect.y * ppp) as u32);
+    let (x1, y1) = (
+        ((rect.x + rect.w) * ppp) as u32,
+        ((rect.y + rect.h) * ppp) as u32,
+    );
+    let bg = image.get_pixel(x1 - 3, y0 + 3).0;
+    assert!(
+        bg[0] > 200 && bg[1] > 200 && bg[2] > 200,
+        "background {bg:?} is not light"
+    );
+    let mut differing = 0usize;
+    for y in y0..y1.min(image.height()) {
+        for x in x0..x1.min(image.width()) {
+            let p = image.get_pixel(x, y).0;
+            if (0..3).map(|c| p[c].abs_diff(bg[c]) as u32).sum::<u32>() > 120 {
+                differing += 1;
+            }
+        }
+    }
+    let total = ((x1 - x0) * (y1 - y0)) as usize;
+    eprintln!("light theme: {differing} of {total} pixels contrast with the background");
+    assert!(differing as f64 > 0.01 * total as f64);
+}

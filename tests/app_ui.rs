@@ -166,3 +166,27 @@ fn the_3d_view_is_readable_on_the_light_theme() {
     eprintln!("light theme: {differing} of {total} pixels contrast with the background");
     assert!(differing as f64 > 0.01 * total as f64);
 }
+
+/// The operating deflection shape (forced response to the scenario's eight engine load inputs,
+/// 1 N each) at 10 Hz is shown and published; its largest motion is a physical, small
+/// displacement (sub-millimetre for newton loads on a 2-tonne vehicle).
+#[test]
+fn operating_shape_is_shown_at_the_chosen_frequency() {
+    use uam_comfort::app::view::ShapeKind;
+    let mut h = harness();
+    h.run_steps(2);
+    h.state_mut()
+        .mode_viewer
+        .set_shape_kind(ShapeKind::Operating);
+    h.state_mut().mode_viewer.set_operating_frequency(10.0);
+    h.run_steps(2);
+    let r = h.state().mode_viewer.report();
+    assert_eq!(r.kind, ShapeKind::Operating);
+    assert_eq!(r.operating_freq_hz, Some(10.0));
+    assert!(
+        r.max_amplitude > 1e-9 && r.max_amplitude < 1e-3,
+        "max |u| = {} m",
+        r.max_amplitude
+    );
+    eprintln!("ODS at 10 Hz: max |u| = {:.3e} m", r.max_amplitude);
+}

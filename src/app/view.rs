@@ -9,7 +9,7 @@
 //! (`render::scene`) and the GPU buffers are rewritten; nothing is re-solved.
 
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::complex_modes::{complex_mode, pole_from};
+use crate::dynamics::complex_modes::{complex_mode, operating_shape, pole_from};
 use crate::dynamics::modes::ModalAnalysis;
 use crate::model::VehicleSpec;
 use crate::render::camera::{OrbitCamera, ViewPreset};
@@ -105,6 +105,11 @@ pub struct ModeViewReport {
     pub phase_rad: f64,
     /// Whether the animation runs.
     pub playing: bool,
+    /// Frequency of the operating shape shown, Hz (None unless `kind` is `operating`).
+    pub operating_freq_hz: Option<f64>,
+    /// Largest vertex amplitude of the shape shown, in the shape's units (m for an operating
+    /// shape; mass-normalised units for a mode), 0 before the first frame.
+    pub max_amplitude: f64,
     /// Render vertices and triangles of the scene.
     pub vertices: usize,
     /// Triangles.
@@ -127,6 +132,11 @@ pub struct ModeViewer {
     revision: u64,
     modes: Vec<ModeEntry>,
     operating: Option<(Vec<NodeShape>, f64)>,
+    /// Loads of the built-in operating shape: the scenario's force/moment inputs, 1 N (N m) each,
+    /// in phase (node index in `sys.nodes`, load).
+    ods_loads: Vec<(usize, NodeShape)>,
+    /// Frequency of the built-in operating shape, Hz.
+    ods_freq_hz: f64,
     selected: Option<usize>,
     kind: ShapeKind,
     /// Largest nodal translation drawn, as a share of the model size.
@@ -142,7 +152,7 @@ pub struct ModeViewer {
     hovered: Option<usize>,
     picked: Option<usize>,
     colors: Vec<[f32; 3]>,
-    color_key: Option<(u64, ShapeKind, Option<usize>)>,
+    color_key: Option<(u64, ShapeKind, Option<usize>, u64)>,
     shapes: Vec<NodeShape>,
     /// Largest vertex amplitude of the active shape, in shape units (m per unit for ODS).
     amp_max: f64,
@@ -168,6 +178,8 @@ impl ModeViewer {
             revision: 0,
             modes: Vec::new(),
             operating: None,
+            ods_loads: Vec::new(),
+            ods_freq_hz: 10.0,
             selected: None,
             kind: ShapeKind::Undamped,
             amplitude: 0.06,
@@ -230,7 +242,25 @@ impl ModeViewer {
             .position(|m| !m.rigid)
             .or(if self.modes.is_empty() { None } else { Some(0) });
         self.operating = None;
-        if self.kind == ShapeKind::Operating {
+        self.ods_loads = spec
+            .inputs
+            .iter()
+            .filter_map(|name| {
+                let mut it = name.split('/');
+                let (c, n, dof) = (it.next()?, it.next()?, it.next()?);
+                let axis = ["fx", "fy", "fz", "mx", "my", "mz"]
+                    .iter()
+                    .position(|d| *d == dof)?;
+                let k = sys
+                    .nodes
+                    .iter()
+                    .position(|nd| nd.component == c && nd.node == n)?;
+                let mut load = [Complex64::new(0.0, 0.0); 6];
+                load[axis] = Complex64::new(1.0, 0.0);
+                Some((k, load))
+            })
+            .collect();
+        if self.kind == ShapeKind::Operating && self.ods_loads.is_empty() {
             self.kind = ShapeKind::Undamped;
         }
         self.picked = None;
@@ -245,6 +275,22 @@ impl ModeViewer {
         self.operating = Some((shape, freq_hz));
         self.kind = ShapeKind::Operating;
         self.color_key = None;
+    }
+
+    /// Chooses the animated shape; `Operating` needs [`Self::set_operating_shape`] or force inputs
+    /// in the scenario (ignored otherwise).
+    pub fn set_shape_kind(&mut self, kind: ShapeKind) {
+        if kind != ShapeKind::Operating || self.operating.is_some() || !self.ods_loads.is_empty() {
+            self.kind = kind;
+        }
+    }
+
+    /// Frequency of the built-in operating shape (forced response to the scenario's load
+    /// inputs), Hz.
+    pub fn set_operating_frequency(&mut self, freq_hz: f64) {
+        if freq_hz.is_finite() && freq_hz > 0.0 {
+            self.ods_freq_hz = freq_hz;
+        }
     }
 
     /// Selected mode (position in the modal analysis' list).
@@ -279,6 +325,12 @@ impl ModeViewer {
             kind: self.kind,
             phase_rad: self.phase_rad,
             playing: self.playing,
+            operating_freq_hz: (self.kind == ShapeKind::Operating).then(|| {
+                self.operating
+                    .as_ref()
+                    .map_or(self.ods_freq_hz, |(_, f)| *f)
+            }),
+            max_amplitude: self.amp_max,
             vertices: scene.map_or(0, |s| s.vertices.len()),
             triangles: scene.map_or(0, |s| s.indices.len() / 3),
             samples: self.gpu.as_ref().map(|g| g.samples),
@@ -298,7 +350,12 @@ impl ModeViewer {
 
     /// Refreshes `shapes`, `colors` and `amp_max` when the shape choice changed.
     fn refresh_shape(&mut self) {
-        let key = (self.revision, self.kind, self.selected);
+        let key = (
+            self.revision,
+            self.kind,
+            self.selected,
+            self.ods_freq_hz.to_bits(),
+        );
         if self.color_key == Some(key) {
             return;
         }
@@ -308,9 +365,18 @@ impl ModeViewer {
             return;
         };
         let shapes = match self.kind {
-            ShapeKind::Operating => match &self.operating {
-                Some((s, _)) => s.clone(),
-                None => Vec::new(),
+            ShapeKind::Operating => match (&self.operating, self.sys.as_ref()) {
+                (Some((s, _)), _) => s.clone(),
+                (None, Some(sys)) => {
+                    match operating_shape(sys, &self.ods_loads, self.ods_freq_hz) {
+                        Ok(s) => s,
+                        Err(e) => {
+                            self.status = format!("operating shape unavailable: {e}");
+                            Vec::new()
+                        }
+                    }
+                }
+                (None, None) => Vec::new(),
             },
             ShapeKind::Undamped => self
                 .selected
@@ -397,7 +463,8 @@ impl ModeViewer {
                         ShapeKind::DampedComplex,
                         ShapeKind::DampedComplex.name(),
                     );
-                    ui.add_enabled_ui(self.operating.is_some(), |ui| {
+                    let ods_available = self.operating.is_some() || !self.ods_loads.is_empty();
+                    ui.add_enabled_ui(ods_available, |ui| {
                         ui.selectable_value(
                             &mut self.kind,
                             ShapeKind::Operating,
@@ -405,6 +472,18 @@ impl ModeViewer {
                         )
                     });
                 });
+            if self.kind == ShapeKind::Operating && self.operating.is_none() {
+                ui.add(
+                    egui::DragValue::new(&mut self.ods_freq_hz)
+                        .speed(0.05)
+                        .range(0.1..=200.0)
+                        .suffix(" Hz"),
+                )
+                .on_hover_text(format!(
+                    "forced response to the scenario's {} load inputs, 1 N (N m) each, in phase",
+                    self.ods_loads.len()
+                ));
+            }
             ui.add(
                 egui::Slider::new(&mut self.amplitude, 0.0..=0.25)
                     .text("amplitude")
@@ -452,7 +531,10 @@ impl ModeViewer {
             let what = match self.kind {
                 ShapeKind::Operating => match &self.operating {
                     Some((_, f)) => format!("ODS at {f:.2} Hz, |u|"),
-                    None => "ODS, |u|".to_owned(),
+                    None => format!(
+                        "ODS at {:.2} Hz (1 N per load input), |u|",
+                        self.ods_freq_hz
+                    ),
                 },
                 _ => "|u| / max".to_owned(),
             };

@@ -164,6 +164,55 @@ pub fn complex_mode(
     })
 }
 
+/// Operating deflection shape: the steady harmonic response `x` of
+/// `(K − ω²M + jωC) x = Σ_k R_kᵀ l_k` to complex nodal loads `l_k = [Fx, Fy, Fz, Mx, My, Mz]`
+/// (N, N m; amplitude and phase) at nodes `k` of `sys.nodes`, at `freq_hz` (> 0 for a free
+/// vehicle: at 0 Hz its stiffness is singular), recovered at every node (m, rad).
+#[allow(clippy::needless_range_loop)]
+pub fn operating_shape(
+    sys: &SecondOrderSystem,
+    loads: &[(usize, [Complex64; 6])],
+    freq_hz: f64,
+) -> Result<Vec<[Complex64; 6]>, ComplexModeError> {
+    let n = sys.mass.nrows();
+    let w = 2.0 * std::f64::consts::PI * freq_hz;
+    let mut a = vec![Complex64::new(0.0, 0.0); n * n];
+    for i in 0..n {
+        for j in 0..n {
+            a[i * n + j] = Complex64::new(
+                sys.stiffness[(i, j)] - w * w * sys.mass[(i, j)],
+                w * sys.damping[(i, j)],
+            );
+        }
+    }
+    let mut f = vec![Complex64::new(0.0, 0.0); n];
+    for &(k, l) in loads {
+        let Some(nd) = sys.nodes.get(k) else {
+            return Err(ComplexModeError::Dimension {
+                got: k,
+                expected: sys.nodes.len(),
+            });
+        };
+        for i in 0..n {
+            for (c, lc) in l.iter().enumerate() {
+                f[i] += nd.from_coords[(c, i)] * lc;
+            }
+        }
+    }
+    let x = solve(a, f, n).ok_or(ComplexModeError::Singular(Complex64::new(0.0, w)))?;
+    Ok(sys
+        .nodes
+        .iter()
+        .map(|nd| {
+            let mut u = [Complex64::new(0.0, 0.0); 6];
+            for (c, uc) in u.iter_mut().enumerate() {
+                *uc = (0..n).map(|i| nd.from_coords[(c, i)] * x[i]).sum();
+            }
+            u
+        })
+        .collect())
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -241,6 +290,42 @@ mod tests {
             for (psi, phi) in cm.shape.iter().zip(&md.shape) {
                 assert!(psi.im.abs() < 1e-9, "{psi}");
                 assert!((psi - ratio * phi).norm() < 1e-8, "{psi} vs {phi}");
+            }
+        }
+    }
+
+    /// The operating shape at 10 Hz under a unit fz at an engine equals the state-space
+    /// frequency response (`frf_direct`, displacement outputs) at every translational DOF of the
+    /// pilot's head and the right wing tip, to 1e-9 relative.
+    #[test]
+    fn operating_shape_matches_the_frequency_response() {
+        use crate::dynamics::frf::frf_direct;
+        use crate::dynamics::state_space::{Axis, Input, Output, Quantity};
+        let sys = paper();
+        let k = sys
+            .nodes
+            .iter()
+            .position(|n| n.component == "wing_left" && n.node == "engine_outer")
+            .unwrap();
+        let mut load = [Complex64::new(0.0, 0.0); 6];
+        load[2] = Complex64::new(1.0, 0.0);
+        let ods = operating_shape(&sys, &[(k, load)], 10.0).unwrap();
+        let input = Input::nodal("wing_left", "engine_outer", Axis::Z);
+        for (comp, node) in [("pilot", "head"), ("wing_right", "engine_outer")] {
+            let j = sys
+                .nodes
+                .iter()
+                .position(|n| n.component == comp && n.node == node)
+                .unwrap();
+            for (c, axis) in [Axis::X, Axis::Y, Axis::Z].into_iter().enumerate() {
+                let out = Output::new(comp, node, axis, Quantity::Displacement);
+                let h = frf_direct(&sys, std::slice::from_ref(&input), &[out], &[10.0]).unwrap();
+                let want = h.get(0, 0, 0);
+                let got = ods[j][c];
+                assert!(
+                    (got - want).norm() <= 1e-9 * want.norm().max(1e-12),
+                    "{comp}/{node} {axis:?}: {got} vs {want}"
+                );
             }
         }
     }

@@ -190,3 +190,32 @@ fn operating_shape_is_shown_at_the_chosen_frequency() {
     );
     eprintln!("ODS at 10 Hz: max |u| = {:.3e} m", r.max_amplitude);
 }
+
+/// Hovering a node picks it: the pointer placed where the viewer drew the airframe's tail node
+/// makes the report name `airframe/tail` (or `airframe/tail_rotor`, 0.2 m above it, within the
+/// picking radius).
+#[test]
+fn hovering_a_node_picks_it() {
+    let mut h = harness();
+    h.run_steps(3);
+    // The animated mode (7, pilot) barely moves the tail between two frames: well within the
+    // 12-point picking radius.
+    let projected = (0..200)
+        .filter(|&i| h.state().mode_viewer.node_screen_pos(i).is_some())
+        .count();
+    assert!(projected > 30, "{projected} nodes projected");
+    let tail = 9; // airframe/tail in sys.nodes order (the paper scenario lists it tenth)
+    let pos = match h.state().mode_viewer.node_screen_pos(tail) {
+        Some(p) => p,
+        None => panic!("tail not projected"),
+    };
+    h.hover_at(pos);
+    h.run_steps(1);
+    let picked = h.state().mode_viewer.report().picked_node;
+    assert!(
+        picked
+            .as_deref()
+            .is_some_and(|p| p.starts_with("airframe/tail")),
+        "{picked:?}"
+    );
+}

@@ -159,6 +159,8 @@ pub struct ModeViewer {
     status: String,
     gpu: Option<GpuStatus>,
     rects: Vec<(String, egui::Rect)>,
+    /// Projected node positions of the last frame.
+    node_screen: Vec<Option<egui::Pos2>>,
     frames_drawn: u64,
 }
 
@@ -199,6 +201,7 @@ impl ModeViewer {
             status: String::new(),
             gpu: None,
             rects: Vec::new(),
+            node_screen: Vec::new(),
             frames_drawn: 0,
         }
     }
@@ -312,6 +315,12 @@ impl ModeViewer {
     /// `view_fit`), in egui points, from the last frame.
     pub fn widget_rects(&self) -> &[(String, egui::Rect)] {
         &self.rects
+    }
+
+    /// Where node `index` (of `sys.nodes`) was drawn in the last frame, in egui points (for
+    /// tests and external overlays); `None` before the first frame or behind the eye.
+    pub fn node_screen_pos(&self, index: usize) -> Option<egui::Pos2> {
+        self.node_screen.get(index).copied().flatten()
     }
 
     /// The state for the hook.
@@ -710,11 +719,12 @@ impl ModeViewer {
                 .project_px(p, rect.width(), rect.height())
                 .map(|q| egui::pos2(rect.left() + q[0], rect.top() + q[1]))
         };
+        self.node_screen = node_pos.iter().map(|&p| project(p)).collect();
         self.hovered = response.hover_pos().and_then(|hp| {
-            node_pos
+            self.node_screen
                 .iter()
                 .enumerate()
-                .filter_map(|(i, &p)| project(p).map(|q| (i, q.distance(hp))))
+                .filter_map(|(i, q)| q.map(|q| (i, q.distance(hp))))
                 .filter(|(_, d)| *d < 12.0)
                 .min_by(|a, b| a.1.total_cmp(&b.1))
                 .map(|(i, _)| i)

@@ -24,6 +24,9 @@ use num_complex::Complex64;
 use serde::Serialize;
 use std::sync::Arc;
 
+/// Source of scene revisions (shared by every viewer of the process).
+static NEXT_REVISION: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(1);
+
 /// What the GPU set-up gave: sample count and any fallback taken.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct GpuStatus {
@@ -223,7 +226,8 @@ impl ModeViewer {
         self.indices = Arc::new(scene.indices.clone());
         self.scene = Some(Arc::new(scene));
         self.sys = Some(sys.clone());
-        self.revision += 1;
+        // Unique across viewers: the renderer (one per device) re-uploads indices on a change.
+        self.revision = NEXT_REVISION.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
         self.modes = modes
             .modes
             .iter()

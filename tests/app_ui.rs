@@ -219,3 +219,21 @@ fn hovering_a_node_picks_it() {
         "{picked:?}"
     );
 }
+
+/// The damped complex shape of the selected mode (mode 7, pilot, ζ = 19 %) is computed and drawn
+/// without falling back to the undamped shape.
+#[test]
+fn damped_complex_shape_is_shown() {
+    use uam_comfort::app::view::ShapeKind;
+    let mut h = harness();
+    h.run_steps(2);
+    h.state_mut()
+        .mode_viewer
+        .set_shape_kind(ShapeKind::DampedComplex);
+    h.run_steps(2);
+    let r = h.state().mode_viewer.report();
+    assert_eq!(r.kind, ShapeKind::DampedComplex);
+    assert_eq!(r.selected_mode, Some(6));
+    assert!(r.max_amplitude > 0.0);
+    assert!(r.status.is_empty(), "fell back: {}", r.status);
+}

@@ -125,6 +125,8 @@ pub struct ModeViewReport {
     pub picked_node: Option<String>,
     /// Frames the view has drawn.
     pub frames_drawn: u64,
+    /// Status line (e.g. a damped shape that fell back to the undamped one); empty when fine.
+    pub status: String,
 }
 
 /// The 3-D mode viewer widget.
@@ -358,6 +360,7 @@ impl ModeViewer {
                 .and_then(|i| scene?.nodes.get(i))
                 .map(|n| n.path()),
             frames_drawn: self.frames_drawn,
+            status: self.status.clone(),
         }
     }
 

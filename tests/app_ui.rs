@@ -19,6 +19,15 @@ fn harness() -> Harness<'static, UamComfortApp> {
         .build_eframe(|cc| UamComfortApp::new(cc))
 }
 
+/// The app with the Modes tab (mode table and 3-D view) open.
+fn modes_harness() -> Harness<'static, UamComfortApp> {
+    let mut h = harness();
+    h.run_steps(2);
+    h.get_by_label("Modes").click();
+    h.run_steps(2);
+    h
+}
+
 fn pilot_a_v(h: &Harness<'static, UamComfortApp>, flight: usize) -> f64 {
     let r = h.state().report(1.0).report.expect("a report");
     r["conditions"][flight]["occupants"][0]["a_v_m_s2"]
@@ -115,4 +124,175 @@ fn wgpu_view_is_drawn_in_the_frame() {
         share > 0.01,
         "only {differing} of {total} pixels differ from the background"
     );
+}
+
+/// Clicking a row of the mode list selects that mode in the viewer, and the published report
+/// follows (the row text carries the core's frequency, so this also ties list and model).
+#[test]
+fn clicking_a_mode_row_selects_the_mode() {
+    let mut h = modes_harness();
+    h.run_steps(2);
+    let before = h.state().mode_viewer.report();
+    assert_eq!(
+        before.selected_mode,
+        Some(6),
+        "first elastic mode preselected"
+    );
+    assert!(before.vertices > 1000, "{} vertices", before.vertices);
+    let f = match h.state().report(1.0).mode_viewer {
+        Some(r) => r,
+        None => panic!("no mode viewer report"),
+    };
+    assert_eq!(f.selected_mode, Some(6));
+    // Mode 9 of the paper vehicle (index 8): 6.43 Hz, airframe.
+    match h.get_all_by_label_contains("6.43 Hz").next() {
+        Some(row) => row.click(),
+        None => panic!("no mode row with 6.43 Hz"),
+    }
+    h.run_steps(2);
+    let after = h.state().mode_viewer.report();
+    assert_eq!(after.selected_mode, Some(8));
+    assert!((after.frequency_hz.unwrap_or(0.0) - 6.4275).abs() < 1e-3);
+    assert!(h.state().report(1.0).widgets.contains_key("mode_row_8"));
+}
+
+/// The animation runs: two frames a few steps apart differ inside the 3-D view.
+#[test]
+fn the_3d_view_animates() {
+    let mut h = modes_harness();
+    h.run_steps(3);
+    let a = match h.render() {
+        Ok(i) => i,
+        Err(e) => panic!("render failed: {e}"),
+    };
+    if let Some(dir) = std::env::var_os("UAM_SAVE_FRAMES") {
+        let _ = a.save(std::path::Path::new(&dir).join("app_ui_frame.png"));
+    }
+    // egui's input time advances by the harness step (1/60 s).
+    h.run_steps(20);
+    let b = match h.render() {
+        Ok(i) => i,
+        Err(e) => panic!("render failed: {e}"),
+    };
+    let rect = h.state().report(1.0).widgets["mode_view"];
+    let ppp = a.width() as f32 / 1400.0;
+    let mut changed = 0usize;
+    for y in (rect.y * ppp) as u32..(((rect.y + rect.h) * ppp) as u32).min(a.height()) {
+        for x in (rect.x * ppp) as u32..(((rect.x + rect.w) * ppp) as u32).min(a.width()) {
+            if a.get_pixel(x, y) != b.get_pixel(x, y) {
+                changed += 1;
+            }
+        }
+    }
+    eprintln!("3-D view: {changed} pixels changed over 20 steps");
+    assert!(changed > 100, "only {changed} pixels changed");
+}
+
+/// Light theme: the view's background follows `ui.visuals()` (light) and the vehicle is still
+/// drawn with contrast against it.
+#[test]
+fn the_3d_view_is_readable_on_the_light_theme() {
+    let mut h = modes_harness();
+    h.ctx.set_theme(eframe::egui::Theme::Light);
+    h.run_steps(3);
+    let image = match h.render() {
+        Ok(image) => image,
+        Err(e) => panic!("kittest render failed: {e}"),
+    };
+    let rect = h.state().report(1.0).widgets["mode_view"];
+    let ppp = image.width() as f32 / 1400.0;
+    let (x0, y0) = ((rect.x * ppp) as u32, (rect.y * ppp) as u32);
+    let (x1, y1) = (
+        ((rect.x + rect.w) * ppp) as u32,
+        ((rect.y + rect.h) * ppp) as u32,
+    );
+    let bg = image.get_pixel(x1 - 3, y0 + 3).0;
+    assert!(
+        bg[0] > 200 && bg[1] > 200 && bg[2] > 200,
+        "background {bg:?} is not light"
+    );
+    let mut differing = 0usize;
+    for y in y0..y1.min(image.height()) {
+        for x in x0..x1.min(image.width()) {
+            let p = image.get_pixel(x, y).0;
+            if (0..3).map(|c| p[c].abs_diff(bg[c]) as u32).sum::<u32>() > 120 {
+                differing += 1;
+            }
+        }
+    }
+    let total = ((x1 - x0) * (y1 - y0)) as usize;
+    eprintln!("light theme: {differing} of {total} pixels contrast with the background");
+    assert!(differing as f64 > 0.01 * total as f64);
+}
+
+/// The operating deflection shape the app hands the viewer (forced response to the four engines'
+/// 160 N 1P thrust at the cruise incidence, at 10 Hz) is shown and published; its largest motion
+/// is physical: above the quasi-static 0.4 mm of a 100 kg engine shaken by 160 N at 10 Hz
+/// (F/(m ω²)) and below a centimetre (the 9.76 Hz wing mode, 2 % damping, amplifies at most ~25×).
+#[test]
+fn operating_shape_is_shown_at_the_chosen_frequency() {
+    use uam_comfort::app::view::ShapeKind;
+    let mut h = modes_harness();
+    h.run_steps(2);
+    h.state_mut()
+        .mode_viewer
+        .set_shape_kind(ShapeKind::Operating);
+    h.state_mut().mode_viewer.set_operating_frequency(10.0);
+    h.run_steps(2);
+    let r = h.state().mode_viewer.report();
+    assert_eq!(r.kind, ShapeKind::Operating);
+    assert_eq!(r.operating_freq_hz, Some(10.0));
+    assert!(
+        r.max_amplitude > 1e-4 && r.max_amplitude < 1e-2,
+        "max |u| = {} m",
+        r.max_amplitude
+    );
+    eprintln!("ODS at 10 Hz: max |u| = {:.3e} m", r.max_amplitude);
+}
+
+/// Hovering a node picks it: the pointer placed where the viewer drew the airframe's tail node
+/// makes the report name `airframe/tail` (or `airframe/tail_rotor`, 0.2 m above it, within the
+/// picking radius).
+#[test]
+fn hovering_a_node_picks_it() {
+    let mut h = modes_harness();
+    h.run_steps(3);
+    // The animated mode (7, pilot) barely moves the tail between two frames: well within the
+    // 12-point picking radius.
+    let projected = (0..200)
+        .filter(|&i| h.state().mode_viewer.node_screen_pos(i).is_some())
+        .count();
+    assert!(projected > 30, "{projected} nodes projected");
+    let tail = 9; // airframe/tail in sys.nodes order (the paper scenario lists it tenth)
+    let pos = match h.state().mode_viewer.node_screen_pos(tail) {
+        Some(p) => p,
+        None => panic!("tail not projected"),
+    };
+    h.hover_at(pos);
+    h.run_steps(1);
+    let picked = h.state().mode_viewer.report().picked_node;
+    assert!(
+        picked
+            .as_deref()
+            .is_some_and(|p| p.starts_with("airframe/tail")),
+        "{picked:?}"
+    );
+}
+
+/// The damped complex shape of the selected mode (mode 7, pilot, ζ = 19 %) is computed and drawn
+/// without falling back to the undamped shape.
+#[test]
+fn damped_complex_shape_is_shown() {
+    use uam_comfort::app::view::ShapeKind;
+    let mut h = modes_harness();
+    h.run_steps(2);
+    h.state_mut()
+        .mode_viewer
+        .set_shape_kind(ShapeKind::DampedComplex);
+    h.run_steps(2);
+    let r = h.state().mode_viewer.report();
+    assert_eq!(r.kind, ShapeKind::DampedComplex);
+    assert_eq!(r.selected_mode, Some(6));
+    assert!(r.max_amplitude > 0.0);
+    assert!(r.status.is_empty(), "fell back: {}", r.status);
 }

@@ -15,10 +15,10 @@
 
 pub mod desync;
 pub mod flight;
-pub mod report;
 pub mod harmonics;
 pub mod loads;
 pub mod phases;
+pub mod report;
 pub mod seat_map;
 pub mod seat_response;
 pub mod seat_vs_floor;

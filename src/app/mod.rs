@@ -153,6 +153,10 @@ pub struct UamComfortApp {
     pub measured: Option<Measured>,
     /// Mode selected in the mode table.
     pub selected_mode: usize,
+    /// The 3-D mode viewer.
+    pub mode_viewer: view::ModeViewer,
+    /// `session.recomputes` when the viewer last got the model.
+    viewer_revision: u64,
     plot_data: PlotData,
     plot_rect: Option<egui::Rect>,
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
@@ -162,14 +166,16 @@ impl UamComfortApp {
     /// Creates the app: a share link in the URL wins, then the autosave, then the paper's UAM.
     pub fn new(cc: &eframe::CreationContext<'_>) -> Self {
         cc.egui_ctx.set_theme(egui::Theme::Dark);
+        let mut gpu = None;
         let (backend, view_ready) = match cc.wgpu_render_state.as_ref() {
             Some(rs) => {
-                view::install(rs);
+                gpu = Some(view::install(rs));
                 (backend_name(rs.adapter.get_info().backend), true)
             }
             None => ("none".to_owned(), false),
         };
         let mut app = Self::headless(backend, view_ready);
+        app.mode_viewer.set_gpu_status(gpu);
         app.restore();
         app
     }
@@ -202,6 +208,8 @@ impl UamComfortApp {
             desync_cache: None,
             measured: None,
             selected_mode: 0,
+            mode_viewer: view::ModeViewer::new(),
+            viewer_revision: u64::MAX,
             plot_data: PlotData::default(),
             plot_rect: None,
             screenshot: Default::default(),
@@ -389,6 +397,7 @@ impl UamComfortApp {
             modes: results.map_or(0, |r| r.modal.modes.len()),
             selected_mode: self.selected_mode,
             measured_a_v_m_s2: self.measured.as_ref().map(|m| m.rating.a_v_m_s2),
+            mode_viewer: Some(self.mode_viewer.report()),
         }
     }
 
@@ -720,50 +729,11 @@ impl UamComfortApp {
         let Some(results) = &self.session.results else {
             return;
         };
-        let modes = &results.modal.modes;
-        let mut clicked = None;
-        ui.columns(2, |cols| {
-            egui::ScrollArea::vertical()
-                .id_salt("mode_table")
-                .show(&mut cols[0], |ui| {
-                    egui::Grid::new("modes_grid").striped(true).show(ui, |ui| {
-                        ui.strong("#");
-                        ui.strong("f, Hz");
-                        ui.strong("ζ");
-                        ui.strong("label");
-                        ui.end_row();
-                        for m in modes {
-                            let sel = m.index == self.selected_mode;
-                            let r = ui.selectable_label(sel, format!("{}", m.index + 1));
-                            if r.clicked() {
-                                clicked = Some(m.index);
-                            }
-                            self.widget_rects
-                                .push((format!("mode_{}", m.index), r.rect));
-                            ui.label(format!("{:.3}", m.frequency_hz));
-                            ui.label(
-                                m.damping_ratio
-                                    .map_or("–".to_owned(), |z| format!("{z:.3}")),
-                            );
-                            ui.label(if m.rigid_body {
-                                "rigid body"
-                            } else {
-                                m.label.as_str()
-                            });
-                            ui.end_row();
-                        }
-                    });
-                });
-            let time_s = cols[1].input(|i| i.time);
-            let rect = view::mode_view_ui(&mut cols[1], self.view_ready, time_s);
-            self.widget_rects.push(("mode_view".to_owned(), rect));
-        });
-        if let Some(i) = clicked {
-            self.selected_mode = i;
-        }
         self.plot_data = PlotData {
             columns: vec!["mode".into(), "freq_hz".into(), "damping_ratio".into()],
-            rows: modes
+            rows: results
+                .modal
+                .modes
                 .iter()
                 .map(|m| {
                     vec![
@@ -774,6 +744,62 @@ impl UamComfortApp {
                 })
                 .collect(),
         };
+        self.mode_viewer.ui(ui);
+        if let Some(i) = self.mode_viewer.selected_mode() {
+            self.selected_mode = i;
+        }
+        let rects: Vec<(String, egui::Rect)> = self.mode_viewer.widget_rects().to_vec();
+        self.widget_rects.extend(rects);
+    }
+
+    /// Gives the viewer the current model and the operating deflection shape under the current
+    /// engine loads (first flight condition shown, at the first engine's speed), keeping the
+    /// selected mode and shape kind.
+    fn update_viewer(&mut self) {
+        let Some(results) = &self.session.results else {
+            return;
+        };
+        if self.viewer_revision == self.session.recomputes || results.spec != self.session.spec {
+            return;
+        }
+        self.viewer_revision = self.session.recomputes;
+        let previous = self.mode_viewer.selected_mode();
+        let kind = self.mode_viewer.report().kind;
+        self.mode_viewer
+            .set_model(&results.system, &results.spec, &results.modal);
+        if let Some(i) = previous
+            && i < results.modal.modes.len()
+        {
+            self.mode_viewer.select_mode(i);
+        }
+        let op = results.spec.operation_or_default();
+        if let (Some(flight), Some(first)) = (op.flights.get(self.flight), op.engines.first()) {
+            let a = flight.incidence_deg.to_radians();
+            let loads: Vec<(usize, [num_complex::Complex64; 6])> = op
+                .engines
+                .iter()
+                .filter_map(|e| {
+                    let (c, n) = e.node.split_once('/')?;
+                    let k = results
+                        .system
+                        .nodes
+                        .iter()
+                        .position(|nd| nd.component == c && nd.node == n)?;
+                    let t =
+                        num_complex::Complex64::from_polar(e.thrust_1p_n, e.phase_deg.to_radians());
+                    let z = num_complex::Complex64::new(0.0, 0.0);
+                    Some((k, [t * a.cos(), z, t * a.sin(), z, z, z]))
+                })
+                .collect();
+            if let Ok(shape) = crate::dynamics::complex_modes::operating_shape(
+                &results.system,
+                &loads,
+                first.speed_hz,
+            ) {
+                self.mode_viewer.set_operating_shape(shape, first.speed_hz);
+            }
+        }
+        self.mode_viewer.set_shape_kind(kind);
     }
 
     fn desync_studies(&mut self) -> Result<Vec<Desync>, String> {
@@ -1096,6 +1122,7 @@ impl eframe::App for UamComfortApp {
             });
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         help::window(&ctx);
+        self.update_viewer();
         // Recompute at once on every change; record an undo step when the interaction ends.
         let now = platform::now_ms;
         let dragging = ctx.input(|i| i.pointer.any_down());

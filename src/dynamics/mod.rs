@@ -25,6 +25,7 @@ pub mod occupant;
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, SecondOrderSystem};
+pub mod complex_modes;
 pub mod frf;
 pub mod linalg_complex;
 pub mod modes;

@@ -17,6 +17,7 @@ import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
 import { execFileSync } from 'node:child_process';
+import { checkModeView } from './e2e/mode_view.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -142,11 +143,14 @@ function cliReport(file) {
 
 // Largest relative difference between the numbers of two JSON values of the same shape
 // (Infinity if the shapes or strings differ); keys in `skip` are ignored.
-let lastMismatch = '';
+let lastMismatch = '', worst = { d: -1, at: '' };
 function maxRelDiff(a, b, skip = new Set(), at = '$') {
+  if (at === '$') worst = { d: -1, at: '' };
   if (typeof a === 'number' && typeof b === 'number') {
     const s = Math.max(Math.abs(a), Math.abs(b));
-    return s === 0 ? 0 : Math.abs(a - b) / s;
+    const d = s === 0 ? 0 : Math.abs(a - b) / s;
+    if (d > worst.d) worst = { d, at: `${at} (${a} vs ${b})` };
+    return d;
   }
   const mismatch = (why) => { lastMismatch = `${at}: ${why}`; return Infinity; };
   if (Array.isArray(a) && Array.isArray(b)) {
@@ -160,7 +164,7 @@ function maxRelDiff(a, b, skip = new Set(), at = '$') {
   }
   return a === b ? 0 : mismatch(`${JSON.stringify(a)} vs ${JSON.stringify(b)}`);
 }
-const diffNote = (d) => `max rel diff ${d.toExponential(2)}${d === Infinity ? ' at ' + lastMismatch : ''}`;
+const diffNote = (d) => `max rel diff ${d.toExponential(2)} at ${d === Infinity ? lastMismatch : worst.at}`;
 
 const median = (xs) => { const s = [...xs].sort((a, b) => a - b); return s.length ? s[Math.floor(s.length / 2)] : NaN; };
 const pilotAv = (st, flight = 0) => st.report && st.report.conditions[flight].occupants[0].a_v_m_s2;
@@ -284,18 +288,26 @@ async function runBackend(base, name, reference) {
     s = await waitState(page, (x) => x.weighting === 'Wd');
     check(`[${name}] click on 'Wd' → |Wd(4 Hz)| vs Table 3`, s.weighting === 'Wd' && Math.abs(s.weighting_magnitude - TABLE.Wd) <= TABLE_TOL, `${s.weighting_magnitude}`);
 
-    // The mode view: wgpu draws and animates.
+    // The mode view (issue 7): select a mode through the UI; the 3-D view draws and animates.
     await clickWidget(page, s, 'tab_modes');
     s = await waitState(page, (x) => x.tab === 'modes' && x.widgets.mode_view);
     await page.waitForTimeout(300);
-    const m1 = decodePng(await page.screenshot({ path: path.join(artifacts, `e2e-${name}-modes.png`) }));
-    const view = cssRect(s, 'mode_view', box, dpr);
-    const nb = nonBackground(m1, view, scale);
-    check(`[${name}] wgpu view not blank`, nb.n > 0.01 * nb.total, `${nb.n} of ${nb.total} px`);
-    await page.waitForTimeout(700);
-    const m2 = decodePng(await page.screenshot());
-    const moved = diffCount(m1, m2, view, scale);
-    check(`[${name}] wgpu view animates`, moved > 50, `${moved} px changed in 0.7 s`);
+    await checkModeView(page, { name, readState: () => readState(page), toCss: (r) => {
+      const k = s.pixels_per_point / dpr; return { x: box.x + r.x * k, y: box.y + r.y * k, w: r.w * k, h: r.h * k }; },
+    decodePng, nonBackground, diffCount, check, artifacts });
+    // Frame rate with the animation running, measured in the page (requestAnimationFrame over 2 s).
+    const f0 = (await readState(page)).mode_viewer;
+    const fps = await page.evaluate(() => new Promise((resolve) => {
+      let n = 0; const t0 = performance.now();
+      const tick = () => { n++; if (performance.now() - t0 < 2000) requestAnimationFrame(tick); else resolve(n / ((performance.now() - t0) / 1000)); };
+      requestAnimationFrame(tick);
+    }));
+    const frames = await readState(page);
+    const drawn = frames.mode_viewer && f0 ? (frames.mode_viewer.frames_drawn - f0.frames_drawn) / 2 : NaN;
+    timings.mode_view_fps = { raf_per_s: fps, viewer_frames_per_s: drawn };
+    check(`[${name}] animation frame rate measured`, fps > 0 && drawn > 0,
+      `${fps.toFixed(1)} rAF/s, ${drawn.toFixed(1)} viewer frames/s with the 3-D view animating (software rendering)`);
+    s = frames;
 
     // Reload: the autosave restores the edited model.
     await page.reload({ waitUntil: 'load' });

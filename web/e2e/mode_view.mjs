@@ -40,11 +40,16 @@ export async function checkModeView(page, ctx) {
   const nb = nonBackground(img1, view, img1.width / (await page.viewportSize()).width * scale);
   check(`[${name}] 3-D view not blank`, nb.n > 0.01 * nb.total, `${nb.n} of ${nb.total} px differ from rgb(${nb.bg})`);
   const phase1 = st.mode_viewer.phase_rad;
-  await page.waitForTimeout(400);
+  // Software rendering (SwiftShader) can draw only a few frames per second: wait for three more
+  // frames (at most 10 s) rather than a fixed time.
+  let st2 = st;
+  for (let i = 0; i < 100 && st2.mode_viewer.frames_drawn < st.mode_viewer.frames_drawn + 3; i++) {
+    await page.waitForTimeout(100); st2 = await readState();
+  }
   const img2 = decodePng(await page.screenshot());
-  const st2 = await readState();
+  st2 = await readState();
   const moved = diffCount(img1, img2, view, img1.width / (await page.viewportSize()).width * scale);
   check(`[${name}] 3-D view animates`, moved > 50 && st2.mode_viewer.phase_rad !== phase1,
-    `${moved} px changed in 0.4 s; phase ${phase1.toFixed(2)} -> ${st2.mode_viewer.phase_rad.toFixed(2)} rad; ${st2.mode_viewer.frames_drawn - st.mode_viewer.frames_drawn} frames`);
+    `${moved} px changed; phase ${phase1.toFixed(2)} -> ${st2.mode_viewer.phase_rad.toFixed(2)} rad; ${st2.mode_viewer.frames_drawn - st.mode_viewer.frames_drawn} frames`);
   fs.writeFileSync(path.join(artifacts, `mode-view-${name}.json`), JSON.stringify(st2.mode_viewer, null, 2));
 }

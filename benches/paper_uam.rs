@@ -1,0 +1,112 @@
+//! The paper's vehicle (`assets/scenarios/paper-uam.json`: modal BO105-like airframe, two
+//! Craig-Bampton XV-15 wings with four engines, Wan-Schimmels pilot on a seat and series cushion):
+//! assembly with reduction, modes, the engine FRF of one flight condition at 2048 frequencies to
+//! the seat pad (x, y, z) and the floor (z), the desync study (four single-engine responses),
+//! and the two interactive cycles of issue 8:
+//!
+//! - `edit_seat_stiffness_default_view`: the seat stiffness changes, the warm [`Assembler`] re-does
+//!   only the seat component, then everything a result view shows is recomputed: the coupled modes
+//!   and the cruise seat response at 2048 frequencies ([`seat_response`]: engine FRF of all four
+//!   engines and their sum to seat pad and floor, ISO weighting, `a_v` per frequency);
+//! - `full_rebuild_default_view`: the same with a fresh assembler (both wing reductions included).
+//!
+//! Run: `cargo bench --no-default-features --bench paper_uam` (docs/performance.md).
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::hint::black_box;
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use uam_comfort::analyses::desync::{NOMINAL_ENGINE_HZ, desync};
+use uam_comfort::analyses::engine_frf;
+use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
+use uam_comfort::analyses::seat_response::{coupled_modes, seat_response};
+use uam_comfort::dynamics::assembly::{Assembler, assemble};
+use uam_comfort::dynamics::frf::linear_grid;
+use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis};
+use uam_comfort::model::{ComponentSpec, VehicleSpec};
+
+fn paper_uam() -> VehicleSpec {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenarios/paper-uam.json");
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+/// The seat stiffness of the pilot's seat, N/m (mutable).
+fn seat_stiffness(spec: &mut VehicleSpec) -> &mut f64 {
+    let entry = spec
+        .components
+        .iter_mut()
+        .find(|c| c.name == "pilot")
+        .unwrap();
+    match &mut entry.model {
+        ComponentSpec::Seat(s) => &mut s.seat_stiffness_n_m,
+        _ => panic!("pilot is not a seat"),
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    let spec = paper_uam();
+    let engines = engine_nodes(&spec);
+    assert_eq!(engines.len(), 4);
+    let sys = assemble(&spec).unwrap().system;
+    let cruise = FlightCondition::cruise();
+    let grid = linear_grid(0.5, 80.0, 2048).unwrap();
+    let mut group = c.benchmark_group("paper_uam");
+    group.bench_function("assemble_fresh_with_reductions", |b| {
+        b.iter(|| assemble(black_box(&spec)).unwrap())
+    });
+    let opts = ModeOptions::default();
+    group.bench_function("modal_analysis", |b| {
+        b.iter(|| modal_analysis(black_box(&sys), &opts).unwrap())
+    });
+    group.bench_function("assemble_reduce_modes", |b| {
+        b.iter(|| {
+            let a = assemble(black_box(&spec)).unwrap();
+            coupled_modes(&a.system).unwrap()
+        })
+    });
+    group.bench_function("engine_frf_cruise_2048f_5in_4out", |b| {
+        b.iter(|| engine_frf(black_box(&sys), &engines, &cruise, &grid).unwrap())
+    });
+    group.bench_function("desync_4_engines_delta_2pct", |b| {
+        b.iter(|| desync(black_box(&sys), &engines, &cruise, NOMINAL_ENGINE_HZ, 0.02).unwrap())
+    });
+    group.bench_function("seat_response_cruise_2048f", |b| {
+        b.iter(|| seat_response(black_box(&sys), &engines, &cruise, &grid).unwrap())
+    });
+
+    // Edit cycle: alternate between two seat stiffnesses so every iteration is a cache miss for
+    // the seat and a hit for the airframe and both wings.
+    let mut assembler = Assembler::default();
+    assembler.assemble(&spec).unwrap();
+    let mut edited = spec.clone();
+    let k0 = *seat_stiffness(&mut edited);
+    let mut flip = false;
+    group.bench_function("edit_seat_stiffness_default_view", |b| {
+        b.iter(|| {
+            flip = !flip;
+            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
+            let before = assembler.reductions_computed;
+            let a = assembler.assemble(black_box(&edited)).unwrap();
+            assert_eq!(assembler.reductions_computed, before + 1, "only the seat");
+            seat_response(&a.system, &engines, &cruise, &grid).unwrap()
+        })
+    });
+    group.bench_function("full_rebuild_default_view", |b| {
+        b.iter(|| {
+            let a = Assembler::default().assemble(black_box(&spec)).unwrap();
+            seat_response(&a.system, &engines, &cruise, &grid).unwrap()
+        })
+    });
+    group.finish();
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default()
+        .sample_size(20)
+        .warm_up_time(std::time::Duration::from_millis(500))
+        .measurement_time(std::time::Duration::from_secs(3));
+    targets = bench
+}
+criterion_main!(benches);

@@ -1,8 +1,8 @@
 //! How the FRF cost grows with model size and with the number of frequencies
 //! (docs/performance.md): `synthetic::benchmark_chain(n_dof)` (grounded, non-proportionally
 //! damped, every 6th node massless), 1 force input × 8 acceleration outputs, linear grid
-//! 0.1–80 Hz. Times the Hessenberg factorisation and evaluation, the modal factorisation and
-//! evaluation, and (up to 300 DOF) the direct solve; each the median of repeated runs (at least
+//! 0.1–80 Hz. Times the Hessenberg factorisation and evaluation, and up to 300 DOF the modal
+//! factorisation and evaluation and the direct solve; each the median of repeated runs (at least
 //! 3, and at least 0.3 s in total). Prints one JSON object per line.
 //!
 //! ```text
@@ -20,24 +20,29 @@ use uam_comfort::dynamics::synthetic::benchmark_chain;
 
 type BoxError = Box<dyn std::error::Error>;
 
-/// Median wall time of `f`, s, over at least 3 runs and 0.3 s (one run if a run exceeds 2 s).
-fn median_s<T>(mut f: impl FnMut() -> Result<T, BoxError>) -> Result<f64, BoxError> {
+/// Median wall time of `f`, s, over at least 3 runs and 0.3 s (one run if a run exceeds 2 s),
+/// and the last result.
+fn median_s<T>(mut f: impl FnMut() -> Result<T, BoxError>) -> Result<(f64, T), BoxError> {
     let mut times = Vec::new();
     let start = Instant::now();
     loop {
         let t = Instant::now();
-        std::hint::black_box(f()?);
+        let out = std::hint::black_box(f()?);
         times.push(t.elapsed().as_secs_f64());
         let total = start.elapsed().as_secs_f64();
         if (times.len() >= 3 && total > 0.3) || times[0] > 2.0 || times.len() >= 200 {
-            break;
+            times.sort_by(f64::total_cmp);
+            return Ok((times[times.len() / 2], out));
         }
     }
-    times.sort_by(f64::total_cmp);
-    Ok(times[times.len() / 2])
 }
 
-fn case(n_dof: usize, points: usize, direct: bool) -> Result<serde_json::Value, BoxError> {
+fn case(
+    n_dof: usize,
+    points: usize,
+    direct: bool,
+    modal: bool,
+) -> Result<serde_json::Value, BoxError> {
     let sys = benchmark_chain(n_dof);
     let inputs = vec![Input::nodal("chain", "n0", Axis::Z)];
     let outputs: Vec<Output> = (0..8)
@@ -49,20 +54,16 @@ fn case(n_dof: usize, points: usize, direct: bool) -> Result<serde_json::Value, 
         .collect();
     let grid = linear_grid(0.1, 80.0, points)?;
     let ss = build_state_space(&sys, &inputs, &outputs)?;
-    let hess_factor = median_s(|| Ok(HessenbergFrf::new(&ss)?))?;
-    let hf = HessenbergFrf::new(&ss)?;
-    let hess_eval = median_s(|| Ok(hf.evaluate(&grid)?))?;
-    let (modal_factor, modal_eval) = match ModalFrf::new(&ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
-        Ok(mf) => (
-            Some(median_s(|| {
-                Ok(ModalFrf::new(&ss, DEFAULT_MAX_EIGENVECTOR_CONDITION)?)
-            })?),
-            Some(median_s(|| Ok(mf.evaluate(&grid)?))?),
-        ),
-        Err(_) => (None, None),
-    };
+    let (hess_factor, hf) = median_s(|| Ok(HessenbergFrf::new(&ss)?))?;
+    let (hess_eval, _) = median_s(|| Ok(hf.evaluate(&grid)?))?;
+    let (mut modal_factor, mut modal_eval) = (None, None);
+    if modal {
+        let (t, mf) = median_s(|| Ok(ModalFrf::new(&ss, DEFAULT_MAX_EIGENVECTOR_CONDITION)?))?;
+        modal_factor = Some(t);
+        modal_eval = Some(median_s(|| Ok(mf.evaluate(&grid)?))?.0);
+    }
     let direct_s = if direct {
-        Some(median_s(|| Ok(frf_direct(&sys, &inputs, &outputs, &grid)?))?)
+        Some(median_s(|| Ok(frf_direct(&sys, &inputs, &outputs, &grid)?))?.0)
     } else {
         None
     };
@@ -83,13 +84,15 @@ fn main() -> Result<(), BoxError> {
         Some(s) => s.parse()?,
         None => 1000,
     };
+    // The modal path stops at 300 DOF: faer's eigensolver on the 917-state A of 500 DOF ran for
+    // more than 10 minutes (docs/performance.md).
     for n in [30, 60, 100, 200, 300, 500, 1000] {
         if n <= max_dof {
-            println!("{}", case(n, 2048, n <= 300)?);
+            println!("{}", case(n, 2048, n <= 300, n <= 300)?);
         }
     }
     for points in [128, 512, 2048, 8192] {
-        println!("{}", case(60, points, false)?);
+        println!("{}", case(60, points, false, true)?);
     }
     Ok(())
 }

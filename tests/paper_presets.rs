@@ -247,3 +247,42 @@ fn json_close(a: &serde_json::Value, b: &serde_json::Value, path: &str) -> Resul
         _ => Err(format!("{path}: {a} vs {b}")),
     }
 }
+
+#[test]
+fn paper_uam_state_space_frf_matches_the_direct_solve_per_pair() {
+    // Fact: the direct solve (complex LU of K − ω²M + jωC per frequency in the assembled
+    // coordinates, no similarity transform) is an independent route to H. Both fast paths
+    // (Hessenberg, and `frf_fast`'s choice) must agree with it for every input/output pair of
+    // the committed paper UAM to 1e-10 of that pair's peak, 0.5–80 Hz (issue 8 asks for 1e-9
+    // against python-control; round-off is about 1e-12. Without balancing A, whose 2-norm is
+    // 2.8e5 from the mix of position, velocity and massless states, the Hessenberg path was
+    // 1.4e-9 off at the lowest frequencies).
+    use uam_comfort::dynamics::frf::{HessenbergFrf, frf_direct, frf_fast, linear_grid};
+    use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+    use uam_comfort::dynamics::state_space::build_state_space;
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/paper-uam.json");
+    let spec: VehicleSpec = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();
+    let outputs = resolve_all(&sys, "outputs", &spec.outputs, resolve_output).unwrap();
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    let grid = linear_grid(0.5, 80.0, 400).unwrap();
+    let direct = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
+    let hess = HessenbergFrf::new(&ss).unwrap().evaluate(&grid).unwrap();
+    let (fast, _) = frf_fast(&ss, &grid).unwrap();
+    for (name, h) in [("hessenberg", &hess), ("frf_fast", &fast)] {
+        let mut worst = 0.0_f64;
+        for o in 0..outputs.len() {
+            for i in 0..inputs.len() {
+                let (mut num, mut den) = (0.0_f64, 0.0_f64);
+                for k in 0..grid.len() {
+                    num = num.max((h.get(k, o, i) - direct.get(k, o, i)).norm());
+                    den = den.max(direct.get(k, o, i).norm());
+                }
+                worst = worst.max(num / den);
+            }
+        }
+        eprintln!("{name} vs direct, worst pair: {worst:.2e}");
+        assert!(worst < 1e-10, "{name}: {worst:.2e}");
+    }
+}

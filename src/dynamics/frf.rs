@@ -9,7 +9,8 @@
 //! singular at ω = 0. Outputs: displacement `r X`, velocity `jω r X`, acceleration `−ω² r X`,
 //! with `r = from_coords[axis, :]` (absolute coordinates, so the absolute acceleration is exact).
 //!
-//! **State space, Hessenberg (fast, "factor once, evaluate many").** `A = Q H Qᵀ` once
+//! **State space, Hessenberg (fast, "factor once, evaluate many").** After an exact balancing
+//! similarity `D⁻¹ A D` (powers of two; [`super::linalg_complex::balance`]), `A = Q H Qᵀ` once
 //! (O(n³), [`super::linalg_complex::hessenberg`]), `B̃ = Qᵀ B`, `C̃ = C Q`; then per frequency
 //! `H(jω) = C̃ (jωI − H)⁻¹ B̃ + D` with an O(n²) Hessenberg elimination shared by all inputs and an
 //! O(n²) substitution per input. Orthogonal similarity only, no eigenvectors, so it is exact and
@@ -23,7 +24,9 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 
-use super::linalg_complex::{ShiftedWork, hessenberg, max_abs, shifted_hessenberg_solve};
+use super::linalg_complex::{
+    ShiftedWork, balance, hessenberg, max_abs, shifted_hessenberg_solve,
+};
 use super::state_space::{
     AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector, output_row,
     validate,
@@ -246,9 +249,14 @@ impl HessenbergFrf {
     /// Reduces `A` to Hessenberg form and transforms `B`, `C`.
     pub fn new(ss: &StateSpace) -> Result<Self, AnalysisError> {
         let n = ss.a.nrows();
-        let hs = hessenberg(&ss.a);
-        let bt = hs.q.transpose() * &ss.b;
-        let ct = &ss.c * &hs.q;
+        // Exact diagonal similarity first (module docs of linalg_complex): A_b = D⁻¹ A D,
+        // B_b = D⁻¹ B, C_b = C D.
+        let (a_bal, d) = balance(&ss.a);
+        let b_bal = Mat::from_fn(n, ss.b.ncols(), |i, j| ss.b[(i, j)] / d[i]);
+        let c_bal = Mat::from_fn(ss.c.nrows(), n, |i, j| ss.c[(i, j)] * d[j]);
+        let hs = hessenberg(&a_bal);
+        let bt = hs.q.transpose() * &b_bal;
+        let ct = &c_bal * &hs.q;
         let nu = ss.b.ncols();
         let ny = ss.c.nrows();
         let mut h_rows = vec![0.0; n * n];

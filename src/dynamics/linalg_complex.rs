@@ -11,6 +11,14 @@
 //! orthogonal. It exists for every real matrix (defective or not), which is why the state-space FRF
 //! of a free vehicle (Jordan blocks at λ = 0) uses it.
 //!
+//! Balancing (LAPACK `dgebal` with `job = 'S'`, the Parlett-Reinsch iteration): a diagonal
+//! similarity `A_b = D⁻¹ A D` with `D` powers of two, chosen so that each row and column of the
+//! off-diagonal part have comparable 1-norms. Powers of two make it exact in floating point; the
+//! eigenvalues and `C (sI − A)⁻¹ B = (C D)(sI − A_b)⁻¹(D⁻¹ B)` are unchanged, but the backward
+//! error of the Hessenberg reduction, `ε ‖A‖`, shrinks with `‖A_b‖`. A state space mixing
+//! positions (m), velocities and first-order massless states spans many decades (the paper's UAM:
+//! `‖A‖₂` 2.8e5 before, 5e2 after), and without balancing the low-frequency FRF loses 1e-9.
+//!
 //! Shifted solve: `(s I − H) Y = R` by Gaussian elimination with partial pivoting restricted to
 //! the two candidate rows k, k+1 (only one sub-diagonal), `n²/2` complex multiply-adds to factor,
 //! `n²/2` per right-hand side to substitute.
@@ -110,6 +118,58 @@ pub fn hessenberg(a: &Mat<f64>) -> Hessenberg {
         }
     }
     Hessenberg { h, q }
+}
+
+/// The diagonal `d` of the balancing similarity `A_b = D⁻¹ A D` (`A_b[i][j] = a[i][j] d_j / d_i`),
+/// every `d_i` a power of two; at most `max_sweeps` sweeps (LAPACK's rule: a scaling is applied
+/// only when it reduces `‖row‖₁ + ‖column‖₁` of that index by 5 % or more, so it terminates).
+/// A zero row or column is left alone. Returns the balanced matrix and `d`.
+pub fn balance(a: &Mat<f64>) -> (Mat<f64>, Vec<f64>) {
+    const RADIX: f64 = 2.0;
+    const MAX_SWEEPS: usize = 100;
+    let n = a.nrows();
+    let mut b = a.clone();
+    let mut d = vec![1.0_f64; n];
+    for _ in 0..MAX_SWEEPS {
+        let mut converged = true;
+        for i in 0..n {
+            let mut c = 0.0;
+            let mut r = 0.0;
+            for j in 0..n {
+                if j != i {
+                    c += b[(j, i)].abs();
+                    r += b[(i, j)].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 || !(c.is_finite() && r.is_finite()) {
+                continue;
+            }
+            let s = c + r;
+            let mut f = 1.0;
+            let mut g = r / RADIX;
+            while c < g && f < 1e150 {
+                f *= RADIX;
+                c *= RADIX * RADIX;
+            }
+            g = r * RADIX;
+            while c >= g && f > 1e-150 {
+                f /= RADIX;
+                c /= RADIX * RADIX;
+            }
+            if (c + r) / f < 0.95 * s {
+                converged = false;
+                d[i] *= f;
+                for j in 0..n {
+                    b[(i, j)] /= f;
+                    b[(j, i)] *= f;
+                }
+            }
+        }
+        if converged {
+            break;
+        }
+    }
+    (b, d)
 }
 
 /// Scratch for [`shifted_hessenberg_solve`]: the real and imaginary parts of `s I − H`, stored
@@ -242,6 +302,40 @@ mod tests {
                 }
             }
         }
+    }
+
+    #[test]
+    fn balancing_is_an_exact_diagonal_similarity_that_shrinks_the_norm() {
+        // A = S M S⁻¹ with S = diag(10^k) spreads a well-scaled M over 12 decades. Facts checked:
+        // (1) the result is exactly D⁻¹ A D (powers of two: no rounding, compared bit for bit);
+        // (2) every d_i is a power of two; (3) the off-diagonal 1-norm drops to within 10× of ‖M‖ (it
+        // starts above 1e9·‖M‖); (4) the eigenvalues are those of A (trace and the
+        // determinant by LU: det(D⁻¹ S M S⁻¹ D) = det(M); 1e-10 relative, LU round-off of a
+        // 7×7 with entries over 4 decades after balancing).
+        let n = 7;
+        let m = test_matrix(n);
+        let a = Mat::from_fn(n, n, |i, j| m[(i, j)] * 10f64.powi(2 * i as i32 - 2 * j as i32));
+        let (b, d) = balance(&a);
+        for i in 0..n {
+            assert_eq!(d[i], 2f64.powi(d[i].log2().round() as i32), "d[{i}] = {}", d[i]);
+            for j in 0..n {
+                assert_eq!(b[(i, j)], a[(i, j)] * d[j] / d[i], "({i}, {j})");
+            }
+        }
+        let off = |x: &Mat<f64>| {
+            (0..n)
+                .flat_map(|i| (0..n).map(move |j| (i, j)))
+                .filter(|(i, j)| i != j)
+                .map(|(i, j)| x[(i, j)].abs())
+                .sum::<f64>()
+        };
+        assert!(off(&a) > 1e9 * off(&m), "{} vs {}", off(&a), off(&m));
+        eprintln!("off-diagonal 1-norm: M {}, A {}, balanced {}", off(&m), off(&a), off(&b));
+        assert!(off(&b) < 10.0 * off(&m), "{} vs {}", off(&b), off(&m));
+        let tr = |x: &Mat<f64>| (0..n).map(|i| x[(i, i)]).sum::<f64>();
+        assert_eq!(tr(&b), tr(&a));
+        let det = |x: &Mat<f64>| x.as_ref().determinant();
+        assert!((det(&b) - det(&m)).abs() < 1e-10 * det(&m).abs());
     }
 
     #[test]

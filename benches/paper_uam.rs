@@ -27,7 +27,10 @@ use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis};
 use uam_comfort::model::{ComponentSpec, VehicleSpec};
 
 fn paper_uam() -> VehicleSpec {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/assets/scenarios/paper-uam.json");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/paper-uam.json"
+    );
     serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
 }
 

@@ -34,7 +34,7 @@ type BoxError = Box<dyn std::error::Error>;
 fn summary(times_s: &mut [f64]) -> serde_json::Value {
     times_s.sort_by(f64::total_cmp);
     let n = times_s.len();
-    let median = if n % 2 == 1 {
+    let median = if !n.is_multiple_of(2) {
         times_s[n / 2]
     } else {
         0.5 * (times_s[n / 2 - 1] + times_s[n / 2])
@@ -46,7 +46,9 @@ fn arg<T: std::str::FromStr>(args: &[String], i: usize, what: &str) -> Result<T,
 where
     T::Err: std::fmt::Display,
 {
-    let s = args.get(i).ok_or_else(|| format!("missing argument <{what}>"))?;
+    let s = args
+        .get(i)
+        .ok_or_else(|| format!("missing argument <{what}>"))?;
     s.parse::<T>()
         .map_err(|e| format!("<{what}> = '{s}': {e}").into())
 }
@@ -107,7 +109,7 @@ fn rate(args: &[String]) -> Result<(), BoxError> {
             f64::from_le_bytes(b)
         })
         .collect();
-    if values.is_empty() || values.len() % 3 != 0 {
+    if values.is_empty() || !values.len().is_multiple_of(3) {
         return Err(format!("{path}: {} values, not 3 equal axes", values.len()).into());
     }
     let n = values.len() / 3;

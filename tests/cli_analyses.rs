@@ -58,7 +58,11 @@ fn desync_json_matches_the_library() {
     )
     .unwrap();
     let cli = v[0]["synchronised_a_v_m_s2"].as_f64().unwrap();
-    assert!((cli - lib.synchronised_a_v_m_s2).abs() <= 1e-12 * cli);
+    assert!(
+        (cli - lib.synchronised_a_v_m_s2).abs() <= 1e-12 * cli,
+        "CLI {cli:e} vs library {:e}",
+        lib.synchronised_a_v_m_s2
+    );
     assert_eq!(v[0]["cases"].as_array().unwrap().len(), 8);
 }
 

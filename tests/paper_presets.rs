@@ -260,7 +260,8 @@ fn paper_uam_state_space_frf_matches_the_direct_solve_per_pair() {
     use uam_comfort::dynamics::frf::{HessenbergFrf, frf_direct, frf_fast, linear_grid};
     use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
     use uam_comfort::dynamics::state_space::build_state_space;
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/paper-uam.json");
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios/paper-uam.json");
     let spec: VehicleSpec = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
     let sys = assemble(&spec).unwrap().system;
     let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();

@@ -24,9 +24,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 
-use super::linalg_complex::{
-    ShiftedWork, balance, hessenberg, max_abs, shifted_hessenberg_solve,
-};
+use super::linalg_complex::{ShiftedWork, balance, hessenberg, max_abs, shifted_hessenberg_solve};
 use super::state_space::{
     AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector, output_row,
     validate,

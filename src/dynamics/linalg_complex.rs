@@ -172,20 +172,26 @@ pub fn balance(a: &Mat<f64>) -> (Mat<f64>, Vec<f64>) {
     (b, d)
 }
 
-/// Scratch for [`shifted_hessenberg_solve`]: the real and imaginary parts of `s I − H`, stored
-/// apart (split storage vectorises the row updates).
+/// Scratch for [`shifted_hessenberg_solve`]: the real and imaginary parts of `s I − H` and of the
+/// right-hand sides, stored apart (split storage vectorises the row updates and, across the
+/// right-hand sides, the substitution).
 #[derive(Clone, Debug, Default)]
 pub struct ShiftedWork {
     re: Vec<f64>,
     im: Vec<f64>,
+    y_re: Vec<f64>,
+    y_im: Vec<f64>,
+    acc_re: Vec<f64>,
+    acc_im: Vec<f64>,
 }
 
 impl ShiftedWork {
-    /// Scratch for an `n × n` matrix.
+    /// Scratch for an `n × n` matrix (right-hand-side buffers grow on first use).
     pub fn new(n: usize) -> Self {
         Self {
             re: vec![0.0; n * n],
             im: vec![0.0; n * n],
+            ..Self::default()
         }
     }
 }
@@ -203,9 +209,25 @@ pub fn shifted_hessenberg_solve(
     tol: f64,
 ) -> bool {
     if work.re.len() < n * n {
-        *work = ShiftedWork::new(n);
+        work.re.resize(n * n, 0.0);
+        work.im.resize(n * n, 0.0);
     }
-    let (wr, wi) = (&mut work.re, &mut work.im);
+    if work.y_re.len() < n * k {
+        work.y_re.resize(n * k, 0.0);
+        work.y_im.resize(n * k, 0.0);
+    }
+    if work.acc_re.len() < k {
+        work.acc_re.resize(k, 0.0);
+        work.acc_im.resize(k, 0.0);
+    }
+    let ShiftedWork {
+        re: wr,
+        im: wi,
+        y_re: yr,
+        y_im: yi,
+        acc_re,
+        acc_im,
+    } = work;
     // T = s I − H (row-major); only the Hessenberg band j ≥ i − 1 is ever read.
     for i in 0..n {
         let lo = i.saturating_sub(1);
@@ -215,6 +237,10 @@ pub fn shifted_hessenberg_solve(
         }
         wr[i * n + i] += s.re;
         wi[i * n + i] += s.im;
+    }
+    for (idx, z) in rhs.iter().take(n * k).enumerate() {
+        yr[idx] = z.re;
+        yi[idx] = z.im;
     }
     for c in 0..n {
         let (ar, ai) = (wr[c * n + c], wi[c * n + c]);
@@ -226,7 +252,8 @@ pub fn shifted_hessenberg_solve(
                     wi.swap(c * n + j, (c + 1) * n + j);
                 }
                 for j in 0..k {
-                    rhs.swap(c * k + j, (c + 1) * k + j);
+                    yr.swap(c * k + j, (c + 1) * k + j);
+                    yi.swap(c * k + j, (c + 1) * k + j);
                 }
             }
             let p = Complex64::new(wr[c * n + c], wi[c * n + c]);
@@ -244,9 +271,17 @@ pub fn shifted_hessenberg_solve(
                     *tr -= lr * cr - li * ci;
                     *ti -= lr * ci + li * cr;
                 }
-                for j in 0..k {
-                    let t = rhs[c * k + j];
-                    rhs[(c + 1) * k + j] -= l * t;
+                let (top_r, next_r) = yr.split_at_mut((c + 1) * k);
+                let (top_i, next_i) = yi.split_at_mut((c + 1) * k);
+                let (pr, pi) = (&top_r[c * k..c * k + k], &top_i[c * k..c * k + k]);
+                for (((nr, ni), &tr), &ti) in next_r[..k]
+                    .iter_mut()
+                    .zip(next_i[..k].iter_mut())
+                    .zip(pr)
+                    .zip(pi)
+                {
+                    *nr -= lr * tr - li * ti;
+                    *ni -= lr * ti + li * tr;
                 }
             }
         } else {
@@ -256,19 +291,30 @@ pub fn shifted_hessenberg_solve(
             }
         }
     }
-    // Back substitution.
+    // Back substitution, row by row; the k right-hand sides are the inner (contiguous) loop, so
+    // each accumulator sees the same operations in the same order as a one-at-a-time solve.
+    let (acc_r, acc_i) = (&mut acc_re[..k], &mut acc_im[..k]);
     for i in (0..n).rev() {
         let inv = Complex64::new(1.0, 0.0) / Complex64::new(wr[i * n + i], wi[i * n + i]);
-        for j in 0..k {
-            let (mut acc_r, mut acc_i) = (rhs[i * k + j].re, rhs[i * k + j].im);
-            for c in (i + 1)..n {
-                let (ur, ui) = (wr[i * n + c], wi[i * n + c]);
-                let y = rhs[c * k + j];
-                acc_r -= ur * y.re - ui * y.im;
-                acc_i -= ur * y.im + ui * y.re;
+        acc_r.copy_from_slice(&yr[i * k..i * k + k]);
+        acc_i.copy_from_slice(&yi[i * k..i * k + k]);
+        for c in (i + 1)..n {
+            let (ur, ui) = (wr[i * n + c], wi[i * n + c]);
+            let (y_r, y_i) = (&yr[c * k..c * k + k], &yi[c * k..c * k + k]);
+            for (((ar, ai), &y_r), &y_i) in acc_r.iter_mut().zip(acc_i.iter_mut()).zip(y_r).zip(y_i)
+            {
+                *ar -= ur * y_r - ui * y_i;
+                *ai -= ur * y_i + ui * y_r;
             }
-            rhs[i * k + j] = Complex64::new(acc_r, acc_i) * inv;
         }
+        for j in 0..k {
+            let z = Complex64::new(acc_r[j], acc_i[j]) * inv;
+            yr[i * k + j] = z.re;
+            yi[i * k + j] = z.im;
+        }
+    }
+    for (idx, z) in rhs.iter_mut().take(n * k).enumerate() {
+        *z = Complex64::new(yr[idx], yi[idx]);
     }
     rhs.iter().all(|z| z.re.is_finite() && z.im.is_finite())
 }
@@ -314,10 +360,17 @@ mod tests {
         // 7×7 with entries over 4 decades after balancing).
         let n = 7;
         let m = test_matrix(n);
-        let a = Mat::from_fn(n, n, |i, j| m[(i, j)] * 10f64.powi(2 * i as i32 - 2 * j as i32));
+        let a = Mat::from_fn(n, n, |i, j| {
+            m[(i, j)] * 10f64.powi(2 * i as i32 - 2 * j as i32)
+        });
         let (b, d) = balance(&a);
         for i in 0..n {
-            assert_eq!(d[i], 2f64.powi(d[i].log2().round() as i32), "d[{i}] = {}", d[i]);
+            assert_eq!(
+                d[i],
+                2f64.powi(d[i].log2().round() as i32),
+                "d[{i}] = {}",
+                d[i]
+            );
             for j in 0..n {
                 assert_eq!(b[(i, j)], a[(i, j)] * d[j] / d[i], "({i}, {j})");
             }
@@ -330,7 +383,12 @@ mod tests {
                 .sum::<f64>()
         };
         assert!(off(&a) > 1e9 * off(&m), "{} vs {}", off(&a), off(&m));
-        eprintln!("off-diagonal 1-norm: M {}, A {}, balanced {}", off(&m), off(&a), off(&b));
+        eprintln!(
+            "off-diagonal 1-norm: M {}, A {}, balanced {}",
+            off(&m),
+            off(&a),
+            off(&b)
+        );
         assert!(off(&b) < 10.0 * off(&m), "{} vs {}", off(&b), off(&m));
         let tr = |x: &Mat<f64>| (0..n).map(|i| x[(i, i)]).sum::<f64>();
         assert_eq!(tr(&b), tr(&a));

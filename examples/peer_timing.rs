@@ -30,8 +30,9 @@ use uam_comfort::model::VehicleSpec;
 
 type BoxError = Box<dyn std::error::Error>;
 
-/// Median, minimum and maximum of the timings, s.
+/// Median, minimum and maximum of the timings, s, and the timings in run order.
 fn summary(times_s: &mut [f64]) -> serde_json::Value {
+    let in_order = times_s.to_vec();
     times_s.sort_by(f64::total_cmp);
     let n = times_s.len();
     let median = if !n.is_multiple_of(2) {
@@ -39,7 +40,8 @@ fn summary(times_s: &mut [f64]) -> serde_json::Value {
     } else {
         0.5 * (times_s[n / 2 - 1] + times_s[n / 2])
     };
-    json!({"median_s": median, "min_s": times_s[0], "max_s": times_s[n - 1], "repeats": n})
+    json!({"median_s": median, "min_s": times_s[0], "max_s": times_s[n - 1], "repeats": n,
+           "times_s": in_order})
 }
 
 fn arg<T: std::str::FromStr>(args: &[String], i: usize, what: &str) -> Result<T, BoxError>

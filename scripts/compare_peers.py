@@ -6,8 +6,9 @@ FRF: the paper's UAM state space as `uam-comfort export-ss --json` writes it, on
   - python-control without slycot (its own fallback: one `solve` per frequency),
   - numpy, batched direct solve of (jw I - A) X = B, H = C X + D,
   - uam-comfort `frf_fast` timed in-process by examples/peer_timing.rs.
-Every method is timed as the median of `repeats` calls on data already in memory (no process
-start-up, no file I/O). Accuracy: per input/output pair, max_k |H_a - H_b| / max_k |H_b|, and the
+Every method is timed call by call on data already in memory (no process start-up, no file
+I/O), in interleaved rounds (uam-comfort, then each Python method, `rounds` times) so that all
+see the same load on a shared machine; the median over all calls is reported. Accuracy: per input/output pair, max_k |H_a - H_b| / max_k |H_b|, and the
 largest over the pairs; numpy's direct solve (backward stable, no transformation) is the reference.
 
 ISO 2631-1: a one-hour three-axis 1024 Hz record, rated by uam-comfort (streaming biquads) and by a
@@ -33,6 +34,16 @@ import scipy.signal
 import control as ct
 
 
+def summarise(times):
+    return {
+        "median_s": statistics.median(times),
+        "min_s": min(times),
+        "max_s": max(times),
+        "repeats": len(times),
+        "times": list(times),
+    }
+
+
 def median_time(fn, repeats):
     times = []
     out = None
@@ -40,12 +51,7 @@ def median_time(fn, repeats):
         t0 = time.perf_counter()
         out = fn()
         times.append(time.perf_counter() - t0)
-    return out, {
-        "median_s": statistics.median(times),
-        "min_s": min(times),
-        "max_s": max(times),
-        "repeats": repeats,
-    }
+    return out, summarise(times)
 
 
 def linear_grid(f_min, f_max, n):
@@ -72,22 +78,11 @@ def frf_compare(args, peer_timing):
     freqs = linear_grid(args.f_min, args.f_max, args.points)
     omega = 2 * np.pi * freqs
     out_bin = os.path.join(args.out_dir, "frf-rust.f64")
-    run = subprocess.run(
-        [peer_timing, "frf", args.scenario, repr(args.f_min), repr(args.f_max),
-         str(args.points), str(args.repeats), out_bin],
-        check=True, capture_output=True, text=True)
-    rust = json.loads(run.stdout)
-    raw = np.fromfile(out_bin, dtype="<f8")
-    h_rust = (raw[0::2] + 1j * raw[1::2]).reshape(args.points, p, m)
-    assert rust["states"] == n and rust["inputs"] == m and rust["outputs"] == p
-
     sys_ct = ct.ss(a, b, c, d)
 
     def pc_slycot():
         return ct.frequency_response(sys_ct, omega).complex  # (p, m, n_f)
 
-    h_pc, t_pc = median_time(pc_slycot, args.repeats)
-    h_pc = np.transpose(h_pc, (2, 0, 1))
     try:
         import slycot  # noqa: F401
         have_slycot = True
@@ -98,13 +93,13 @@ def frf_compare(args, peer_timing):
     def no_slycot(self, x):
         raise ImportError("slycot disabled for this timing")
 
-    saved = ct.StateSpace.slycot_laub
-    ct.StateSpace.slycot_laub = no_slycot
-    try:
-        h_pn, t_pn = median_time(pc_slycot, max(1, args.repeats // 4))
-    finally:
-        ct.StateSpace.slycot_laub = saved
-    h_pn = np.transpose(h_pn, (2, 0, 1))
+    def pc_fallback():
+        saved = ct.StateSpace.slycot_laub
+        ct.StateSpace.slycot_laub = no_slycot
+        try:
+            return pc_slycot()
+        finally:
+            ct.StateSpace.slycot_laub = saved
 
     eye = np.eye(n)
 
@@ -118,16 +113,41 @@ def frf_compare(args, peer_timing):
             h[k0:k0 + chunk] = c[None] @ x + d[None]
         return h
 
-    h_np, t_np = median_time(numpy_direct, args.repeats)
+    # Interleaved rounds, so that every method sees the same (shared, noisy) machine: each round
+    # runs uam-comfort (separate process, timed inside), then each Python method, a few times.
+    rounds = max(1, args.rounds)
+    per_round = max(1, args.repeats // rounds)
+    times = {"rust": [], "pc": [], "pn": [], "np": []}
+    rust = None
+    for _ in range(rounds):
+        run = subprocess.run(
+            [peer_timing, "frf", args.scenario, repr(args.f_min), repr(args.f_max),
+             str(args.points), str(per_round), out_bin],
+            check=True, capture_output=True, text=True)
+        rust = json.loads(run.stdout)
+        times["rust"] += rust["timing"]["times_s"]
+        h_pc, t = median_time(pc_slycot, per_round)
+        times["pc"] += t["times"]
+        h_pn, t = median_time(pc_fallback, max(1, per_round // 4))
+        times["pn"] += t["times"]
+        h_np, t = median_time(numpy_direct, per_round)
+        times["np"] += t["times"]
+    raw = np.fromfile(out_bin, dtype="<f8")
+    h_rust = (raw[0::2] + 1j * raw[1::2]).reshape(args.points, p, m)
+    assert rust["states"] == n and rust["inputs"] == m and rust["outputs"] == p
+    h_pc = np.transpose(h_pc, (2, 0, 1))
+    h_pn = np.transpose(h_pn, (2, 0, 1))
+    t_rust, t_pc, t_pn, t_np = (summarise(times[k]) for k in ("rust", "pc", "pn", "np"))
+    rust["timing"] = t_rust
 
     rows = [
         ("uam-comfort frf_fast (" + rust["method"] + ")", rust["timing"], h_rust),
-        ("python-control frequency_response" + (" (slycot TB05AD)" if have_slycot else " (no slycot)"),
+        ("python-control frequency_response" + (" (slycot TB05AD)" if have_slycot else " (slycot missing: own fallback)"),
          t_pc, h_pc),
         ("python-control without slycot (solve per frequency)", t_pn, h_pn),
         ("numpy batched direct solve", t_np, h_np),
     ]
-    t_rust = rust["timing"]["median_s"]
+    t_rust = t_rust["median_s"]
     result = {
         "model": {"states": n, "inputs": m, "outputs": p, "points": args.points,
                   "f_min_hz": args.f_min, "f_max_hz": args.f_max},
@@ -234,10 +254,16 @@ def iso_compare(args, peer_timing):
     ])
     rec = os.path.join(args.out_dir, "record-1h-3axis-1024hz.f64")
     x.astype("<f8").tofile(rec)
-    run = subprocess.run([peer_timing, "rate", rec, repr(fs), str(args.iso_repeats)],
-                         check=True, capture_output=True, text=True)
-    rust = json.loads(run.stdout)
-    (py, msdv), t_py = median_time(lambda: iso_metrics_python(x, fs), args.iso_repeats)
+    t_rust, t_python = [], []
+    for _ in range(max(1, args.iso_repeats)):  # interleaved, one call each per round
+        run = subprocess.run([peer_timing, "rate", rec, repr(fs), "1"],
+                             check=True, capture_output=True, text=True)
+        rust = json.loads(run.stdout)
+        t_rust += rust["timing"]["times_s"]
+        (py, msdv), t = median_time(lambda: iso_metrics_python(x, fs), 1)
+        t_python += t["times"]
+    rust["timing"] = summarise(t_rust)
+    t_py = summarise(t_python)
     metrics = []
     worst = 0.0
     for r, q in zip(rust["axes"], py):
@@ -272,9 +298,10 @@ def main():
     ap.add_argument("--points", type=int, default=2048)
     ap.add_argument("--f-min", type=float, default=0.5)
     ap.add_argument("--f-max", type=float, default=80.0)
-    ap.add_argument("--repeats", type=int, default=20)
+    ap.add_argument("--repeats", type=int, default=40)
+    ap.add_argument("--rounds", type=int, default=8)
     ap.add_argument("--record-s", type=float, default=3600.0)
-    ap.add_argument("--iso-repeats", type=int, default=3)
+    ap.add_argument("--iso-repeats", type=int, default=5)
     args = ap.parse_args()
     env = {
         "python": sys.version.split()[0], "numpy": np.__version__, "scipy": scipy.__version__,

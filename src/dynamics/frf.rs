@@ -347,7 +347,8 @@ pub struct ModalFrf {
     /// `b = −2 Re(R λ̄)` (the pair `R/(s−λ) + R̄/(s−λ̄)` of a real system).
     pair_coeffs: Vec<(f64, f64)>,
     d: Mat<f64>,
-    /// 1-norm condition number estimate of `V` (`‖V‖₁ ‖V⁻¹‖₁`).
+    /// 1-norm condition number estimate of the eigenvectors `V_b` of the balanced `A`
+    /// (`‖V_b‖₁ ‖V_b⁻¹‖₁`).
     pub condition: f64,
     scale: f64,
     inputs: Vec<Signal>,
@@ -367,7 +368,11 @@ impl ModalFrf {
         let n = ss.a.nrows();
         let nu = ss.b.ncols();
         let ny = ss.c.nrows();
-        let eig = ss.a.eigen().map_err(|_| AnalysisError::NoConvergence)?;
+        // Eigen-decompose the balanced A_b = D⁻¹ A D (exact, powers of two): the same poles, and
+        // V = D V_b, so C V = (C D) V_b and V⁻¹ B = V_b⁻¹ (D⁻¹ B). Unbalanced, faer's QR needed
+        // more than 13 min for the 917 states of `benchmark_chain(500)`; balanced 0.8 s.
+        let (a_bal, dscale) = balance(&ss.a);
+        let eig = a_bal.eigen().map_err(|_| AnalysisError::NoConvergence)?;
         let v = eig.U().to_owned();
         let poles: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
         let lu = v.partial_piv_lu();
@@ -379,8 +384,10 @@ impl ModalFrf {
                 limit: max_condition,
             });
         }
-        let bc = Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)], 0.0));
-        let cc = Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)], 0.0));
+        let bc =
+            Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)] / dscale[i], 0.0));
+        let cc =
+            Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)] * dscale[j], 0.0));
         let b_hat = &v_inv * &bc;
         let c_hat = &cc * &v;
         let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));

@@ -9,7 +9,8 @@
 //! singular at ω = 0. Outputs: displacement `r X`, velocity `jω r X`, acceleration `−ω² r X`,
 //! with `r = from_coords[axis, :]` (absolute coordinates, so the absolute acceleration is exact).
 //!
-//! **State space, Hessenberg (fast, "factor once, evaluate many").** `A = Q H Qᵀ` once
+//! **State space, Hessenberg (fast, "factor once, evaluate many").** After an exact balancing
+//! similarity `D⁻¹ A D` (powers of two; [`super::linalg_complex::balance`]), `A = Q H Qᵀ` once
 //! (O(n³), [`super::linalg_complex::hessenberg`]), `B̃ = Qᵀ B`, `C̃ = C Q`; then per frequency
 //! `H(jω) = C̃ (jωI − H)⁻¹ B̃ + D` with an O(n²) Hessenberg elimination shared by all inputs and an
 //! O(n²) substitution per input. Orthogonal similarity only, no eigenvectors, so it is exact and
@@ -23,7 +24,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 
-use super::linalg_complex::{ShiftedWork, hessenberg, max_abs, shifted_hessenberg_solve};
+use super::linalg_complex::{ShiftedWork, balance, hessenberg, max_abs, shifted_hessenberg_solve};
 use super::state_space::{
     AnalysisError, Input, InputKind, Output, Quantity, Signal, StateSpace, load_vector, output_row,
     validate,
@@ -246,9 +247,14 @@ impl HessenbergFrf {
     /// Reduces `A` to Hessenberg form and transforms `B`, `C`.
     pub fn new(ss: &StateSpace) -> Result<Self, AnalysisError> {
         let n = ss.a.nrows();
-        let hs = hessenberg(&ss.a);
-        let bt = hs.q.transpose() * &ss.b;
-        let ct = &ss.c * &hs.q;
+        // Exact diagonal similarity first (module docs of linalg_complex): A_b = D⁻¹ A D,
+        // B_b = D⁻¹ B, C_b = C D.
+        let (a_bal, d) = balance(&ss.a);
+        let b_bal = Mat::from_fn(n, ss.b.ncols(), |i, j| ss.b[(i, j)] / d[i]);
+        let c_bal = Mat::from_fn(ss.c.nrows(), n, |i, j| ss.c[(i, j)] * d[j]);
+        let hs = hessenberg(&a_bal);
+        let bt = hs.q.transpose() * &b_bal;
+        let ct = &c_bal * &hs.q;
         let nu = ss.b.ncols();
         let ny = ss.c.nrows();
         let mut h_rows = vec![0.0; n * n];
@@ -341,7 +347,8 @@ pub struct ModalFrf {
     /// `b = −2 Re(R λ̄)` (the pair `R/(s−λ) + R̄/(s−λ̄)` of a real system).
     pair_coeffs: Vec<(f64, f64)>,
     d: Mat<f64>,
-    /// 1-norm condition number estimate of `V` (`‖V‖₁ ‖V⁻¹‖₁`).
+    /// 1-norm condition number estimate of the eigenvectors `V_b` of the balanced `A`
+    /// (`‖V_b‖₁ ‖V_b⁻¹‖₁`).
     pub condition: f64,
     scale: f64,
     inputs: Vec<Signal>,
@@ -361,7 +368,11 @@ impl ModalFrf {
         let n = ss.a.nrows();
         let nu = ss.b.ncols();
         let ny = ss.c.nrows();
-        let eig = ss.a.eigen().map_err(|_| AnalysisError::NoConvergence)?;
+        // Eigen-decompose the balanced A_b = D⁻¹ A D (exact, powers of two): the same poles, and
+        // V = D V_b, so C V = (C D) V_b and V⁻¹ B = V_b⁻¹ (D⁻¹ B). Unbalanced, faer's QR needed
+        // more than 13 min for the 917 states of `benchmark_chain(500)`; balanced 0.8 s.
+        let (a_bal, dscale) = balance(&ss.a);
+        let eig = a_bal.eigen().map_err(|_| AnalysisError::NoConvergence)?;
         let v = eig.U().to_owned();
         let poles: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
         let lu = v.partial_piv_lu();
@@ -373,8 +384,10 @@ impl ModalFrf {
                 limit: max_condition,
             });
         }
-        let bc = Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)], 0.0));
-        let cc = Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)], 0.0));
+        let bc =
+            Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)] / dscale[i], 0.0));
+        let cc =
+            Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)] * dscale[j], 0.0));
         let b_hat = &v_inv * &bc;
         let c_hat = &cc * &v;
         let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));

@@ -17,6 +17,7 @@ pub mod assembly;
 pub mod beam;
 pub mod component;
 pub mod craig_bampton;
+pub mod diagnostics;
 pub mod fe;
 pub mod linalg;
 pub mod lumped;

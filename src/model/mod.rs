@@ -4,6 +4,7 @@
 
 pub mod components;
 pub mod operation;
+pub mod validate;
 
 use serde::{Deserialize, Serialize};
 

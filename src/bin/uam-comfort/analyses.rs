@@ -7,18 +7,13 @@ use uam_comfort::analyses::desync::{NOMINAL_ENGINE_HZ, desync};
 use uam_comfort::analyses::flight::{FlightCondition, engine_nodes};
 use uam_comfort::analyses::seat_response::seat_response;
 use uam_comfort::dynamics::SecondOrderSystem;
-use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::linear_grid;
 use uam_comfort::dynamics::state_space::NodeRef;
 use uam_comfort::iso2631::comfort::{PaperLevel, STANDARD_GRAVITY_M_S2};
-use uam_comfort::model::VehicleSpec;
 
 /// Reads, parses and assembles a scenario; finds its engines.
 fn load(path: &PathBuf) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
-    let spec: VehicleSpec =
-        serde_json::from_str(&text).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    let (spec, assembly) = crate::scenario::load(path)?;
     let engines = engine_nodes(&spec);
     if engines.is_empty() {
         return Err(UserError(format!(
@@ -26,7 +21,6 @@ fn load(path: &PathBuf) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> 
             path.display()
         )));
     }
-    let assembly = assemble(&spec).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
     Ok((assembly.system, engines))
 }
 

@@ -4,7 +4,7 @@ use crate::UserError;
 use clap::Args;
 use serde_json::{Value, json};
 use std::path::PathBuf;
-use uam_comfort::dynamics::assembly::{Assembly, assemble};
+use uam_comfort::dynamics::assembly::Assembly;
 use uam_comfort::dynamics::frf::{frf_fast, linear_grid, log_grid};
 use uam_comfort::dynamics::modes::{ModeOptions, ModeWarning, modal_analysis};
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
@@ -13,12 +13,7 @@ use uam_comfort::model::VehicleSpec;
 
 /// Reads, parses and assembles a scenario file.
 fn load(path: &PathBuf) -> Result<(VehicleSpec, Assembly), UserError> {
-    let text = std::fs::read_to_string(path)
-        .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
-    let spec: VehicleSpec =
-        serde_json::from_str(&text).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
-    let assembly = assemble(&spec).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
-    Ok((spec, assembly))
+    crate::scenario::load(path)
 }
 
 #[derive(Args)]

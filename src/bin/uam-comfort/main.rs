@@ -9,6 +9,8 @@ mod dynamics;
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod report;
+#[cfg(not(target_arch = "wasm32"))]
+mod scenario;
 
 #[cfg(not(target_arch = "wasm32"))]
 use clap::{Parser, Subcommand};

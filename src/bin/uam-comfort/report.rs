@@ -5,8 +5,6 @@ use clap::Args;
 use std::path::PathBuf;
 use uam_comfort::analyses::report::report;
 use uam_comfort::analyses::seat_response::coupled_modes;
-use uam_comfort::dynamics::assembly::assemble;
-use uam_comfort::model::VehicleSpec;
 
 #[derive(Args)]
 pub struct ReportArgs {
@@ -20,11 +18,7 @@ pub struct ReportArgs {
 /// `uam-comfort report <SCENARIO> [--json]`
 pub fn report_cmd(args: &ReportArgs) -> Result<String, UserError> {
     let path = args.scenario.display();
-    let text = std::fs::read_to_string(&args.scenario)
-        .map_err(|e| UserError(format!("{path}: cannot read: {e}")))?;
-    let spec: VehicleSpec =
-        serde_json::from_str(&text).map_err(|e| UserError(format!("{path}: {e}")))?;
-    let assembly = assemble(&spec).map_err(|e| UserError(format!("{path}: {e}")))?;
+    let (spec, assembly) = crate::scenario::load(&args.scenario)?;
     let modes = coupled_modes(&assembly.system).map_err(|e| UserError(format!("{path}: {e}")))?;
     let r =
         report(&spec, &assembly.system, &modes).map_err(|e| UserError(format!("{path}: {e}")))?;

@@ -1,0 +1,832 @@
+//! One entry point for checking a scenario before anything is built from it.
+//!
+//! [`parse_scenario`] reads the JSON text: syntax, the schema `version` (checked first, so a file
+//! from another version is refused with that reason instead of a confusing field error), then the
+//! typed structure with the path of the offending field and, for an unknown field or variant, the
+//! closest known name by edit distance ("did you mean …?"). [`validate`] checks the parsed
+//! [`VehicleSpec`] without building matrices: every number finite and in range (no negative mass,
+//! stiffness or damping), names non-empty and unique, every node reference (connections, clamps,
+//! point masses, reduction boundaries, carriers, elements, inputs, outputs, engines) resolved
+//! against the nodes the component will have, mode shapes only at the modal component's nodes,
+//! every component connected to the first one (the vehicle) through connections and bases, and the
+//! `operation` section. The first error is returned as a [`ScenarioError`]
+//! `"<path>: <reason>"`, e.g. `components[2].beam.sections[0].ei_flap_n_m2: must be finite and > 0,
+//! got -1000000`; findings that do not stop the analysis are [`Warning`]s.
+//!
+//! Checks that need the assembled matrices (mechanisms, mode coverage of the analysis range,
+//! conditioning) are in [`crate::dynamics::diagnostics`].
+
+use std::collections::{BTreeMap, BTreeSet};
+
+use super::components::{
+    BeamSpec, DampingSpec, ElementSpec, LumpedSpec, ModalSpec, OccupantSpec, ReductionSpec,
+    SeatSpec,
+};
+use super::{ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec};
+
+/// Most finite elements per beam segment accepted (a typo such as 4000000 would otherwise try to
+/// allocate a dense matrix of terabytes).
+pub const MAX_ELEMENTS_PER_SEGMENT: usize = 200;
+/// Most stations per beam.
+pub const MAX_STATIONS: usize = 500;
+
+/// A scenario that cannot be used: where and why.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}{reason}", if path.is_empty() { String::new() } else { format!("{path}: ") })]
+pub struct ScenarioError {
+    /// Where, e.g. `components[2].beam.sections[0].ei_flap_n_m2` (empty: the whole file).
+    pub path: String,
+    /// Why, with the offending value.
+    pub reason: String,
+}
+
+/// A finding that does not stop the analysis but that the user should see.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error("{}{message}", if path.is_empty() { String::new() } else { format!("{path}: ") })]
+pub struct Warning {
+    /// Where.
+    pub path: String,
+    /// What.
+    pub message: String,
+}
+
+fn err<T>(path: impl Into<String>, reason: impl Into<String>) -> Result<T, ScenarioError> {
+    Err(ScenarioError {
+        path: path.into(),
+        reason: reason.into(),
+    })
+}
+
+/// Levenshtein distance (insertions, deletions, substitutions), on chars.
+pub fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for (j, cb) in b.iter().enumerate() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != *cb)).min(row[j] + 1).min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// The candidate closest to `word`, if it is close enough to be a plausible typo (distance at most
+/// a third of the longer name, and at least 1 allowed; or one is a prefix of the other).
+pub fn closest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    candidates
+        .iter()
+        .map(|c| (edit_distance(word, c), *c))
+        .filter(|(d, c)| {
+            let limit = (word.len().max(c.len()) / 3).max(1);
+            *d <= limit || (word.len() >= 3 && (c.starts_with(word) || word.starts_with(c)))
+        })
+        .min_by_key(|(d, _)| *d)
+        .map(|(_, c)| c)
+}
+
+/// Adds "did you mean …?" to serde's "unknown field `x`, expected one of `a`, `b`" (and unknown
+/// variant) messages.
+fn with_suggestion(message: &str) -> String {
+    for key in ["unknown field `", "unknown variant `"] {
+        let Some(start) = message.find(key) else {
+            continue;
+        };
+        let rest = &message[start + key.len()..];
+        let Some(end) = rest.find('`') else {
+            continue;
+        };
+        let word = &rest[..end];
+        let after = &rest[end + 1..];
+        let Some(exp) = after.find("expected") else {
+            continue;
+        };
+        let expected: Vec<&str> = after[exp..]
+            .split('`')
+            .skip(1)
+            .step_by(2)
+            .take_while(|s| !s.is_empty())
+            .collect();
+        if let Some(best) = closest(word, &expected) {
+            return format!("{message} (did you mean `{best}`?)");
+        }
+    }
+    message.to_owned()
+}
+
+/// Parses a scenario file's text: JSON syntax, then the schema version, then the typed structure.
+/// Errors name the field path (and line/column for syntax errors) and suggest the closest known
+/// name for a misspelt field.
+pub fn parse_scenario(text: &str) -> Result<VehicleSpec, ScenarioError> {
+    let value: serde_json::Value = serde_json::from_str(text).map_err(|e| ScenarioError {
+        path: String::new(),
+        reason: format!("not valid JSON: {e}"),
+    })?;
+    let Some(object) = value.as_object() else {
+        return err(
+            "",
+            "a scenario is a JSON object with `version` and `components`",
+        );
+    };
+    match object.get("version") {
+        None => return err("version", format!("missing (this build reads version {SCENARIO_VERSION})")),
+        Some(v) => match v.as_u64() {
+            Some(n) if n == u64::from(SCENARIO_VERSION) => {}
+            Some(n) => {
+                return err(
+                    "version",
+                    format!(
+                        "unsupported scenario version {n}: this build reads version {SCENARIO_VERSION} only{}",
+                        if n > u64::from(SCENARIO_VERSION) {
+                            " (the file was written by a newer uam-comfort)"
+                        } else {
+                            " (no older version exists to migrate from)"
+                        }
+                    ),
+                );
+            }
+            None => {
+                return err(
+                    "version",
+                    format!("must be the integer {SCENARIO_VERSION}, got {v}"),
+                );
+            }
+        },
+    }
+    let mut de = serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize::<_, VehicleSpec>(&mut de).map_err(|e| {
+        let path = e.path().to_string();
+        ScenarioError {
+            path: if path == "." { String::new() } else { path },
+            reason: with_suggestion(&e.into_inner().to_string()),
+        }
+    })
+}
+
+/// Parses and validates: [`parse_scenario`] then [`validate`].
+pub fn load_scenario(text: &str) -> Result<(VehicleSpec, Vec<Warning>), ScenarioError> {
+    let spec = parse_scenario(text)?;
+    let warnings = validate(&spec)?;
+    Ok((spec, warnings))
+}
+
+fn finite(v: f64, path: &str) -> Result<(), ScenarioError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        err(path, format!("must be finite, got {v}"))
+    }
+}
+fn positive(v: f64, path: &str) -> Result<(), ScenarioError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        err(path, format!("must be finite and > 0, got {v}"))
+    }
+}
+fn nonneg(v: f64, path: &str) -> Result<(), ScenarioError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        err(path, format!("must be finite and >= 0, got {v}"))
+    }
+}
+fn finite_vec(v: &[f64], path: &str) -> Result<(), ScenarioError> {
+    for (k, x) in v.iter().enumerate() {
+        finite(*x, &format!("{path}[{k}]"))?;
+    }
+    Ok(())
+}
+fn inertia(m: &[[f64; 3]; 3], path: &str, must_be_positive: bool) -> Result<(), ScenarioError> {
+    for (i, row) in m.iter().enumerate() {
+        for (j, x) in row.iter().enumerate() {
+            finite(*x, &format!("{path}[{i}][{j}]"))?;
+        }
+    }
+    for i in 0..3 {
+        if must_be_positive && m[i][i] <= 0.0 || m[i][i] < 0.0 {
+            return err(
+                format!("{path}[{i}][{i}]"),
+                format!(
+                    "a moment of inertia must be {}, got {}",
+                    if must_be_positive { "> 0" } else { ">= 0" },
+                    m[i][i]
+                ),
+            );
+        }
+    }
+    Ok(())
+}
+fn unique_name(names: &[&str], i: usize, path: &str) -> Result<(), ScenarioError> {
+    let n = names[i];
+    if n.is_empty() || n.contains('/') || n.contains(':') {
+        return err(
+            path,
+            format!("must be non-empty without '/' or ':', got '{n}'"),
+        );
+    }
+    if let Some(j) = names[..i].iter().position(|o| *o == n) {
+        return err(path, format!("duplicate name '{n}' (also at index {j})"));
+    }
+    Ok(())
+}
+fn node_in(nodes: &BTreeSet<String>, name: &str, path: &str, what: &str) -> Result<(), ScenarioError> {
+    if nodes.contains(name) {
+        return Ok(());
+    }
+    let cands: Vec<&str> = nodes.iter().map(String::as_str).collect();
+    let hint = closest(name, &cands)
+        .map(|c| format!(" (did you mean '{c}'?)"))
+        .unwrap_or_default();
+    err(path, format!("no {what} '{name}'{hint}"))
+}
+
+/// Node names of a seat component (see [`crate::dynamics::occupant`]; a test keeps them in sync).
+pub fn seat_node_names(spec: &SeatSpec) -> Vec<&'static str> {
+    let mut v = vec!["floor", "seat", "seat_pad"];
+    match spec.occupant {
+        OccupantSpec::WanSchimmels | OccupantSpec::BoileauRakheja => {
+            v.extend(["pelvis", "viscera", "chest", "head"]);
+        }
+        OccupantSpec::Rigid { .. } => v.push("body"),
+    }
+    v
+}
+
+/// Names of the nodes a component will have after it is built (beam interior nodes
+/// `"<station>.<k>"` included).
+pub fn component_node_names(spec: &ComponentSpec) -> BTreeSet<String> {
+    match spec {
+        ComponentSpec::Beam(b) => {
+            let mut v = BTreeSet::new();
+            let ne = b.elements_per_segment.min(MAX_ELEMENTS_PER_SEGMENT);
+            for (i, s) in b.stations.iter().enumerate() {
+                v.insert(s.name.clone());
+                if i + 1 < b.stations.len() {
+                    for k in 1..ne {
+                        v.insert(format!("{}.{k}", s.name));
+                    }
+                }
+            }
+            v
+        }
+        ComponentSpec::Modal(m) => m.nodes.iter().map(|n| n.name.clone()).collect(),
+        ComponentSpec::Lumped(l) => l.nodes.iter().map(|n| n.name.clone()).collect(),
+        ComponentSpec::Seat(s) => seat_node_names(s).into_iter().map(str::to_owned).collect(),
+    }
+}
+
+fn kind(spec: &ComponentSpec) -> &'static str {
+    match spec {
+        ComponentSpec::Beam(_) => "beam",
+        ComponentSpec::Modal(_) => "modal",
+        ComponentSpec::Lumped(_) => "lumped",
+        ComponentSpec::Seat(_) => "seat",
+    }
+}
+
+fn damping(d: &DampingSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError> {
+    match d {
+        DampingSpec::None => {}
+        DampingSpec::Rayleigh {
+            alpha_per_s,
+            beta_s,
+        } => {
+            nonneg(*alpha_per_s, &format!("{p}.damping.alpha_per_s"))?;
+            nonneg(*beta_s, &format!("{p}.damping.beta_s"))?;
+        }
+        DampingSpec::Modal { ratio } => {
+            nonneg(*ratio, &format!("{p}.damping.ratio"))?;
+            if *ratio >= 1.0 {
+                w.push(Warning {
+                    path: format!("{p}.damping.ratio"),
+                    message: format!(
+                        "{ratio} is critical or overdamped (structures are typically 0.005-0.05)"
+                    ),
+                });
+            }
+        }
+    }
+    Ok(())
+}
+
+fn beam(b: &BeamSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError> {
+    if b.stations.len() < 2 {
+        return err(
+            format!("{p}.stations"),
+            format!("a beam needs at least two stations, got {}", b.stations.len()),
+        );
+    }
+    if b.stations.len() > MAX_STATIONS {
+        return err(
+            format!("{p}.stations"),
+            format!("at most {MAX_STATIONS} stations, got {}", b.stations.len()),
+        );
+    }
+    let names: Vec<&str> = b.stations.iter().map(|s| s.name.as_str()).collect();
+    for (i, s) in b.stations.iter().enumerate() {
+        unique_name(&names, i, &format!("{p}.stations[{i}].name"))?;
+        finite_vec(&s.position_m, &format!("{p}.stations[{i}].position_m"))?;
+        if i > 0 && s.position_m == b.stations[i - 1].position_m {
+            return err(
+                format!("{p}.stations[{i}].position_m"),
+                "coincides with the previous station (zero-length segment)",
+            );
+        }
+    }
+    if b.sections.len() + 1 != b.stations.len() {
+        return err(
+            format!("{p}.sections"),
+            format!(
+                "{} sections for {} stations: need one per segment ({})",
+                b.sections.len(),
+                b.stations.len(),
+                b.stations.len() - 1
+            ),
+        );
+    }
+    for (i, s) in b.sections.iter().enumerate() {
+        let q = format!("{p}.sections[{i}]");
+        positive(s.ea_n, &format!("{q}.ea_n"))?;
+        positive(s.ei_flap_n_m2, &format!("{q}.ei_flap_n_m2"))?;
+        positive(s.ei_chord_n_m2, &format!("{q}.ei_chord_n_m2"))?;
+        positive(s.gj_n_m2, &format!("{q}.gj_n_m2"))?;
+        positive(s.mass_per_length_kg_m, &format!("{q}.mass_per_length_kg_m"))?;
+        positive(
+            s.polar_inertia_per_length_kg_m,
+            &format!("{q}.polar_inertia_per_length_kg_m"),
+        )?;
+    }
+    if !(1..=MAX_ELEMENTS_PER_SEGMENT).contains(&b.elements_per_segment) {
+        return err(
+            format!("{p}.elements_per_segment"),
+            format!(
+                "must be between 1 and {MAX_ELEMENTS_PER_SEGMENT}, got {}",
+                b.elements_per_segment
+            ),
+        );
+    }
+    finite_vec(&b.flap_direction, &format!("{p}.flap_direction"))?;
+    if b.flap_direction.iter().all(|x| *x == 0.0) {
+        return err(format!("{p}.flap_direction"), "must be a non-zero vector");
+    }
+    let nodes = component_node_names(&ComponentSpec::Beam(b.clone()));
+    for (i, pm) in b.point_masses.iter().enumerate() {
+        let q = format!("{p}.point_masses[{i}]");
+        node_in(&nodes, &pm.node, &format!("{q}.node"), "beam node")?;
+        nonneg(pm.mass_kg, &format!("{q}.mass_kg"))?;
+        inertia(&pm.inertia_kg_m2, &format!("{q}.inertia_kg_m2"), false)?;
+        finite_vec(&pm.offset_m, &format!("{q}.offset_m"))?;
+    }
+    for (i, c) in b.clamps.iter().enumerate() {
+        node_in(&nodes, c, &format!("{p}.clamps[{i}]"), "beam node")?;
+    }
+    damping(&b.damping, p, w)?;
+    if let ReductionSpec::CraigBampton {
+        boundary,
+        modes,
+        cutoff_hz,
+    } = &b.reduction
+    {
+        for (i, n) in boundary.iter().enumerate() {
+            node_in(&nodes, n, &format!("{p}.reduction.boundary[{i}]"), "beam node")?;
+            if boundary[..i].contains(n) {
+                return err(
+                    format!("{p}.reduction.boundary[{i}]"),
+                    format!("node '{n}' listed twice"),
+                );
+            }
+        }
+        if let Some(f) = cutoff_hz {
+            positive(*f, &format!("{p}.reduction.cutoff_hz"))?;
+        }
+        let interior_dofs = 6 * nodes.len().saturating_sub(boundary.len());
+        if let Some(m) = modes
+            && *m > interior_dofs
+        {
+            return err(
+                format!("{p}.reduction.modes"),
+                format!("{m} modes asked, the interior has only {interior_dofs} DOFs"),
+            );
+        }
+    }
+    Ok(())
+}
+
+fn modal(m: &ModalSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError> {
+    if m.free {
+        positive(m.mass_kg, &format!("{p}.mass_kg"))?;
+    } else {
+        nonneg(m.mass_kg, &format!("{p}.mass_kg"))?;
+    }
+    finite_vec(&m.cg_m, &format!("{p}.cg_m"))?;
+    inertia(&m.inertia_kg_m2, &format!("{p}.inertia_kg_m2"), m.free)?;
+    let i = &m.inertia_kg_m2;
+    for a in 0..3 {
+        for b in 0..a {
+            if (i[a][b] - i[b][a]).abs() > 1e-9 * (i[a][a].abs() + i[b][b].abs()) {
+                return err(
+                    format!("{p}.inertia_kg_m2[{a}][{b}]"),
+                    format!("must equal [{b}][{a}] (symmetric tensor): {} vs {}", i[a][b], i[b][a]),
+                );
+            }
+        }
+    }
+    if let Some(r) = &m.reference_point_m {
+        finite_vec(r, &format!("{p}.reference_point_m"))?;
+    }
+    let names: Vec<&str> = m.nodes.iter().map(|n| n.name.as_str()).collect();
+    for (k, n) in m.nodes.iter().enumerate() {
+        unique_name(&names, k, &format!("{p}.nodes[{k}].name"))?;
+        finite_vec(&n.position_m, &format!("{p}.nodes[{k}].position_m"))?;
+    }
+    let nodes: BTreeSet<String> = names.iter().map(|s| (*s).to_owned()).collect();
+    for (k, mode) in m.modes.iter().enumerate() {
+        let q = format!("{p}.modes[{k}]");
+        positive(mode.freq_hz, &format!("{q}.freq_hz"))?;
+        positive(mode.modal_mass_kg, &format!("{q}.modal_mass_kg"))?;
+        nonneg(mode.damping_ratio, &format!("{q}.damping_ratio"))?;
+        for (node, v) in &mode.shape {
+            node_in(
+                &nodes,
+                node,
+                &format!("{q}.shape.{node}"),
+                "node of this modal component (the mode shapes must match its node list)",
+            )?;
+            finite_vec(v, &format!("{q}.shape.{node}"))?;
+        }
+        if mode.shape.values().flatten().all(|x| *x == 0.0) {
+            w.push(Warning {
+                path: format!("{q}.shape"),
+                message: format!(
+                    "the {} Hz mode is zero at every node: nothing can excite or observe it",
+                    mode.freq_hz
+                ),
+            });
+        }
+    }
+    Ok(())
+}
+
+fn lumped(l: &LumpedSpec, p: &str) -> Result<(), ScenarioError> {
+    let names: Vec<&str> = l.nodes.iter().map(|n| n.name.as_str()).collect();
+    let nodes: BTreeSet<String> = names.iter().map(|s| (*s).to_owned()).collect();
+    for (k, n) in l.nodes.iter().enumerate() {
+        let q = format!("{p}.nodes[{k}]");
+        unique_name(&names, k, &format!("{q}.name"))?;
+        finite_vec(&n.position_m, &format!("{q}.position_m"))?;
+        nonneg(n.mass_kg, &format!("{q}.mass_kg"))?;
+        inertia(&n.inertia_kg_m2, &format!("{q}.inertia_kg_m2"), false)?;
+        if let Some(c) = &n.carrier {
+            node_in(&nodes, c, &format!("{q}.carrier"), "node")?;
+            if *c == n.name {
+                return err(format!("{q}.carrier"), "a node cannot carry itself");
+            }
+        }
+    }
+    let axis = |a: &Option<[f64; 3]>, q: &str| -> Result<(), ScenarioError> {
+        if let Some(a) = a {
+            finite_vec(a, &format!("{q}.axis"))?;
+            if a.iter().all(|x| *x == 0.0) {
+                return err(format!("{q}.axis"), "must be a non-zero vector");
+            }
+        }
+        Ok(())
+    };
+    for (k, e) in l.elements.iter().enumerate() {
+        let q = format!("{p}.elements[{k}]");
+        match e {
+            ElementSpec::Translational {
+                a,
+                b,
+                axis: ax,
+                stiffness_n_m,
+                damping_n_s_m,
+            } => {
+                node_in(&nodes, a, &format!("{q}.a"), "node")?;
+                if let Some(b) = b {
+                    node_in(&nodes, b, &format!("{q}.b"), "node")?;
+                }
+                axis(ax, &q)?;
+                nonneg(*stiffness_n_m, &format!("{q}.stiffness_n_m"))?;
+                nonneg(*damping_n_s_m, &format!("{q}.damping_n_s_m"))?;
+            }
+            ElementSpec::Rotational {
+                a,
+                b,
+                axis: ax,
+                stiffness_n_m_rad,
+                damping_n_m_s_rad,
+            } => {
+                node_in(&nodes, a, &format!("{q}.a"), "node")?;
+                if let Some(b) = b {
+                    node_in(&nodes, b, &format!("{q}.b"), "node")?;
+                }
+                axis(ax, &q)?;
+                nonneg(*stiffness_n_m_rad, &format!("{q}.stiffness_n_m_rad"))?;
+                nonneg(*damping_n_m_s_rad, &format!("{q}.damping_n_m_s_rad"))?;
+            }
+            ElementSpec::Rigid { master, slave } => {
+                node_in(&nodes, master, &format!("{q}.master"), "node")?;
+                node_in(&nodes, slave, &format!("{q}.slave"), "node")?;
+                if master == slave {
+                    return err(&q, "master and slave are the same node");
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+fn seat(s: &SeatSpec, p: &str) -> Result<(), ScenarioError> {
+    finite_vec(&s.floor_position_m, &format!("{p}.floor_position_m"))?;
+    nonneg(s.seat_mass_kg, &format!("{p}.seat_mass_kg"))?;
+    positive(s.seat_stiffness_n_m, &format!("{p}.seat_stiffness_n_m"))?;
+    nonneg(s.seat_damping_n_s_m, &format!("{p}.seat_damping_n_s_m"))?;
+    positive(s.cushion_stiffness_n_m, &format!("{p}.cushion_stiffness_n_m"))?;
+    nonneg(s.cushion_damping_n_s_m, &format!("{p}.cushion_damping_n_s_m"))?;
+    if let OccupantSpec::Rigid { mass_kg } = s.occupant {
+        positive(mass_kg, &format!("{p}.occupant.mass_kg"))?;
+    }
+    Ok(())
+}
+
+/// Splits `"<component>/<node>"` and checks that it exists; returns the component index.
+fn node_ref(
+    reference: &str,
+    path: &str,
+    comp_names: &[&str],
+    nodes: &[BTreeSet<String>],
+) -> Result<usize, ScenarioError> {
+    let Some((c, n)) = reference.split_once('/') else {
+        return err(
+            path,
+            format!("'{reference}' is not a node reference '<component>/<node>'"),
+        );
+    };
+    let Some(ci) = comp_names.iter().position(|x| *x == c) else {
+        let hint = closest(c, comp_names)
+            .map(|x| format!(" (did you mean '{x}'?)"))
+            .unwrap_or_default();
+        return err(path, format!("no component '{c}' in '{reference}'{hint}"));
+    };
+    node_in(&nodes[ci], n, path, &format!("node in component '{c}'"))?;
+    Ok(ci)
+}
+
+const LOADS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
+const DOFS: [&str; 6] = ["ux", "uy", "uz", "rx", "ry", "rz"];
+
+/// Checks a parsed scenario (see the module docs). Returns the warnings, or the first error.
+pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
+    let mut w = Vec::new();
+    if spec.version != SCENARIO_VERSION {
+        return err(
+            "version",
+            format!(
+                "unsupported scenario version {}: this build reads version {SCENARIO_VERSION} only",
+                spec.version
+            ),
+        );
+    }
+    if spec.components.is_empty() {
+        return err("components", "a scenario needs at least one component");
+    }
+    let comp_names: Vec<&str> = spec.components.iter().map(|c| c.name.as_str()).collect();
+    let base_names: Vec<&str> = spec.bases.iter().map(|b| b.name.as_str()).collect();
+    for (i, c) in spec.components.iter().enumerate() {
+        unique_name(&comp_names, i, &format!("components[{i}].name"))?;
+        if base_names.contains(&c.name.as_str()) {
+            return err(
+                format!("components[{i}].name"),
+                format!("'{}' is also the name of a base", c.name),
+            );
+        }
+        let p = format!("components[{i}].{}", kind(&c.model));
+        match &c.model {
+            ComponentSpec::Beam(b) => beam(b, &p, &mut w)?,
+            ComponentSpec::Modal(m) => modal(m, &p, &mut w)?,
+            ComponentSpec::Lumped(l) => lumped(l, &p)?,
+            ComponentSpec::Seat(s) => seat(s, &p)?,
+        }
+    }
+    for (i, b) in spec.bases.iter().enumerate() {
+        unique_name(&base_names, i, &format!("bases[{i}].name"))?;
+        finite_vec(&b.position_m, &format!("bases[{i}].position_m"))?;
+    }
+    let nodes: Vec<BTreeSet<String>> = spec
+        .components
+        .iter()
+        .map(|c| component_node_names(&c.model))
+        .collect();
+
+    // Connections; the graph has one vertex per component then one per base.
+    let nc = spec.components.len();
+    let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); nc + spec.bases.len()];
+    let mut slaves: BTreeMap<String, usize> = BTreeMap::new();
+    let mut pairs: BTreeMap<(String, String), usize> = BTreeMap::new();
+    for (i, conn) in spec.connections.iter().enumerate() {
+        let p = format!("connections[{i}]");
+        let (ia, ib, key) = match conn {
+            ConnectionSpec::Rigid { master, slave } => {
+                let a = node_ref(master, &format!("{p}.master"), &comp_names, &nodes)?;
+                let b = node_ref(slave, &format!("{p}.slave"), &comp_names, &nodes)?;
+                if a == b {
+                    return err(&p, format!("connects component '{}' to itself", comp_names[a]));
+                }
+                if let Some(j) = slaves.insert(slave.clone(), i) {
+                    return err(
+                        format!("{p}.slave"),
+                        format!("node '{slave}' is already the slave of connections[{j}] (a node can follow only one master)"),
+                    );
+                }
+                (a, b, (master.clone(), slave.clone()))
+            }
+            ConnectionSpec::Spring {
+                a,
+                b,
+                stiffness,
+                damping,
+            } => {
+                let ia = node_ref(a, &format!("{p}.a"), &comp_names, &nodes)?;
+                let ib = node_ref(b, &format!("{p}.b"), &comp_names, &nodes)?;
+                for (k, v) in stiffness.iter().enumerate() {
+                    nonneg(*v, &format!("{p}.stiffness[{k}]"))?;
+                }
+                for (k, v) in damping.iter().enumerate() {
+                    nonneg(*v, &format!("{p}.damping[{k}]"))?;
+                }
+                if a == b {
+                    return err(&p, format!("connects node '{a}' to itself"));
+                }
+                if stiffness.iter().all(|k| *k == 0.0) {
+                    w.push(Warning {
+                        path: format!("{p}.stiffness"),
+                        message: "all zero: this spring does not hold anything together".into(),
+                    });
+                }
+                (ia, ib, (a.clone(), b.clone()))
+            }
+            ConnectionSpec::Base { base, node } => {
+                let Some(bi) = base_names.iter().position(|b| b == base) else {
+                    let hint = closest(base, &base_names)
+                        .map(|x| format!(" (did you mean '{x}'?)"))
+                        .unwrap_or_default();
+                    return err(
+                        format!("{p}.base"),
+                        format!("no base '{base}' in `bases`{hint}"),
+                    );
+                };
+                let ic = node_ref(node, &format!("{p}.node"), &comp_names, &nodes)?;
+                if let Some(j) = slaves.insert(node.clone(), i) {
+                    return err(
+                        format!("{p}.node"),
+                        format!("node '{node}' is already the slave of connections[{j}]"),
+                    );
+                }
+                (nc + bi, ic, (base.clone(), node.clone()))
+            }
+        };
+        let (x, y) = if key.0 <= key.1 {
+            (key.0.clone(), key.1.clone())
+        } else {
+            (key.1.clone(), key.0.clone())
+        };
+        if let Some(j) = pairs.insert((x, y), i) {
+            w.push(Warning {
+                path: p.clone(),
+                message: format!(
+                    "connects the same two nodes as connections[{j}] ('{}' and '{}')",
+                    key.0, key.1
+                ),
+            });
+        }
+        adjacency[ia].push(ib);
+        adjacency[ib].push(ia);
+    }
+    // Every component must be reachable from the first one (the vehicle).
+    let mut seen = vec![false; adjacency.len()];
+    let mut stack = vec![0usize];
+    seen[0] = true;
+    while let Some(v) = stack.pop() {
+        for &u in &adjacency[v] {
+            if !seen[u] {
+                seen[u] = true;
+                stack.push(u);
+            }
+        }
+    }
+    if let Some(ci) = (0..nc).find(|c| !seen[*c]) {
+        return err(
+            format!("components[{ci}]"),
+            format!(
+                "component '{}' is not connected to '{}' (the vehicle) by any chain of connections or bases",
+                comp_names[ci], comp_names[0]
+            ),
+        );
+    }
+    for (bi, b) in spec.bases.iter().enumerate() {
+        if !seen[nc + bi] {
+            w.push(Warning {
+                path: format!("bases[{bi}]"),
+                message: format!("base '{}' is connected to nothing", b.name),
+            });
+        }
+    }
+
+    // Inputs and outputs.
+    for (i, name) in spec.inputs.iter().enumerate() {
+        let p = format!("inputs[{i}]");
+        let parts: Vec<&str> = name.split('/').collect();
+        match parts[..] {
+            [base, dof] => {
+                if !base_names.contains(&base) {
+                    return err(&p, format!("no base '{base}' in '{name}' (a 2-part input is '<base>/<dof>')"));
+                }
+                if !DOFS.contains(&dof) {
+                    return err(&p, format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")));
+                }
+            }
+            [c, n, load] => {
+                node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
+                if !LOADS.contains(&load) {
+                    return err(&p, format!("'{load}' in '{name}' is not one of {}", LOADS.join(", ")));
+                }
+            }
+            _ => {
+                return err(
+                    &p,
+                    format!("'{name}' is neither '<base>/<dof>' nor '<component>/<node>/<fx|fy|fz|mx|my|mz>'"),
+                );
+            }
+        }
+    }
+    for (i, name) in spec.outputs.iter().enumerate() {
+        let p = format!("outputs[{i}]");
+        let path = match name.split_once(':') {
+            None => name.as_str(),
+            Some((q, "vel" | "disp")) => q,
+            Some((_, s)) => return err(&p, format!("suffix ':{s}' in '{name}' must be ':vel' or ':disp'")),
+        };
+        let parts: Vec<&str> = path.split('/').collect();
+        let [c, n, dof] = parts[..] else {
+            return err(&p, format!("'{name}' is not '<component>/<node>/<ux|uy|uz|rx|ry|rz>'"));
+        };
+        node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
+        if !DOFS.contains(&dof) {
+            return err(&p, format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")));
+        }
+    }
+    if let Some(op) = &spec.operation {
+        op.validate().map_err(|e| ScenarioError {
+            path: e.path,
+            reason: e.reason,
+        })?;
+        for (i, e) in op.engines.iter().enumerate() {
+            node_ref(
+                &e.node,
+                &format!("operation.engines[{i}].node"),
+                &comp_names,
+                &nodes,
+            )?;
+        }
+    }
+    Ok(w)
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    /// Levenshtein against hand-counted edits.
+    #[test]
+    fn edit_distance_counts_edits() {
+        assert_eq!(edit_distance("kitten", "sitting"), 3);
+        assert_eq!(edit_distance("", "abc"), 3);
+        assert_eq!(edit_distance("sped_hz", "speed_hz"), 1);
+        assert_eq!(closest("sped_hz", &["node", "speed_hz", "blades"]), Some("speed_hz"));
+        assert_eq!(closest("zzzzzz", &["node", "speed_hz"]), None);
+    }
+
+    /// The seat's node list here equals the one the dynamics builds.
+    #[test]
+    fn seat_node_names_match_the_seat_network() {
+        for occupant in [
+            OccupantSpec::WanSchimmels,
+            OccupantSpec::BoileauRakheja,
+            OccupantSpec::Rigid { mass_kg: 70.0 },
+        ] {
+            let mut s = SeatSpec::paper_default([0.0; 3]);
+            s.occupant = occupant;
+            let net = crate::dynamics::occupant::seat_network(&s);
+            let mut built: Vec<String> = net.nodes.iter().map(|n| n.name.clone()).collect();
+            built.sort();
+            let mut here: Vec<String> = seat_node_names(&s).iter().map(|x| (*x).to_owned()).collect();
+            here.sort();
+            assert_eq!(built, here);
+        }
+    }
+}

@@ -30,6 +30,13 @@ use std::io::BufRead;
 
 /// Fewest data rows accepted.
 pub const MIN_ROWS: usize = 3;
+/// Longest accepted line, bytes. A line is read at most this far, so a file without newlines (a
+/// binary dropped by mistake) costs this much memory, not its size.
+pub const MAX_LINE_BYTES: usize = 64 * 1024;
+/// Most data rows accepted (about 5.5 h at 500 Hz). The reader keeps only the parsed samples
+/// (8 bytes per value plus 16 per row for time and line number), never the text, so memory is
+/// bounded by `MAX_ROWS × (16 + 8 × axes)` bytes (plus `Vec` growth slack) whatever the file.
+pub const MAX_ROWS: usize = 10_000_000;
 
 /// Options of the reader.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -186,6 +193,22 @@ pub enum CsvError {
         /// Previous row's time.
         previous_t_s: f64,
     },
+    /// A line longer than [`MAX_LINE_BYTES`].
+    #[error("line {line}: longer than {max} bytes (not a CSV text file?)")]
+    LineTooLong {
+        /// Line.
+        line: usize,
+        /// Limit.
+        max: usize,
+    },
+    /// More rows than [`MAX_ROWS`].
+    #[error("line {line}: more than {max} data rows (split the record)")]
+    TooManyRows {
+        /// Line.
+        line: usize,
+        /// Limit.
+        max: usize,
+    },
     /// Too few data rows.
     #[error("only {rows} data rows, need at least {min}")]
     TooFewRows {
@@ -277,8 +300,13 @@ pub fn read_accel_csv<R: BufRead>(
     let mut next_line = |buf: &mut String, line_no: &mut usize| -> Result<bool, CsvError> {
         buf.clear();
         *line_no += 1;
-        match reader.read_line(buf) {
+        let limit = (MAX_LINE_BYTES + 1) as u64;
+        match BufRead::read_line(&mut std::io::Read::take(&mut reader, limit), buf) {
             Ok(0) => Ok(false),
+            Ok(n) if n > MAX_LINE_BYTES => Err(CsvError::LineTooLong {
+                line: *line_no,
+                max: MAX_LINE_BYTES,
+            }),
             Ok(_) => Ok(true),
             Err(e) => Err(CsvError::Io {
                 line: *line_no,
@@ -376,6 +404,12 @@ pub fn read_accel_csv<R: BufRead>(
             }
             match col {
                 Col::Time => {
+                    if times.len() >= MAX_ROWS {
+                        return Err(CsvError::TooManyRows {
+                            line: line_no,
+                            max: MAX_ROWS,
+                        });
+                    }
                     if let Some(&prev) = times.last()
                         && value <= prev
                     {
@@ -456,6 +490,74 @@ pub fn read_accel_csv<R: BufRead>(
         });
     }
     Ok(record)
+}
+
+/// A record that reads but whose values look wrong for the declared unit.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+pub enum CsvWarning {
+    /// Declared m/s² but an axis averages about 1 and none about 9.81: probably g.
+    #[error(
+        "axis {axis} averages {mean:.3} and no axis averages about 9.81: the values look like g, not m/s² (pass --in-g if the file is in g)"
+    )]
+    LooksLikeG {
+        /// Axis name.
+        axis: &'static str,
+        /// Mean of the axis as read.
+        mean: f64,
+    },
+    /// Declared g but an axis averages about 9.81 g: probably m/s².
+    #[error(
+        "axis {axis} averages {mean_g:.2} g: the values look like m/s², not g (drop --in-g)"
+    )]
+    LooksLikeMS2 {
+        /// Axis name.
+        axis: &'static str,
+        /// Mean of the axis in g.
+        mean_g: f64,
+    },
+}
+
+/// Unit plausibility of a record read with `options`. A record that contains gravity has one axis
+/// averaging ±1 g; read as m/s² that is ±9.81. The test: some axis with `|mean|` within 15 % of 1
+/// (of 9.81 g when `in_g`) and no axis within 15 % of 9.81 m/s² (of 1 g), and that axis's
+/// standard deviation below half its mean (a steady gravity component, not a coincidence of a
+/// strong vibration). Records with gravity removed carry no such signature and get no warning.
+pub fn unit_warnings(record: &AccelRecord, options: &CsvOptions) -> Vec<CsvWarning> {
+    let names = ["x", "y", "z"];
+    let stats: Vec<(&'static str, f64, f64)> = record
+        .axes
+        .iter()
+        .zip(names)
+        .filter_map(|(a, n)| {
+            let a = a.as_ref()?;
+            let len = a.len().max(1) as f64;
+            let mean = a.iter().sum::<f64>() / len;
+            let var = a.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / len;
+            Some((n, mean, var.sqrt()))
+        })
+        .collect();
+    let near = |v: f64, target: f64| (v.abs() - target).abs() <= 0.15 * target;
+    let g = STANDARD_GRAVITY_M_S2;
+    // In m/s² as stored: declared m/s² looks like g when an axis sits near 1;
+    // declared g (already multiplied by g) looks like m/s² when an axis sits near 9.81 g.
+    let (suspect, proper) = if options.in_g { (g * g, g) } else { (1.0, g) };
+    if stats.iter().any(|(_, m, _)| near(*m, proper)) {
+        return Vec::new();
+    }
+    stats
+        .iter()
+        .filter(|(_, m, sd)| near(*m, suspect) && *sd < 0.5 * m.abs())
+        .map(|(axis, mean, _)| {
+            if options.in_g {
+                CsvWarning::LooksLikeMS2 {
+                    axis,
+                    mean_g: mean / g,
+                }
+            } else {
+                CsvWarning::LooksLikeG { axis, mean: *mean }
+            }
+        })
+        .collect()
 }
 
 /// Linear interpolation of `(times, values)` onto `t0 + k dt`, `k = 0..n`.

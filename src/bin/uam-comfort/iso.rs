@@ -87,7 +87,7 @@ pub struct RateSignalArgs {
 pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     use uam_comfort::iso2631::evaluation::Location;
     use uam_comfort::iso2631::rating::{Method, RatingOptions, rate_record};
-    use uam_comfort::iso2631::signal_csv::{CsvOptions, read_accel_csv};
+    use uam_comfort::iso2631::signal_csv::{CsvOptions, read_accel_csv, unit_warnings};
 
     let file = std::fs::File::open(&args.file)
         .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
@@ -97,6 +97,9 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     };
     let record = read_accel_csv(std::io::BufReader::new(file), &csv_options)
         .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
+    for w in unit_warnings(&record, &csv_options) {
+        eprintln!("warning: {}: {w}", args.file.display());
+    }
     let exposure_s = match args.duration_h {
         Some(h) if !h.is_finite() || h <= 0.0 => {
             return Err(UserError(format!(

@@ -186,6 +186,7 @@ pub fn build_modal(spec: &ModalSpec) -> Result<ReducedComponent, ModalError> {
 /// Read mode shapes from a CSV table `node,mode,ux,uy,uz,rx,ry,rz` (mode numbered from 1; a
 /// header line starting with "node" and `#` comments are skipped) into `spec.modes[mode−1].shape`.
 pub fn read_mode_shapes_csv(spec: &mut ModalSpec, text: &str) -> Result<(), ModalError> {
+    let mut seen = std::collections::BTreeSet::new();
     for (ln, line) in text.lines().enumerate() {
         let line = line.trim();
         if line.is_empty() || line.starts_with('#') || line.to_ascii_lowercase().starts_with("node")
@@ -209,11 +210,29 @@ pub fn read_mode_shapes_csv(spec: &mut ModalSpec, text: &str) -> Result<(), Moda
                 format!("mode {mode} not in 1..={}", spec.modes.len()),
             ));
         }
-        let mut v = [0.0; 6];
+        if !spec.nodes.iter().any(|n| n.name == f[0]) {
+            return Err(invalid(
+                field,
+                format!(
+                    "node '{}' is not in the component's node list (the mode shapes must match it)",
+                    f[0]
+                ),
+            ));
+        }
+        let mut v = [0.0f64; 6];
         for i in 0..6 {
             v[i] = f[2 + i]
                 .parse()
                 .map_err(|_| invalid(field.clone(), format!("bad number '{}'", f[2 + i])))?;
+            if !v[i].is_finite() {
+                return Err(invalid(field.clone(), format!("value '{}' is not finite", f[2 + i])));
+            }
+        }
+        if !seen.insert((f[0].to_string(), mode)) {
+            return Err(invalid(
+                field,
+                format!("node '{}' of mode {mode} given twice", f[0]),
+            ));
         }
         spec.modes[mode - 1].shape.insert(f[0].to_string(), v);
     }

@@ -6,7 +6,9 @@ use std::path::{Path, PathBuf};
 use std::process::Command;
 
 fn fixtures(dir: &str, ext: &str) -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures").join(dir);
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/fixtures")
+        .join(dir);
     let mut v: Vec<PathBuf> = std::fs::read_dir(&dir)
         .unwrap_or_else(|e| panic!("{}: {e}", dir.display()))
         .filter_map(|e| e.ok().map(|e| e.path()))
@@ -60,10 +62,23 @@ fn bad_scenarios_exit_2_with_the_expected_message() {
         for args in [
             vec!["modes", &*p],
             vec!["report", &*p],
-            vec!["frf", &*p, "--input", "wing/engine/fz", "--output", "pilot/seat_pad/uz"],
+            vec![
+                "frf",
+                &*p,
+                "--input",
+                "wing/engine/fz",
+                "--output",
+                "pilot/seat_pad/uz",
+            ],
         ] {
             let (code, stderr) = run(&args);
-            assert_refused(&format!("{} {}", args[0], p), code, &stderr, &exp, &mut failures);
+            assert_refused(
+                &format!("{} {}", args[0], p),
+                code,
+                &stderr,
+                &exp,
+                &mut failures,
+            );
         }
     }
     assert!(failures.is_empty(), "{}", failures.join("\n"));
@@ -127,7 +142,13 @@ fn csv_without_newlines_is_refused() {
     let (code, stderr) = run(&["rate-signal", &p.to_string_lossy()]);
     let _ = std::fs::remove_dir_all(&dir);
     let mut failures = Vec::new();
-    assert_refused("one-line.csv", code, &stderr, "line 1: longer than 65536 bytes", &mut failures);
+    assert_refused(
+        "one-line.csv",
+        code,
+        &stderr,
+        "line 1: longer than 65536 bytes",
+        &mut failures,
+    );
     assert!(failures.is_empty(), "{}", failures.join("\n"));
 }
 

@@ -205,13 +205,21 @@ fn unit_warnings_flag_g_for_m_s2_and_back() {
         let mut s = String::from("t,ax,az\n");
         for k in 0..300 {
             let t = k as f64 / 100.0;
-            s += &format!("{t},{},{}\n", 0.01 * (20.0 * t).sin(), mean + 0.03 * (31.0 * t).sin());
+            s += &format!(
+                "{t},{},{}\n",
+                0.01 * (20.0 * t).sin(),
+                mean + 0.03 * (31.0 * t).sin()
+            );
         }
         s
     };
     let ms2 = CsvOptions::default();
-    let g = CsvOptions { in_g: true, ..CsvOptions::default() };
-    let read = |m: f64, o: &CsvOptions| read_accel_csv_str(&csv(m), o).unwrap_or_else(|e| panic!("{e}"));
+    let g = CsvOptions {
+        in_g: true,
+        ..CsvOptions::default()
+    };
+    let read =
+        |m: f64, o: &CsvOptions| read_accel_csv_str(&csv(m), o).unwrap_or_else(|e| panic!("{e}"));
     assert_eq!(unit_warnings(&read(1.0, &ms2), &ms2).len(), 1);
     assert!(unit_warnings(&read(9.81, &ms2), &ms2).is_empty());
     assert!(unit_warnings(&read(0.0, &ms2), &ms2).is_empty());
@@ -226,9 +234,15 @@ fn mode_shape_csv_must_match_the_node_list() {
     use uam_comfort::model::ComponentSpec;
     let text = include_str!("fixtures/good/mini-vehicle.json");
     let spec = parse_scenario(text).unwrap_or_else(|e| panic!("{e}"));
-    let ComponentSpec::Modal(af) = &spec.components[0].model else { panic!("not modal") };
+    let ComponentSpec::Modal(af) = &spec.components[0].model else {
+        panic!("not modal")
+    };
     let mut ok = af.clone();
-    read_mode_shapes_csv(&mut ok, "node,mode,ux,uy,uz,rx,ry,rz\nfloor,1,0,0,0.02,0,0,0\n").unwrap_or_else(|e| panic!("{e}"));
+    read_mode_shapes_csv(
+        &mut ok,
+        "node,mode,ux,uy,uz,rx,ry,rz\nfloor,1,0,0,0.02,0,0,0\n",
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     for (csv, why) in [
         ("nose,1,0,0,1,0,0,0", "not in the component's node list"),
         ("floor,1,0,0,NaN,0,0,0", "is not finite"),
@@ -236,7 +250,10 @@ fn mode_shape_csv_must_match_the_node_list() {
         ("floor,2,0,0,1,0,0,0", "mode 2 not in 1..=1"),
     ] {
         let mut m = af.clone();
-        let e = read_mode_shapes_csv(&mut m, csv).expect_err(csv).to_string();
+        let e = match read_mode_shapes_csv(&mut m, csv) {
+            Ok(()) => panic!("{csv}: accepted"),
+            Err(e) => e.to_string(),
+        };
         assert!(e.contains(why), "{csv}: {e}");
     }
 }

@@ -103,9 +103,8 @@ fn multi_megabyte_file_is_read_with_memory_bounded_by_the_samples() {
 #[test]
 fn a_file_without_newlines_costs_one_line_buffer() {
     let endless = std::io::repeat(b'7').take(100_000_000);
-    let (r, peak) = peak_during(|| {
-        read_accel_csv(std::io::BufReader::new(endless), &CsvOptions::default())
-    });
+    let (r, peak) =
+        peak_during(|| read_accel_csv(std::io::BufReader::new(endless), &CsvOptions::default()));
     assert_eq!(
         r,
         Err(CsvError::LineTooLong {

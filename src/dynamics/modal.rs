@@ -225,7 +225,10 @@ pub fn read_mode_shapes_csv(spec: &mut ModalSpec, text: &str) -> Result<(), Moda
                 .parse()
                 .map_err(|_| invalid(field.clone(), format!("bad number '{}'", f[2 + i])))?;
             if !v[i].is_finite() {
-                return Err(invalid(field.clone(), format!("value '{}' is not finite", f[2 + i])));
+                return Err(invalid(
+                    field.clone(),
+                    format!("value '{}' is not finite", f[2 + i]),
+                ));
             }
         }
         if !seen.insert((f[0].to_string(), mode)) {

@@ -506,9 +506,7 @@ pub enum CsvWarning {
         mean: f64,
     },
     /// Declared g but an axis averages about 9.81 g: probably m/s².
-    #[error(
-        "axis {axis} averages {mean_g:.2} g: the values look like m/s², not g (drop --in-g)"
-    )]
+    #[error("axis {axis} averages {mean_g:.2} g: the values look like m/s², not g (drop --in-g)")]
     LooksLikeMS2 {
         /// Axis name.
         axis: &'static str,

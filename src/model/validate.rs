@@ -131,7 +131,12 @@ pub fn parse_scenario(text: &str) -> Result<VehicleSpec, ScenarioError> {
         );
     };
     match object.get("version") {
-        None => return err("version", format!("missing (this build reads version {SCENARIO_VERSION})")),
+        None => {
+            return err(
+                "version",
+                format!("missing (this build reads version {SCENARIO_VERSION})"),
+            );
+        }
         Some(v) => match v.as_u64() {
             Some(n) if n == u64::from(SCENARIO_VERSION) => {}
             Some(n) => {
@@ -205,14 +210,14 @@ fn inertia(m: &[[f64; 3]; 3], path: &str, must_be_positive: bool) -> Result<(), 
             finite(*x, &format!("{path}[{i}][{j}]"))?;
         }
     }
-    for i in 0..3 {
-        if must_be_positive && m[i][i] <= 0.0 || m[i][i] < 0.0 {
+    for (i, row) in m.iter().enumerate() {
+        let d = row[i];
+        if must_be_positive && d <= 0.0 || d < 0.0 {
             return err(
                 format!("{path}[{i}][{i}]"),
                 format!(
-                    "a moment of inertia must be {}, got {}",
+                    "a moment of inertia must be {}, got {d}",
                     if must_be_positive { "> 0" } else { ">= 0" },
-                    m[i][i]
                 ),
             );
         }
@@ -232,7 +237,12 @@ fn unique_name(names: &[&str], i: usize, path: &str) -> Result<(), ScenarioError
     }
     Ok(())
 }
-fn node_in(nodes: &BTreeSet<String>, name: &str, path: &str, what: &str) -> Result<(), ScenarioError> {
+fn node_in(
+    nodes: &BTreeSet<String>,
+    name: &str,
+    path: &str,
+    what: &str,
+) -> Result<(), ScenarioError> {
     if nodes.contains(name) {
         return Ok(());
     }
@@ -316,7 +326,10 @@ fn beam(b: &BeamSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError
     if b.stations.len() < 2 {
         return err(
             format!("{p}.stations"),
-            format!("a beam needs at least two stations, got {}", b.stations.len()),
+            format!(
+                "a beam needs at least two stations, got {}",
+                b.stations.len()
+            ),
         );
     }
     if b.stations.len() > MAX_STATIONS {
@@ -391,7 +404,12 @@ fn beam(b: &BeamSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError
     } = &b.reduction
     {
         for (i, n) in boundary.iter().enumerate() {
-            node_in(&nodes, n, &format!("{p}.reduction.boundary[{i}]"), "beam node")?;
+            node_in(
+                &nodes,
+                n,
+                &format!("{p}.reduction.boundary[{i}]"),
+                "beam node",
+            )?;
             if boundary[..i].contains(n) {
                 return err(
                     format!("{p}.reduction.boundary[{i}]"),
@@ -429,7 +447,10 @@ fn modal(m: &ModalSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioErr
             if (i[a][b] - i[b][a]).abs() > 1e-9 * (i[a][a].abs() + i[b][b].abs()) {
                 return err(
                     format!("{p}.inertia_kg_m2[{a}][{b}]"),
-                    format!("must equal [{b}][{a}] (symmetric tensor): {} vs {}", i[a][b], i[b][a]),
+                    format!(
+                        "must equal [{b}][{a}] (symmetric tensor): {} vs {}",
+                        i[a][b], i[b][a]
+                    ),
                 );
             }
         }
@@ -545,8 +566,14 @@ fn seat(s: &SeatSpec, p: &str) -> Result<(), ScenarioError> {
     nonneg(s.seat_mass_kg, &format!("{p}.seat_mass_kg"))?;
     positive(s.seat_stiffness_n_m, &format!("{p}.seat_stiffness_n_m"))?;
     nonneg(s.seat_damping_n_s_m, &format!("{p}.seat_damping_n_s_m"))?;
-    positive(s.cushion_stiffness_n_m, &format!("{p}.cushion_stiffness_n_m"))?;
-    nonneg(s.cushion_damping_n_s_m, &format!("{p}.cushion_damping_n_s_m"))?;
+    positive(
+        s.cushion_stiffness_n_m,
+        &format!("{p}.cushion_stiffness_n_m"),
+    )?;
+    nonneg(
+        s.cushion_damping_n_s_m,
+        &format!("{p}.cushion_damping_n_s_m"),
+    )?;
     if let OccupantSpec::Rigid { mass_kg } = s.occupant {
         positive(mass_kg, &format!("{p}.occupant.mass_kg"))?;
     }
@@ -634,12 +661,17 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
                 let a = node_ref(master, &format!("{p}.master"), &comp_names, &nodes)?;
                 let b = node_ref(slave, &format!("{p}.slave"), &comp_names, &nodes)?;
                 if a == b {
-                    return err(&p, format!("connects component '{}' to itself", comp_names[a]));
+                    return err(
+                        &p,
+                        format!("connects component '{}' to itself", comp_names[a]),
+                    );
                 }
                 if let Some(j) = slaves.insert(slave.clone(), i) {
                     return err(
                         format!("{p}.slave"),
-                        format!("node '{slave}' is already the slave of connections[{j}] (a node can follow only one master)"),
+                        format!(
+                            "node '{slave}' is already the slave of connections[{j}] (a node can follow only one master)"
+                        ),
                     );
                 }
                 (a, b, (master.clone(), slave.clone()))
@@ -743,22 +775,33 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
         match parts[..] {
             [base, dof] => {
                 if !base_names.contains(&base) {
-                    return err(&p, format!("no base '{base}' in '{name}' (a 2-part input is '<base>/<dof>')"));
+                    return err(
+                        &p,
+                        format!("no base '{base}' in '{name}' (a 2-part input is '<base>/<dof>')"),
+                    );
                 }
                 if !DOFS.contains(&dof) {
-                    return err(&p, format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")));
+                    return err(
+                        &p,
+                        format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
+                    );
                 }
             }
             [c, n, load] => {
                 node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
                 if !LOADS.contains(&load) {
-                    return err(&p, format!("'{load}' in '{name}' is not one of {}", LOADS.join(", ")));
+                    return err(
+                        &p,
+                        format!("'{load}' in '{name}' is not one of {}", LOADS.join(", ")),
+                    );
                 }
             }
             _ => {
                 return err(
                     &p,
-                    format!("'{name}' is neither '<base>/<dof>' nor '<component>/<node>/<fx|fy|fz|mx|my|mz>'"),
+                    format!(
+                        "'{name}' is neither '<base>/<dof>' nor '<component>/<node>/<fx|fy|fz|mx|my|mz>'"
+                    ),
                 );
             }
         }
@@ -768,15 +811,26 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
         let path = match name.split_once(':') {
             None => name.as_str(),
             Some((q, "vel" | "disp")) => q,
-            Some((_, s)) => return err(&p, format!("suffix ':{s}' in '{name}' must be ':vel' or ':disp'")),
+            Some((_, s)) => {
+                return err(
+                    &p,
+                    format!("suffix ':{s}' in '{name}' must be ':vel' or ':disp'"),
+                );
+            }
         };
         let parts: Vec<&str> = path.split('/').collect();
         let [c, n, dof] = parts[..] else {
-            return err(&p, format!("'{name}' is not '<component>/<node>/<ux|uy|uz|rx|ry|rz>'"));
+            return err(
+                &p,
+                format!("'{name}' is not '<component>/<node>/<ux|uy|uz|rx|ry|rz>'"),
+            );
         };
         node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
         if !DOFS.contains(&dof) {
-            return err(&p, format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")));
+            return err(
+                &p,
+                format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
+            );
         }
     }
     if let Some(op) = &spec.operation {
@@ -807,7 +861,10 @@ mod tests {
         assert_eq!(edit_distance("kitten", "sitting"), 3);
         assert_eq!(edit_distance("", "abc"), 3);
         assert_eq!(edit_distance("sped_hz", "speed_hz"), 1);
-        assert_eq!(closest("sped_hz", &["node", "speed_hz", "blades"]), Some("speed_hz"));
+        assert_eq!(
+            closest("sped_hz", &["node", "speed_hz", "blades"]),
+            Some("speed_hz")
+        );
         assert_eq!(closest("zzzzzz", &["node", "speed_hz"]), None);
     }
 
@@ -824,7 +881,10 @@ mod tests {
             let net = crate::dynamics::occupant::seat_network(&s);
             let mut built: Vec<String> = net.nodes.iter().map(|n| n.name.clone()).collect();
             built.sort();
-            let mut here: Vec<String> = seat_node_names(&s).iter().map(|x| (*x).to_owned()).collect();
+            let mut here: Vec<String> = seat_node_names(&s)
+                .iter()
+                .map(|x| (*x).to_owned())
+                .collect();
             here.sort();
             assert_eq!(built, here);
         }

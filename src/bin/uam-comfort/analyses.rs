@@ -12,7 +12,7 @@ use uam_comfort::dynamics::state_space::NodeRef;
 use uam_comfort::iso2631::comfort::{PaperLevel, STANDARD_GRAVITY_M_S2};
 
 /// Reads, parses and assembles a scenario; finds its engines.
-fn load(path: &PathBuf) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> {
+fn load(path: &std::path::Path) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> {
     let (spec, assembly) = crate::scenario::load(path)?;
     let engines = engine_nodes(&spec);
     if engines.is_empty() {

@@ -12,7 +12,7 @@ use uam_comfort::dynamics::state_space::{Input, Output, StateSpace, build_state_
 use uam_comfort::model::VehicleSpec;
 
 /// Reads, parses and assembles a scenario file.
-fn load(path: &PathBuf) -> Result<(VehicleSpec, Assembly), UserError> {
+fn load(path: &std::path::Path) -> Result<(VehicleSpec, Assembly), UserError> {
     crate::scenario::load(path)
 }
 

@@ -11,7 +11,7 @@
 //! every component connected to the first one (the vehicle) through connections and bases, and the
 //! `operation` section. The first error is returned as a [`ScenarioError`]
 //! `"<path>: <reason>"`, e.g. `components[2].beam.sections[0].ei_flap_n_m2: must be finite and > 0,
-//! got -1000000`; findings that do not stop the analysis are [`Warning`]s.
+//! got -1e6`; findings that do not stop the analysis are [`Warning`]s.
 //!
 //! Checks that need the assembled matrices (mechanisms, mode coverage of the analysis range,
 //! conditioning) are in [`crate::dynamics::diagnostics`].
@@ -177,25 +177,100 @@ pub fn load_scenario(text: &str) -> Result<(VehicleSpec, Vec<Warning>), Scenario
     Ok((spec, warnings))
 }
 
+/// Largest magnitude accepted for a field, from its unit suffix (the naming convention of the
+/// scenario types): far beyond any vehicle (a 10 000 t mass, a 10 km position, 1e15 N/m), so only a
+/// typo or a unit mix-up trips it, while products such as `k · x` or `m ω²` stay far from f64
+/// overflow. `None`: no bound beyond finiteness.
+pub fn plausible_max(path: &str) -> Option<(f64, &'static str)> {
+    let field = path.rsplit('.').next().unwrap_or(path);
+    let field = field.split('[').next().unwrap_or(field);
+    let table: [(&[&str], f64, &'static str); 6] = [
+        (
+            &["position_m", "cg_m", "offset_m", "reference_point_m"],
+            1e4,
+            "m",
+        ),
+        (
+            &["mass_per_length_kg_m", "polar_inertia_per_length_kg_m"],
+            1e6,
+            "per metre",
+        ),
+        (&["mass_kg", "seat_mass_kg", "modal_mass_kg"], 1e7, "kg"),
+        (
+            &[
+                "ea_n",
+                "ei_flap_n_m2",
+                "ei_chord_n_m2",
+                "gj_n_m2",
+                "stiffness",
+                "stiffness_n_m",
+                "stiffness_n_m_rad",
+                "seat_stiffness_n_m",
+                "cushion_stiffness_n_m",
+            ],
+            1e15,
+            "(N/m, N m/rad, N or N m²)",
+        ),
+        (
+            &[
+                "damping",
+                "damping_n_s_m",
+                "damping_n_m_s_rad",
+                "seat_damping_n_s_m",
+                "cushion_damping_n_s_m",
+            ],
+            1e12,
+            "(N s/m or N m s/rad)",
+        ),
+        (&["freq_hz", "cutoff_hz"], 1e6, "Hz"),
+    ];
+    table
+        .iter()
+        .find(|(names, _, _)| names.contains(&field))
+        .map(|(_, max, unit)| (*max, *unit))
+}
+
+/// A number as a user would write it: `-1e6`, `1e-9`, `13.5`.
+pub fn fmt_num(v: f64) -> String {
+    if v != 0.0 && v.is_finite() && (v.abs() >= 1e5 || v.abs() < 1e-3) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+fn plausible(v: f64, path: &str) -> Result<(), ScenarioError> {
+    if let Some((max, unit)) = plausible_max(path)
+        && v.abs() > max
+    {
+        return err(
+            path,
+            format!(
+                "{v:e} is outside the plausible range (magnitude at most {max:e} {unit}): a typo or a unit mix-up?"
+            ),
+        );
+    }
+    Ok(())
+}
 fn finite(v: f64, path: &str) -> Result<(), ScenarioError> {
     if v.is_finite() {
-        Ok(())
+        plausible(v, path)
     } else {
-        err(path, format!("must be finite, got {v}"))
+        err(path, format!("must be finite, got {}", fmt_num(v)))
     }
 }
 fn positive(v: f64, path: &str) -> Result<(), ScenarioError> {
     if v.is_finite() && v > 0.0 {
-        Ok(())
+        plausible(v, path)
     } else {
-        err(path, format!("must be finite and > 0, got {v}"))
+        err(path, format!("must be finite and > 0, got {}", fmt_num(v)))
     }
 }
 fn nonneg(v: f64, path: &str) -> Result<(), ScenarioError> {
     if v.is_finite() && v >= 0.0 {
-        Ok(())
+        plausible(v, path)
     } else {
-        err(path, format!("must be finite and >= 0, got {v}"))
+        err(path, format!("must be finite and >= 0, got {}", fmt_num(v)))
     }
 }
 fn finite_vec(v: &[f64], path: &str) -> Result<(), ScenarioError> {
@@ -208,6 +283,12 @@ fn inertia(m: &[[f64; 3]; 3], path: &str, must_be_positive: bool) -> Result<(), 
     for (i, row) in m.iter().enumerate() {
         for (j, x) in row.iter().enumerate() {
             finite(*x, &format!("{path}[{i}][{j}]"))?;
+            if x.abs() > 1e10 {
+                return err(
+                    format!("{path}[{i}][{j}]"),
+                    format!("{x:e} is outside the plausible range (magnitude at most 1e10 kg m²)"),
+                );
+            }
         }
     }
     for (i, row) in m.iter().enumerate() {
@@ -468,6 +549,15 @@ fn modal(m: &ModalSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioErr
         let q = format!("{p}.modes[{k}]");
         positive(mode.freq_hz, &format!("{q}.freq_hz"))?;
         positive(mode.modal_mass_kg, &format!("{q}.modal_mass_kg"))?;
+        if mode.modal_mass_kg < 1e-9 {
+            return err(
+                format!("{q}.modal_mass_kg"),
+                format!(
+                    "{:e} is implausibly small (at least 1e-9 kg; 1 for mass-normalised shapes)",
+                    mode.modal_mass_kg
+                ),
+            );
+        }
         nonneg(mode.damping_ratio, &format!("{q}.damping_ratio"))?;
         for (node, v) in &mode.shape {
             node_in(
@@ -839,6 +929,17 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
             reason: e.reason,
         })?;
         for (i, e) in op.engines.iter().enumerate() {
+            for (field, v) in [
+                ("thrust_1p_n", e.thrust_1p_n),
+                ("blade_passage_thrust_n", e.blade_passage_thrust_n),
+            ] {
+                if v > 1e8 {
+                    return err(
+                        format!("operation.engines[{i}].{field}"),
+                        format!("{v:e} N is outside the plausible range (at most 1e8 N)"),
+                    );
+                }
+            }
             node_ref(
                 &e.node,
                 &format!("operation.engines[{i}].node"),
@@ -866,6 +967,36 @@ mod tests {
             Some("speed_hz")
         );
         assert_eq!(closest("zzzzzz", &["node", "speed_hz"]), None);
+    }
+
+    /// The plausibility table applies by field name, indices stripped.
+    #[test]
+    fn plausible_bounds_follow_the_unit_suffix() {
+        assert_eq!(
+            plausible_max("components[1].beam.sections[0].ei_flap_n_m2").map(|x| x.0),
+            Some(1e15)
+        );
+        assert_eq!(
+            plausible_max("connections[2].stiffness[3]").map(|x| x.0),
+            Some(1e15)
+        );
+        assert_eq!(
+            plausible_max("components[0].modal.nodes[1].position_m[0]").map(|x| x.0),
+            Some(1e4)
+        );
+        assert_eq!(
+            plausible_max("components[1].beam.sections[0].mass_per_length_kg_m").map(|x| x.0),
+            Some(1e6)
+        );
+        assert_eq!(
+            plausible_max("components[0].modal.modes[0].damping_ratio"),
+            None
+        );
+        assert!(plausible(2e15, "connections[2].stiffness[3]").is_err());
+        assert_eq!(fmt_num(-1e6), "-1e6");
+        assert_eq!(fmt_num(13.5), "13.5");
+        assert_eq!(fmt_num(1e-9), "1e-9");
+        assert!(plausible(1e15, "connections[2].stiffness[3]").is_ok());
     }
 
     /// The seat's node list here equals the one the dynamics builds.

@@ -50,7 +50,8 @@ fn assert_refused(what: &str, code: i32, stderr: &str, expected: &str, failures:
     }
 }
 
-/// Every scenario of the corpus is refused by `modes`, `frf` and `report` with its message.
+/// Every scenario of the corpus is refused by every subcommand that reads a scenario (`modes`,
+/// `frf`, `export-ss`, `seat-response`, `desync`, `report`) with its message.
 #[test]
 fn bad_scenarios_exit_2_with_the_expected_message() {
     let files = fixtures("bad", "json");
@@ -62,6 +63,9 @@ fn bad_scenarios_exit_2_with_the_expected_message() {
         for args in [
             vec!["modes", &*p],
             vec!["report", &*p],
+            vec!["export-ss", &*p],
+            vec!["seat-response", &*p],
+            vec!["desync", &*p],
             vec![
                 "frf",
                 &*p,

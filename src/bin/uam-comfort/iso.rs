@@ -98,7 +98,7 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     let record = read_accel_csv(std::io::BufReader::new(file), &csv_options)
         .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
     for w in unit_warnings(&record, &csv_options) {
-        eprintln!("warning: {}: {w}", args.file.display());
+        crate::scenario::warn(format!("warning: {}: {w}", args.file.display()));
     }
     let exposure_s = match args.duration_h {
         Some(h) if !h.is_finite() || h <= 0.0 => {

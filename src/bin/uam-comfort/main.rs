@@ -9,6 +9,9 @@ mod dynamics;
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod report;
+#[cfg(not(target_arch = "wasm32"))]
+mod scenario;
+#[cfg(not(target_arch = "wasm32"))]
 mod studies;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -90,6 +93,9 @@ fn main() -> std::process::ExitCode {
     match result {
         Ok(text) => {
             use std::io::Write as _;
+            for w in scenario::take_warnings() {
+                eprintln!("{w}");
+            }
             // A closed pipe (`| head`) is not an error of ours: stop quietly.
             let mut out = std::io::stdout().lock();
             match writeln!(out, "{text}") {

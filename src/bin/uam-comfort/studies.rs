@@ -15,21 +15,26 @@ use uam_comfort::analyses::seat_map::seat_map;
 use uam_comfort::analyses::seat_vs_floor::seat_vs_floor;
 use uam_comfort::analyses::speed_sweep::{BladePassageInput, speed_sweep};
 use uam_comfort::dynamics::SecondOrderSystem;
-use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::linear_grid;
 use uam_comfort::dynamics::state_space::NodeRef;
 use uam_comfort::iso2631::comfort::{PaperLevel, STANDARD_GRAVITY_M_S2};
 use uam_comfort::model::VehicleSpec;
 
+/// Reads, parses and validates a scenario (warnings on stderr); the study assembles it.
 fn read_spec(path: &PathBuf) -> Result<VehicleSpec, UserError> {
     let text = std::fs::read_to_string(path)
         .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
-    serde_json::from_str(&text).map_err(|e| UserError(format!("{}: {e}", path.display())))
+    let (spec, warnings) = uam_comfort::model::validate::load_scenario(&text)
+        .map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    for w in warnings {
+        crate::scenario::warn(format!("warning: {}: {w}", path.display()));
+    }
+    Ok(spec)
 }
 
 /// Reads, parses and assembles a scenario; finds its engines.
-fn load(path: &PathBuf) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> {
-    let spec = read_spec(path)?;
+fn load(path: &std::path::Path) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> {
+    let (spec, assembly) = crate::scenario::load(path)?;
     let engines = engine_nodes(&spec);
     if engines.is_empty() {
         return Err(UserError(format!(
@@ -37,7 +42,6 @@ fn load(path: &PathBuf) -> Result<(SecondOrderSystem, Vec<NodeRef>), UserError> 
             path.display()
         )));
     }
-    let assembly = assemble(&spec).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
     Ok((assembly.system, engines))
 }
 

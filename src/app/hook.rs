@@ -64,6 +64,8 @@ pub struct AppStateReport {
     pub report: Option<serde_json::Value>,
     /// Why the current model does not compute, if it does not.
     pub error: Option<String>,
+    /// Warnings of the current model (validation, kept modes vs range, conditioning).
+    pub warnings: Vec<String>,
     /// Refused field entries: field id → reason.
     pub field_errors: BTreeMap<String, String>,
     /// Duration of the last recompute (assembly, modes, report and spectra), ms.

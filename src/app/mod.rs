@@ -387,6 +387,7 @@ impl UamComfortApp {
             tab: self.tab.name().to_owned(),
             report: results.and_then(|r| serde_json::to_value(&r.evaluation.report).ok()),
             error: self.session.error.clone(),
+            warnings: self.session.warnings.clone(),
             field_errors: self.field_errors.clone(),
             recompute_ms: self.session.recompute_ms,
             recomputes: self.session.recomputes,
@@ -1107,6 +1108,13 @@ impl eframe::App for UamComfortApp {
                     ui.colored_label(ui.visuals().error_fg_color, format!("model refused: {e}"));
                 } else if !self.status.is_empty() {
                     ui.small(&self.status);
+                }
+                if s.error.is_none() && !s.warnings.is_empty() {
+                    ui.colored_label(
+                        ui.visuals().warn_fg_color,
+                        format!("{} warning(s)", s.warnings.len()),
+                    )
+                    .on_hover_text(s.warnings.join("\n"));
                 }
             });
         });

@@ -62,9 +62,12 @@ pub struct Results {
 /// on the grid; only the spectra are coarser until the drag ends).
 pub const PREVIEW_POINTS: usize = 100;
 
-/// Parses a scenario from JSON, naming the file in the error.
+/// Parses and validates a scenario from JSON ([`crate::model::validate::load_scenario`]: errors
+/// name the field, e.g. `components[3].seat.cushion_stiffness_n_m`), naming the file.
 pub fn parse_scenario(name: &str, json: &str) -> Result<VehicleSpec, String> {
-    serde_json::from_str(json).map_err(|e| format!("{name}: {e}"))
+    crate::model::validate::load_scenario(json)
+        .map(|(spec, _warnings)| spec)
+        .map_err(|e| format!("{name}: {e}"))
 }
 
 /// The edited scenario and what was computed from it.
@@ -84,6 +87,8 @@ pub struct Session {
     pub results: Option<Results>,
     /// Why the last recompute failed, if it did.
     pub error: Option<String>,
+    /// Warnings of the last successful recompute (validation and numerical honesty).
+    pub warnings: Vec<String>,
     /// Duration of the last recompute, ms.
     pub recompute_ms: f64,
     /// Number of recomputes.
@@ -103,6 +108,7 @@ impl Session {
             assembler: Assembler::default(),
             results: None,
             error: None,
+            warnings: Vec::new(),
             recompute_ms: 0.0,
             recomputes: 0,
         };
@@ -198,8 +204,9 @@ impl Session {
     fn recompute_with(&mut self, now_ms: &dyn Fn() -> f64, coarse: bool) {
         let t0 = now_ms();
         match self.compute(coarse) {
-            Ok(results) => {
+            Ok((results, warnings)) => {
                 self.results = Some(results);
+                self.warnings = warnings;
                 self.error = None;
             }
             Err(e) => {
@@ -214,8 +221,13 @@ impl Session {
         self.recomputes += 1;
     }
 
-    fn compute(&mut self, coarse: bool) -> Result<Results, String> {
+    fn compute(&mut self, coarse: bool) -> Result<(Results, Vec<String>), String> {
         let spec = self.spec.clone();
+        let mut warnings: Vec<String> = crate::model::validate::validate(&spec)
+            .map_err(|e| e.to_string())?
+            .into_iter()
+            .map(|w| format!("{}: {}", w.path, w.message))
+            .collect();
         let mut eval_spec = spec.clone();
         let mut op = spec.operation_or_default();
         let coarse = coarse && op.analysis.points > PREVIEW_POINTS;
@@ -224,6 +236,12 @@ impl Session {
             eval_spec.operation = Some(op);
         }
         let assembly = self.assembler.assemble(&spec).map_err(|e| e.to_string())?;
+        warnings.extend(
+            crate::dynamics::diagnostics::check_assembly(&spec, &assembly)
+                .map_err(|e| e.to_string())?
+                .into_iter()
+                .map(|w| format!("{}: {}", w.path, w.message)),
+        );
         let options = ModeOptions {
             expected_rigid_body_modes: assembly.system.base.as_ref().map(|_| 0),
             ..ModeOptions::default()
@@ -240,13 +258,16 @@ impl Session {
             .collect();
         let evaluation =
             evaluate(&eval_spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
-        Ok(Results {
-            system: assembly.system,
-            modal,
-            evaluation,
-            spec,
-            coarse,
-        })
+        Ok((
+            Results {
+                system: assembly.system,
+                modal,
+                evaluation,
+                spec,
+                coarse,
+            },
+            warnings,
+        ))
     }
 
     /// Whether the shown results belong to an older scenario (the current one failed).
@@ -291,7 +312,11 @@ mod tests {
         seat_mut(&mut s.spec).cushion_stiffness_n_m = -5.0;
         s.refresh(&now);
         s.commit();
-        assert!(s.error.is_some(), "a negative stiffness must be refused");
+        let error = s.error.clone().unwrap_or_default();
+        assert!(
+            error.contains("cushion_stiffness_n_m"),
+            "a negative stiffness must be refused, naming the field: {error}"
+        );
         let kept =
             s.results.as_ref().unwrap().evaluation.report.conditions[0].occupants[0].a_v_m_s2;
         assert_eq!(kept, a_v, "the last valid results stay on screen");

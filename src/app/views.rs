@@ -171,13 +171,10 @@ fn mode_lines(plot_ui: &mut egui_plot::PlotUi<'_>, results: &Results, f_lo: f64,
     for m in &results.evaluation.report.modes {
         if m.frequency_hz >= f_lo && m.frequency_hz <= f_hi {
             plot_ui.vline(
-                VLine::new(
-                    format!("mode {:.2} Hz {}", m.frequency_hz, m.label),
-                    m.frequency_hz.log10(),
-                )
-                .color(egui::Color32::from_gray(128))
-                .style(egui_plot::LineStyle::dotted_dense())
-                .allow_hover(true),
+                VLine::new("coupled modes (see the Modes tab)", m.frequency_hz.log10())
+                    .color(egui::Color32::from_gray(128))
+                    .style(egui_plot::LineStyle::dotted_dense())
+                    .allow_hover(true),
             );
         }
     }
@@ -206,12 +203,23 @@ pub fn response(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotDa
             let (lo, hi) = (lo.max(1e-4).log10(), hi.log10());
             p.polygon(
                 Polygon::new(
-                    format!("ISO: {label}"),
+                    "ISO 2631-1 Annex C bands (a_v)",
                     PlotPoints::from(vec![[lx, lo], [hx, lo], [hx, hi], [lx, hi]]),
                 )
                 .fill_color(band_fill(i, dark))
                 .stroke(egui::Stroke::NONE)
                 .allow_hover(false),
+            );
+            // Label each band at its lower edge, at the left of the plot.
+            let y = if i == 0 { f64::log10(0.1) } else { lo };
+            p.text(
+                egui_plot::Text::new(
+                    "ISO 2631-1 Annex C bands (a_v)",
+                    egui_plot::PlotPoint::new(lx + 0.02, y + 0.05),
+                    egui::RichText::new(*label).small(),
+                )
+                .anchor(egui::Align2::LEFT_BOTTOM)
+                .color(egui::Color32::from_gray(if dark { 170 } else { 70 })),
             );
         }
         for (i, axis) in AXES.iter().enumerate() {
@@ -227,7 +235,7 @@ pub fn response(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotDa
         mode_lines(p, results, f_lo, f_hi);
         for e in &engines {
             p.vline(
-                VLine::new(format!("engine 1P {e:.2} Hz"), e.log10())
+                VLine::new("engine 1P speeds", e.log10())
                     .color(egui::Color32::from_rgb(200, 80, 200))
                     .width(1.5),
             );
@@ -400,7 +408,7 @@ pub fn flights(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotDat
         mode_lines(p, results, f[0], f[f.len() - 1]);
         for e in engine_lines(results) {
             p.vline(
-                VLine::new(format!("engine {e:.2} Hz"), e.log10())
+                VLine::new("engine 1P speeds", e.log10())
                     .color(egui::Color32::from_rgb(200, 80, 200)),
             );
         }

@@ -207,3 +207,36 @@ fn an_engine_at_a_missing_node_is_refused_with_its_place() {
     assert!(e.contains("operation.engines[2].node"), "{e}");
     assert!(e.contains("wing_right/engine_middle"), "{e}");
 }
+
+#[test]
+fn an_editable_four_mass_occupant_with_table3_values_is_the_wan_schimmels_model() {
+    // Same topology, same numbers: the same report (1e-12: two assemblies of one model); a
+    // heavier pelvis lowers the seat (pelvis bounce) mode, as m k⁻¹ says.
+    use uam_comfort::model::ComponentSpec;
+    use uam_comfort::model::components::{FourMassSpec, OccupantSpec};
+    let (mut spec, sys, modes) = load("paper-uam.json");
+    let reference = report(&spec, &sys, &modes).unwrap();
+    let set = |spec: &mut VehicleSpec, occ: OccupantSpec| {
+        for c in &mut spec.components {
+            if let ComponentSpec::Seat(s) = &mut c.model {
+                s.occupant = occ.clone();
+            }
+        }
+    };
+    set(&mut spec, OccupantSpec::FourMass(FourMassSpec::table3()));
+    let sys2 = assemble(&spec).unwrap().system;
+    let modes2 = coupled_modes(&sys2).unwrap();
+    let r = report(&spec, &sys2, &modes2).unwrap();
+    let (a, b) = (
+        r.conditions[0].occupants[0].a_v_m_s2,
+        reference.conditions[0].occupants[0].a_v_m_s2,
+    );
+    assert!(rel(a, b) < 1e-12, "{a} vs {b}");
+    assert!(rel(modes2[0].frequency_hz, modes[0].frequency_hz) < 1e-12);
+    let mut heavy = FourMassSpec::table3();
+    heavy.masses_kg[0] *= 2.0;
+    set(&mut spec, OccupantSpec::FourMass(heavy));
+    let sys3 = assemble(&spec).unwrap().system;
+    let seat_mode = coupled_modes(&sys3).unwrap()[0].frequency_hz;
+    assert!(seat_mode < 0.9 * modes[0].frequency_hz, "{seat_mode} Hz");
+}

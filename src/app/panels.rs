@@ -3,7 +3,9 @@
 //! refused inline with the reason and never reaches the model.
 
 use super::help;
-use crate::model::components::{BeamSpec, CushionTopology, DampingSpec, OccupantSpec, SeatSpec};
+use crate::model::components::{
+    BeamSpec, CushionTopology, DampingSpec, FourMassSpec, OccupantSpec, SeatSpec,
+};
 use crate::model::operation::{Contact, OperationSpec};
 use crate::model::{ComponentSpec, VehicleSpec};
 use eframe::egui;
@@ -205,14 +207,23 @@ pub fn seat_panel(
                 OccupantSpec::WanSchimmels => 0,
                 OccupantSpec::BoileauRakheja => 1,
                 OccupantSpec::Rigid { .. } => 2,
+                OccupantSpec::FourMass(_) => 3,
             };
             let mut choice = current;
             let combo = egui::ComboBox::new(format!("occupant_model_{name}"), "model")
-                .selected_text(["Wan-Schimmels (paper)", "Boileau-Rakheja", "rigid mass"][current])
+                .selected_text(
+                    [
+                        "Wan-Schimmels (paper)",
+                        "Boileau-Rakheja",
+                        "rigid mass",
+                        "Wan-Schimmels, edited",
+                    ][current],
+                )
                 .show_ui(ui, |ui| {
                     ui.selectable_value(&mut choice, 0, "Wan-Schimmels (paper, Table 3)");
                     ui.selectable_value(&mut choice, 1, "Boileau-Rakheja (unverified values)");
                     ui.selectable_value(&mut choice, 2, "rigid mass (Fig. 8 comparison)");
+                    ui.selectable_value(&mut choice, 3, "Wan-Schimmels, edit Table 3");
                 });
             cx.rects
                 .push(("occupant_model".to_owned(), combo.response.rect));
@@ -220,8 +231,97 @@ pub fn seat_panel(
                 seat.occupant = match choice {
                     0 => OccupantSpec::WanSchimmels,
                     1 => OccupantSpec::BoileauRakheja,
-                    _ => OccupantSpec::Rigid { mass_kg: 75.0 },
+                    2 => OccupantSpec::Rigid { mass_kg: 75.0 },
+                    _ => OccupantSpec::FourMass(FourMassSpec::table3()),
                 };
+            }
+            if let OccupantSpec::FourMass(fm) = &mut seat.occupant {
+                let t3 = FourMassSpec::table3();
+                for (i, part) in ["pelvis", "viscera", "chest", "head"].iter().enumerate() {
+                    let label = format!("{part} mass");
+                    number(
+                        ui,
+                        cx,
+                        Field {
+                            id: format!("occupant_mass{i}_kg"),
+                            label: &label,
+                            unit: "kg",
+                            range: (0.5, 100.0),
+                            log: true,
+                            accept: Accept::Positive,
+                            baseline: Some(t3.masses_kg[i]),
+                        },
+                        &mut fm.masses_kg[i],
+                    );
+                }
+                number(
+                    ui,
+                    cx,
+                    Field {
+                        id: "occupant_k1_n_m".into(),
+                        label: "contact k1",
+                        unit: "N/m",
+                        range: (1e3, 1e6),
+                        log: true,
+                        accept: Accept::Positive,
+                        baseline: Some(t3.k1_n_m),
+                    },
+                    &mut fm.k1_n_m,
+                );
+                number(
+                    ui,
+                    cx,
+                    Field {
+                        id: "occupant_c1_n_s_m".into(),
+                        label: "contact c1",
+                        unit: "N s/m",
+                        range: (1.0, 1e4),
+                        log: true,
+                        accept: Accept::NonNegative,
+                        baseline: Some(t3.c1_n_s_m),
+                    },
+                    &mut fm.c1_n_s_m,
+                );
+                for (i, link) in [
+                    "pelvis-viscera",
+                    "viscera-chest",
+                    "chest-head",
+                    "pelvis-chest",
+                ]
+                .iter()
+                .enumerate()
+                {
+                    let lk = format!("{link} k");
+                    number(
+                        ui,
+                        cx,
+                        Field {
+                            id: format!("occupant_link{i}_k_n_m"),
+                            label: &lk,
+                            unit: "N/m",
+                            range: (1e3, 1e6),
+                            log: true,
+                            accept: Accept::Positive,
+                            baseline: Some(t3.links_k_n_m[i]),
+                        },
+                        &mut fm.links_k_n_m[i],
+                    );
+                    let lc = format!("{link} c");
+                    number(
+                        ui,
+                        cx,
+                        Field {
+                            id: format!("occupant_link{i}_c_n_s_m"),
+                            label: &lc,
+                            unit: "N s/m",
+                            range: (1.0, 1e4),
+                            log: true,
+                            accept: Accept::NonNegative,
+                            baseline: Some(t3.links_c_n_s_m[i]),
+                        },
+                        &mut fm.links_c_n_s_m[i],
+                    );
+                }
             }
             if let OccupantSpec::Rigid { mass_kg } = &mut seat.occupant {
                 number(

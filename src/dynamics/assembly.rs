@@ -272,6 +272,15 @@ fn check_seat(spec: &SeatSpec) -> Result<(), String> {
             return Err(format!("field `{f}` must be finite and ≥ 0, got {v}"));
         }
     }
+    if let OccupantSpec::FourMass(fm) = &spec.occupant {
+        for (f, v) in fm.fields() {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!(
+                    "field `occupant.{f}` must be finite and ≥ 0, got {v}"
+                ));
+            }
+        }
+    }
     if spec.floor_position_m.iter().any(|x| !x.is_finite()) {
         return Err("field `floor_position_m` not finite".into());
     }

@@ -36,7 +36,8 @@
 //! reproduced by any of the three readings as written there (open question, see the ignored test).
 
 use crate::model::components::{
-    CushionTopology, DofSet, ElementSpec, LumpedNodeSpec, LumpedSpec, OccupantSpec, SeatSpec,
+    CushionTopology, DofSet, ElementSpec, FourMassSpec, LumpedNodeSpec, LumpedSpec, OccupantSpec,
+    SeatSpec,
 };
 
 /// A 4-DOF occupant: `(part, mass_kg, height_m)` bottom to top, the contact link `(k, c)` and the
@@ -52,19 +53,27 @@ pub struct OccupantModel {
 
 /// Wan & Schimmels 4-DOF (the paper's Table 3).
 pub fn wan_schimmels() -> OccupantModel {
+    four_mass(&FourMassSpec::table3())
+}
+
+/// The Wan-Schimmels topology with the given parameters.
+pub fn four_mass(p: &FourMassSpec) -> OccupantModel {
+    let [mp, mv, mc, mh] = p.masses_kg;
+    let [kpv, kvc, kch, kpc] = p.links_k_n_m;
+    let [cpv, cvc, cch, cpc] = p.links_c_n_s_m;
     OccupantModel {
         parts: vec![
-            ("pelvis", 36.0, 0.55),
-            ("viscera", 5.5, 0.70),
-            ("chest", 15.0, 0.85),
-            ("head", 4.17, 1.15),
+            ("pelvis", mp, 0.55),
+            ("viscera", mv, 0.70),
+            ("chest", mc, 0.85),
+            ("head", mh, 1.15),
         ],
-        contact: Some((49_341.6, 2475.0)),
+        contact: Some((p.k1_n_m, p.c1_n_s_m)),
         links: vec![
-            ("pelvis", "viscera", 20_000.0, 330.0),
-            ("viscera", "chest", 10_000.0, 200.0),
-            ("chest", "head", 134_400.0, 250.0),
-            ("pelvis", "chest", 192_000.0, 909.09),
+            ("pelvis", "viscera", kpv, cpv),
+            ("viscera", "chest", kvc, cvc),
+            ("chest", "head", kch, cch),
+            ("pelvis", "chest", kpc, cpc),
         ],
     }
 }
@@ -135,6 +144,7 @@ pub fn seat_network(spec: &SeatSpec) -> LumpedSpec {
     let (kc, cc) = (spec.cushion_stiffness_n_m, spec.cushion_damping_n_s_m);
     let model = match &spec.occupant {
         OccupantSpec::WanSchimmels => wan_schimmels(),
+        OccupantSpec::FourMass(p) => four_mass(p),
         OccupantSpec::BoileauRakheja => boileau_rakheja(),
         OccupantSpec::Rigid { mass_kg } => OccupantModel {
             parts: vec![("body", *mass_kg, 0.55)],

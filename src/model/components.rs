@@ -319,6 +319,55 @@ pub enum OccupantSpec {
         /// Mass, kg.
         mass_kg: f64,
     },
+    /// The Wan-Schimmels topology with its parameters given (defaults: the paper's Table 3), for
+    /// what-if studies of the body model.
+    FourMass(FourMassSpec),
+}
+
+/// Parameters of the Wan-Schimmels 4-DOF occupant (pelvis, viscera, chest, head; the contact
+/// link k1/c1 to the seat pad; links pelvis–viscera, viscera–chest, chest–head, pelvis–chest).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FourMassSpec {
+    /// Masses pelvis, viscera, chest, head, kg (Table 3: 36, 5.5, 15, 4.17).
+    pub masses_kg: [f64; 4],
+    /// Contact stiffness k1, N/m (49 341.6).
+    pub k1_n_m: f64,
+    /// Contact damping c1, N s/m (2475).
+    pub c1_n_s_m: f64,
+    /// Link stiffnesses pelvis–viscera, viscera–chest, chest–head, pelvis–chest, N/m
+    /// (20 000, 10 000, 134 400, 192 000).
+    pub links_k_n_m: [f64; 4],
+    /// Link dampings in the same order, N s/m (330, 200, 250, 909.09).
+    pub links_c_n_s_m: [f64; 4],
+}
+
+impl FourMassSpec {
+    /// The paper's Table 3 (Wan & Schimmels 1995).
+    pub fn table3() -> Self {
+        Self {
+            masses_kg: [36.0, 5.5, 15.0, 4.17],
+            k1_n_m: 49_341.6,
+            c1_n_s_m: 2475.0,
+            links_k_n_m: [20_000.0, 10_000.0, 134_400.0, 192_000.0],
+            links_c_n_s_m: [330.0, 200.0, 250.0, 909.09],
+        }
+    }
+
+    /// Every parameter with its field name, for validation.
+    pub fn fields(&self) -> Vec<(String, f64)> {
+        let mut v = Vec::new();
+        for (i, m) in self.masses_kg.iter().enumerate() {
+            v.push((format!("masses_kg[{i}]"), *m));
+        }
+        v.push(("k1_n_m".to_owned(), self.k1_n_m));
+        v.push(("c1_n_s_m".to_owned(), self.c1_n_s_m));
+        for i in 0..4 {
+            v.push((format!("links_k_n_m[{i}]"), self.links_k_n_m[i]));
+            v.push((format!("links_c_n_s_m[{i}]"), self.links_c_n_s_m[i]));
+        }
+        v
+    }
 }
 
 /// Seat mass on a spring-damper from the floor, massless cushion, occupant.

@@ -338,7 +338,7 @@ fn node_in(
 pub fn seat_node_names(spec: &SeatSpec) -> Vec<&'static str> {
     let mut v = vec!["floor", "seat", "seat_pad"];
     match spec.occupant {
-        OccupantSpec::WanSchimmels | OccupantSpec::BoileauRakheja => {
+        OccupantSpec::WanSchimmels | OccupantSpec::BoileauRakheja | OccupantSpec::FourMass(_) => {
             v.extend(["pelvis", "viscera", "chest", "head"]);
         }
         OccupantSpec::Rigid { .. } => v.push("body"),
@@ -666,6 +666,17 @@ fn seat(s: &SeatSpec, p: &str) -> Result<(), ScenarioError> {
     )?;
     if let OccupantSpec::Rigid { mass_kg } = s.occupant {
         positive(mass_kg, &format!("{p}.occupant.mass_kg"))?;
+    }
+    if let OccupantSpec::FourMass(fm) = &s.occupant {
+        for (field, v) in fm.fields() {
+            let path = format!("{p}.occupant.{field}");
+            if field.starts_with("masses") || field.starts_with("k") || field.starts_with("links_k")
+            {
+                positive(v, &path)?;
+            } else {
+                nonneg(v, &path)?;
+            }
+        }
     }
     Ok(())
 }

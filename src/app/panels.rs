@@ -794,6 +794,60 @@ pub fn structure_panel(
                     }
                 }
             }
+            // Interior stations (e.g. the inner engine) as a fraction of the root-to-tip length,
+            // both wings alike; the end stations stay.
+            let fraction_of = |b: &BeamSpec, i: usize| -> Option<f64> {
+                let (r, t) = (b.stations.first()?, b.stations.last()?);
+                let dist = |a: [f64; 3], b: [f64; 3]| {
+                    (0..3).map(|k| (a[k] - b[k]).powi(2)).sum::<f64>().sqrt()
+                };
+                let len = dist(t.position_m, r.position_m);
+                (len > 0.0).then(|| dist(b.stations[i].position_m, r.position_m) / len)
+            };
+            let n_st = beam_ref(spec, first).map_or(0, |b| b.stations.len());
+            for i in 1..n_st.saturating_sub(1) {
+                let Some(b) = beam_ref(spec, first) else {
+                    break;
+                };
+                let name = b.stations[i].name.clone();
+                let Some(mut frac) = fraction_of(b, i) else {
+                    continue;
+                };
+                let lo = fraction_of(b, i - 1).unwrap_or(0.0);
+                let hi = fraction_of(b, i + 1).unwrap_or(1.0);
+                let base = beam_ref(baseline, first).and_then(|bb| {
+                    bb.stations
+                        .iter()
+                        .position(|s| s.name == name)
+                        .and_then(|j| fraction_of(bb, j))
+                });
+                let label = format!("{name} station");
+                if number(
+                    ui,
+                    cx,
+                    Field {
+                        id: format!("wing_station_{name}"),
+                        label: &label,
+                        unit: "of span",
+                        range: (lo + 0.02, hi - 0.02),
+                        log: false,
+                        accept: Accept::Within(lo + 0.01, hi - 0.01),
+                        baseline: base,
+                    },
+                    &mut frac,
+                ) {
+                    for w in &wings {
+                        if let Some(beam) = beam_mut(spec, w)
+                            && beam.stations.len() == n_st
+                        {
+                            let r = beam.stations[0].position_m;
+                            let t = beam.stations[n_st - 1].position_m;
+                            beam.stations[i].position_m =
+                                std::array::from_fn(|k| r[k] + frac * (t[k] - r[k]));
+                        }
+                    }
+                }
+            }
             if let Some(DampingSpec::Modal { ratio }) =
                 beam_ref(spec, first).map(|b| b.damping.clone())
             {

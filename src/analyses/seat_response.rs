@@ -9,7 +9,7 @@
 use super::flight::FlightCondition;
 use super::{AnalysesError, EngineFrf, engine_frf};
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::modes::{ModeOptions, modal_analysis};
+use crate::dynamics::modes::{ModalAnalysis, ModeOptions, modal_analysis};
 use crate::dynamics::state_space::NodeRef;
 use crate::iso2631::evaluation::{
     AxisFactors, Location, Purpose, SpectralLine, vector_sum, weighted_rms,
@@ -53,8 +53,12 @@ pub fn coupled_modes(sys: &SecondOrderSystem) -> Result<Vec<CoupledMode>, Analys
         expected_rigid_body_modes: sys.base.as_ref().map(|_| 0),
         ..ModeOptions::default()
     };
-    let analysis = modal_analysis(sys, &options)?;
-    Ok(analysis
+    Ok(elastic_modes(&modal_analysis(sys, &options)?))
+}
+
+/// The elastic modes (frequency and label) of a modal analysis already computed.
+pub fn elastic_modes(analysis: &ModalAnalysis) -> Vec<CoupledMode> {
+    analysis
         .modes
         .iter()
         .filter(|m| !m.rigid_body)
@@ -62,7 +66,7 @@ pub fn coupled_modes(sys: &SecondOrderSystem) -> Result<Vec<CoupledMode>, Analys
             frequency_hz: m.frequency_hz,
             label: m.label.clone(),
         })
-        .collect())
+        .collect()
 }
 
 /// The seat-pad line of all engines in phase at grid point `k` (peak amplitudes, m/s²).

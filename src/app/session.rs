@@ -7,7 +7,7 @@
 //! reports the error; the scenario being edited is never lost.
 
 use crate::analyses::report::{Evaluation, evaluate};
-use crate::analyses::seat_response::CoupledMode;
+use crate::analyses::seat_response::{CoupledMode, elastic_modes};
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::assembly::Assembler;
 use crate::dynamics::modes::{ModalAnalysis, ModeOptions, modal_analysis};
@@ -247,15 +247,7 @@ impl Session {
             ..ModeOptions::default()
         };
         let modal = modal_analysis(&assembly.system, &options).map_err(|e| e.to_string())?;
-        let modes: Vec<CoupledMode> = modal
-            .modes
-            .iter()
-            .filter(|m| !m.rigid_body)
-            .map(|m| CoupledMode {
-                frequency_hz: m.frequency_hz,
-                label: m.label.clone(),
-            })
-            .collect();
+        let modes: Vec<CoupledMode> = elastic_modes(&modal);
         let evaluation =
             evaluate(&eval_spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
         Ok((

@@ -87,6 +87,8 @@ pub struct Session {
     pub results: Option<Results>,
     /// Why the last recompute failed, if it did.
     pub error: Option<String>,
+    /// The scenario that failed last (not retried every frame; the results keep their own).
+    failed: Option<VehicleSpec>,
     /// Warnings of the last successful recompute (validation and numerical honesty).
     pub warnings: Vec<String>,
     /// Duration of the last recompute, ms.
@@ -108,6 +110,7 @@ impl Session {
             assembler: Assembler::default(),
             results: None,
             error: None,
+            failed: None,
             warnings: Vec::new(),
             recompute_ms: 0.0,
             recomputes: 0,
@@ -185,6 +188,9 @@ impl Session {
     /// As [`Session::refresh`]; with `interacting` (a drag in progress) the spectra use the
     /// coarse preview grid, and the full grid follows when the interaction ends.
     pub fn refresh_with(&mut self, now_ms: &dyn Fn() -> f64, interacting: bool) {
+        if self.failed.as_ref() == Some(&self.spec) {
+            return;
+        }
         let (stale, coarse) = match &self.results {
             Some(r) => (r.spec != self.spec, r.coarse),
             None => (true, false),
@@ -208,13 +214,13 @@ impl Session {
                 self.results = Some(results);
                 self.warnings = warnings;
                 self.error = None;
+                self.failed = None;
             }
             Err(e) => {
+                // The previous results stay, with the scenario they belong to; the failed one is
+                // remembered so that it is not recomputed every frame.
                 self.error = Some(e);
-                // Mark the failed spec as seen so that it is not recomputed every frame.
-                if let Some(r) = &mut self.results {
-                    r.spec = self.spec.clone();
-                }
+                self.failed = Some(self.spec.clone());
             }
         }
         self.recompute_ms = now_ms() - t0;
@@ -317,6 +323,29 @@ mod tests {
         assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, 37_700.0);
         assert!(s.redo(&now));
         assert_eq!(seat_mut(&mut s.spec).cushion_stiffness_n_m, -5.0);
+    }
+
+    #[test]
+    fn a_loaded_scenario_that_does_not_compute_keeps_the_results_with_their_own_scenario() {
+        // The results must never be paired with a scenario they were not computed from (the 3-D
+        // view builds its geometry from both).
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        let paper = s.spec.clone();
+        let mut broken = paper.clone();
+        broken.components.retain(|c| c.name != "wing_right");
+        s.load(broken.clone(), "test", &now);
+        assert!(s.error.is_some(), "a dangling connection must not compute");
+        assert_eq!(s.results.as_ref().unwrap().spec, paper);
+        let before = s.recomputes;
+        s.refresh(&now);
+        assert_eq!(
+            s.recomputes, before,
+            "a failed scenario is not retried every frame"
+        );
+        assert!(s.undo(&now));
+        assert!(s.error.is_none());
+        assert_eq!(s.spec, paper);
     }
 
     #[test]

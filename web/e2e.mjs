@@ -133,11 +133,18 @@ function check(name, ok, detail) {
   else { failed++; console.log(`FAIL ${name}${detail ? ' - ' + detail : ''}`); }
 }
 
-// The native CLI's report of a scenario (the reference the browser must match to 1e-9).
+// The native CLI's report of a scenario (the reference the browser must match to 1e-9). The
+// binary `cargo test` just built (scripts/test runs it first) is used when present: a `cargo run`
+// would resolve features without the dev-dependencies and rebuild the app's dependency tree.
 function cliReport(file) {
   const repo = path.join(here, '..');
-  const out = execFileSync('cargo', ['run', '-q', '--locked', '--bin', 'uam-comfort', '--', 'report', path.join(repo, file), '--json'],
-    { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 });
+  const targetDir = process.env.CARGO_TARGET_DIR ? path.resolve(repo, process.env.CARGO_TARGET_DIR) : path.join(repo, 'target');
+  const built = path.join(targetDir, 'debug', 'uam-comfort');
+  const args = ['report', path.join(repo, file), '--json'];
+  const out = fs.existsSync(built)
+    ? execFileSync(built, args, { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 })
+    : execFileSync('cargo', ['run', '-q', '--locked', '--bin', 'uam-comfort', '--', ...args],
+      { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 });
   return JSON.parse(out);
 }
 

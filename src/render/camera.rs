@@ -8,6 +8,8 @@
 //!
 //! Matrices are column-major `[[f32; 4]; 4]` (`m[col][row]`), as WGSL's `mat4x4<f32>` expects.
 
+use super::scene::{cross, dot, sub};
+
 /// A 4×4 column-major matrix.
 pub type Mat4 = [[f32; 4]; 4];
 
@@ -82,19 +84,6 @@ impl Default for OrbitCamera {
     }
 }
 
-fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
 fn normalize(a: [f32; 3]) -> [f32; 3] {
     let n = dot(a, a).sqrt();
     if n > 0.0 {

@@ -146,8 +146,8 @@ pub struct UamComfortApp {
     pub status: String,
     /// Last share link made.
     pub share_link: Option<String>,
-    /// JSON last written to the autosave.
-    last_autosave: String,
+    /// The scenario last written to the autosave (compared before serialising, every frame).
+    last_autosave: Option<VehicleSpec>,
     desync_cache: Option<(VehicleSpec, usize, Result<Vec<Desync>, String>)>,
     /// A rated measured record.
     pub measured: Option<Measured>,
@@ -204,7 +204,7 @@ impl UamComfortApp {
             drafts: BTreeMap::new(),
             status: String::new(),
             share_link: None,
-            last_autosave: String::new(),
+            last_autosave: None,
             desync_cache: None,
             measured: None,
             selected_mode: 0,
@@ -231,8 +231,8 @@ impl UamComfortApp {
             match parse_scenario("autosave", &json) {
                 Ok(spec) => {
                     let now = platform::now_ms;
+                    self.last_autosave = Some(spec.clone());
                     self.session = Session::new(spec, "autosave", &now);
-                    self.last_autosave = json;
                     if self.status.is_empty() {
                         self.status = "restored the autosaved scenario".to_owned();
                     }
@@ -347,12 +347,12 @@ impl UamComfortApp {
     }
 
     fn autosave(&mut self) {
-        let Ok(json) = serde_json::to_string(&self.session.spec) else {
+        if self.last_autosave.as_ref() == Some(&self.session.spec) {
             return;
-        };
-        if json != self.last_autosave {
+        }
+        if let Ok(json) = serde_json::to_string(&self.session.spec) {
             platform::storage_set(platform::AUTOSAVE_KEY, &json);
-            self.last_autosave = json;
+            self.last_autosave = Some(self.session.spec.clone());
         }
     }
 

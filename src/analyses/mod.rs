@@ -15,6 +15,7 @@
 //!
 //! All responses are steady-state sinusoidal: complex peak accelerations (m/s²).
 
+pub mod calibration;
 pub mod desync;
 pub mod harmonics;
 pub mod loads;

@@ -1,0 +1,401 @@
+//! Calibration to modes (`analyses::calibration`): recovery of known parameter changes, analytic
+//! sensitivities against finite differences of the eigenvalues, identifiability, bad targets.
+
+use serde_json::{Value, json};
+use uam_comfort::analyses::calibration::targets::{
+    ModeTarget, ParameterSpec, TargetKind, Targets, parse,
+};
+use uam_comfort::analyses::calibration::{
+    CalibrationOptions, Status, calibrate, frequencies_and_sensitivities, path,
+};
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, modal_analysis};
+use uam_comfort::model::VehicleSpec;
+
+fn seat_rig() -> Value {
+    let text = include_str!("../assets/scenarios/seat-rig.json");
+    serde_json::from_str(text).unwrap()
+}
+
+/// A clamped 3-D beam, two segments, not reduced, undamped (2 m, steel-like numbers).
+fn beam() -> Value {
+    let section = |ei: f64| {
+        json!({"ea_n": 1e9, "ei_flap_n_m2": ei, "ei_chord_n_m2": 4.0 * ei, "gj_n_m2": 0.8 * ei,
+               "mass_per_length_kg_m": 20.0, "polar_inertia_per_length_kg_m": 0.5})
+    };
+    json!({"version": 2, "title": "clamped beam",
+        "components": [{"name": "spar", "kind": "beam",
+            "stations": [{"name": "root", "position_m": [0.0, 0.0, 0.0]},
+                         {"name": "mid", "position_m": [0.0, 1.0, 0.0]},
+                         {"name": "tip", "position_m": [0.0, 2.0, 0.0]}],
+            "sections": [section(2e5), section(1e5)],
+            "elements_per_segment": 3,
+            "flap_direction": [0.0, 0.0, 1.0],
+            "clamps": ["root"]}]})
+}
+
+/// Elastic modes (undamped frequency, damped frequency) of a scenario value.
+fn modes_of(v: &Value) -> Vec<(f64, Option<f64>)> {
+    let spec: VehicleSpec = serde_json::from_value(v.clone()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let opts = ModeOptions {
+        expected_rigid_body_modes: Some(0),
+        ..ModeOptions::default()
+    };
+    modal_analysis(&sys, &opts)
+        .unwrap()
+        .modes
+        .into_iter()
+        .filter(|m| m.kind == ModeKind::Elastic)
+        .map(|m| (m.frequency_hz, m.damped_frequency_hz))
+        .collect()
+}
+
+fn with(v: &Value, changes: &[(&str, f64)]) -> Value {
+    let mut out = v.clone();
+    for (p, factor) in changes {
+        let x = path::get(&out, p).unwrap();
+        path::set(&mut out, p, x * factor).unwrap();
+    }
+    out
+}
+
+fn free(paths: &[&str]) -> Vec<ParameterSpec> {
+    paths
+        .iter()
+        .map(|p| ParameterSpec {
+            path: (*p).to_owned(),
+            min: 1e-3,
+            max: 1e9,
+            tied: vec![],
+        })
+        .collect()
+}
+
+fn target(f: f64, kind: TargetKind) -> ModeTarget {
+    ModeTarget {
+        frequency_hz: f,
+        kind,
+        label: None,
+        shape: None,
+        weight: None,
+    }
+}
+
+/// Perturb, compute the targets from the perturbed model, calibrate the original back: the
+/// parameters come back to 1e-6 (the targets are exact, so only the iteration's stopping test
+/// limits the error; it stops at a residual near 1e-13).
+fn recovers(base: &Value, changes: &[(&str, f64)], kinds: &[(usize, TargetKind)]) {
+    let truth = with(base, changes);
+    let modes = modes_of(&truth);
+    let targets = Targets {
+        modes: kinds
+            .iter()
+            .map(|&(k, kind)| {
+                let (f, fd) = modes[k];
+                target(
+                    if kind == TargetKind::Damped {
+                        fd.unwrap()
+                    } else {
+                        f
+                    },
+                    kind,
+                )
+            })
+            .collect(),
+        parameters: free(&changes.iter().map(|c| c.0).collect::<Vec<_>>()),
+    };
+    let res = calibrate(base, &targets, &CalibrationOptions::default()).unwrap();
+    assert_eq!(res.status, Status::Converged, "{:?}", res.identifiability);
+    for (p, (name, _)) in res.parameters.iter().zip(changes) {
+        let want = path::get(&truth, name).unwrap();
+        let err = (p.final_value - want).abs() / want;
+        assert!(
+            err < 1e-6,
+            "{name}: {} vs {want} (rel {err:e})",
+            p.final_value
+        );
+    }
+    assert!(res.max_relative_error < 1e-9, "{}", res.max_relative_error);
+}
+
+#[test]
+fn seat_rig_recovers_known_stiffness_and_mass_changes() {
+    recovers(
+        &seat_rig(),
+        &[
+            ("components[0].seat.seat_stiffness_n_m", 1.3),
+            ("components[0].seat.cushion_stiffness_n_m", 0.8),
+            ("components[0].seat.seat_mass_kg", 1.2),
+        ],
+        &[
+            (0, TargetKind::Undamped),
+            (1, TargetKind::Undamped),
+            (2, TargetKind::Undamped),
+        ],
+    );
+}
+
+#[test]
+fn seat_rig_recovers_stiffness_and_damping_from_damped_frequencies() {
+    recovers(
+        &seat_rig(),
+        &[
+            ("components[0].seat.seat_stiffness_n_m", 0.9),
+            ("components[0].seat.seat_damping_n_s_m", 1.5),
+        ],
+        &[
+            (0, TargetKind::Damped),
+            (1, TargetKind::Damped),
+            (2, TargetKind::Damped),
+        ],
+    );
+}
+
+#[test]
+fn beam_recovers_known_section_stiffness_changes() {
+    recovers(
+        &beam(),
+        &[
+            ("components[0].beam.sections[0].ei_flap_n_m2", 1.25),
+            ("components[0].beam.sections[1].ei_flap_n_m2", 0.85),
+            ("components[0].beam.sections[1].gj_n_m2", 1.1),
+        ],
+        &[
+            (0, TargetKind::Undamped),
+            (1, TargetKind::Undamped),
+            (2, TargetKind::Undamped),
+            (3, TargetKind::Undamped),
+            (4, TargetKind::Undamped),
+        ],
+    );
+}
+
+/// Analytic `∂f/∂ln p` (eigenvalue / pole derivative from the matrices' differences) against a
+/// central difference of the eigen-solutions themselves at `ln p ± 1e-5` (truncation ~1e-10
+/// relative, round-off ~1e-11): agree to 1e-6 of the largest derivative.
+fn sensitivities_match_differences(base: &Value, params: &[&str], kinds: &[(usize, TargetKind)]) {
+    let modes = modes_of(base);
+    let targets = Targets {
+        modes: kinds
+            .iter()
+            .map(|&(k, kind)| {
+                let (f, fd) = modes[k];
+                // exact: the seat rig's damped frequencies lie 0.3 % apart (9.085, 9.113 Hz)
+                target(
+                    if kind == TargetKind::Damped {
+                        fd.unwrap()
+                    } else {
+                        f
+                    },
+                    kind,
+                )
+            })
+            .collect(),
+        parameters: free(params),
+    };
+    let (_, jac) = frequencies_and_sensitivities(base, &targets).unwrap();
+    let h: f64 = 1e-5;
+    for (j, p) in params.iter().enumerate() {
+        let fp = modes_of(&with(base, &[(p, h.exp())]));
+        let fm = modes_of(&with(base, &[(p, (-h).exp())]));
+        let scale = jac
+            .iter()
+            .map(|r| r[j].abs())
+            .fold(0.0f64, f64::max)
+            .max(1e-12);
+        for (t, &(k, kind)) in kinds.iter().enumerate() {
+            let pick = |m: &[(f64, Option<f64>)]| {
+                if kind == TargetKind::Damped {
+                    m[k].1.unwrap()
+                } else {
+                    m[k].0
+                }
+            };
+            let fd = (pick(&fp) - pick(&fm)) / (2.0 * h);
+            let err = (jac[t][j] - fd).abs() / scale;
+            assert!(
+                err < 1e-6,
+                "{p} mode {k} {kind:?}: analytic {} vs FD {fd} ({err:e})",
+                jac[t][j]
+            );
+        }
+    }
+}
+
+#[test]
+fn undamped_sensitivities_match_finite_differences_of_the_eigenvalues() {
+    sensitivities_match_differences(
+        &seat_rig(),
+        &[
+            "components[0].seat.seat_stiffness_n_m",
+            "components[0].seat.seat_mass_kg",
+            "components[0].seat.cushion_stiffness_n_m",
+        ],
+        &[
+            (0, TargetKind::Undamped),
+            (1, TargetKind::Undamped),
+            (2, TargetKind::Undamped),
+        ],
+    );
+    sensitivities_match_differences(
+        &beam(),
+        &[
+            "components[0].beam.sections[0].ei_flap_n_m2",
+            "components[0].beam.sections[1].mass_per_length_kg_m",
+        ],
+        &[
+            (0, TargetKind::Undamped),
+            (2, TargetKind::Undamped),
+            (4, TargetKind::Undamped),
+        ],
+    );
+}
+
+#[test]
+fn pole_sensitivities_match_finite_differences_of_the_poles() {
+    sensitivities_match_differences(
+        &seat_rig(),
+        &[
+            "components[0].seat.seat_damping_n_s_m",
+            "components[0].seat.cushion_stiffness_n_m",
+            "components[0].seat.seat_mass_kg",
+        ],
+        &[
+            (0, TargetKind::Damped),
+            (1, TargetKind::Damped),
+            (2, TargetKind::Damped),
+        ],
+    );
+}
+
+/// A uniform beam's flap frequencies depend on EI/m′ only (Euler-Bernoulli, no rotary inertia):
+/// two flap targets cannot determine EI and m′ apart. The fit must say so, not "converged".
+#[test]
+fn a_parameter_the_targets_cannot_determine_is_reported() {
+    let mut b = beam();
+    let s0 = b["components"][0]["sections"][0].clone();
+    b["components"][0]["sections"][1] = s0;
+    let modes = modes_of(&b);
+    // flap modes 1 and 2: 14.0 and 87.7 Hz (chord 1 at 28 Hz, torsion 1 at 70.7 Hz between)
+    let targets = Targets {
+        modes: vec![
+            target(1.05 * modes[0].0, TargetKind::Undamped),
+            target(1.05 * modes[3].0, TargetKind::Undamped),
+        ],
+        parameters: vec![
+            ParameterSpec {
+                path: "components[0].beam.sections[0].ei_flap_n_m2".into(),
+                min: 1e3,
+                max: 1e8,
+                tied: vec!["components[0].beam.sections[1].ei_flap_n_m2".into()],
+            },
+            ParameterSpec {
+                path: "components[0].beam.sections[0].mass_per_length_kg_m".into(),
+                min: 1.0,
+                max: 1e3,
+                tied: vec!["components[0].beam.sections[1].mass_per_length_kg_m".into()],
+            },
+        ],
+    };
+    let res = calibrate(&b, &targets, &CalibrationOptions::default()).unwrap();
+    assert_eq!(res.status, Status::Undetermined);
+    assert_eq!(
+        res.identifiability.undetermined.len(),
+        2,
+        "{:?}",
+        res.identifiability
+    );
+    // the ratio is still fitted: both targets met
+    assert!(res.max_relative_error < 1e-8, "{}", res.max_relative_error);
+    // damping has no effect on an undamped frequency: exactly undetermined
+    let rig = seat_rig();
+    let m = modes_of(&rig);
+    let targets = Targets {
+        modes: vec![
+            target(m[0].0, TargetKind::Undamped),
+            target(m[1].0, TargetKind::Undamped),
+        ],
+        parameters: free(&[
+            "components[0].seat.seat_stiffness_n_m",
+            "components[0].seat.seat_damping_n_s_m",
+        ]),
+    };
+    let res = calibrate(&rig, &targets, &CalibrationOptions::default()).unwrap();
+    assert_eq!(res.status, Status::Undetermined);
+    assert_eq!(
+        res.identifiability.undetermined,
+        vec!["components[0].seat.seat_damping_n_s_m".to_owned()]
+    );
+}
+
+fn refused(text: &str) -> String {
+    let rig = seat_rig();
+    match parse(text) {
+        Err(e) => e.to_string(),
+        Ok(t) => calibrate(&rig, &t, &CalibrationOptions::default())
+            .unwrap_err()
+            .to_string(),
+    }
+}
+
+#[test]
+fn bad_targets_are_refused_with_the_field_path() {
+    let p = r#"{"path": "components[0].seat.seat_stiffness_n_m", "min": 1e4, "max": 1e5}"#;
+    let e = refused(&format!(
+        r#"{{"modes": [{{"frequency_hz": NaN}}], "parameters": [{p}]}}"#
+    ));
+    assert!(e.contains("line 1"), "{e}");
+    let e = refused(&format!(
+        r#"{{"modes": [{{"frequency_hz": -2}}], "parameters": [{p}]}}"#
+    ));
+    assert!(
+        e.starts_with("modes[0].frequency_hz: must be finite and > 0"),
+        "{e}"
+    );
+    // NaN through the library API (a JSON file cannot hold it)
+    let t = Targets {
+        modes: vec![target(f64::NAN, TargetKind::Undamped)],
+        parameters: free(&["components[0].seat.seat_stiffness_n_m"]),
+    };
+    let e = calibrate(&seat_rig(), &t, &CalibrationOptions::default())
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("modes[0].frequency_hz: must be finite"),
+        "{e}"
+    );
+    let e = refused(
+        r#"{"modes": [{"frequency_hz": 2}], "parameters": [{"path": "components[0].seat.seat_stifness_n_m", "min": 1, "max": 2}]}"#,
+    );
+    assert!(
+        e.starts_with("parameters[0].path: 'components[0].seat.seat_stifness_n_m'"),
+        "{e}"
+    );
+    assert!(e.contains("did you mean 'seat_stiffness_n_m'"), "{e}");
+    let e = refused(
+        r#"{"modes": [{"frequency_hz": 2}], "parameters": [{"path": "components[0].seat.seat_stiffness_n_m", "min": 3e4, "max": 2e4}]}"#,
+    );
+    assert!(
+        e.starts_with("parameters[0].max: must be finite and ≥ min"),
+        "{e}"
+    );
+    let e = refused(&format!(
+        r#"{{"modes": [{{"frequency_hz": 2}}], "parameters": [{p}, {{"path": "components[0].seat.seat_mass_kg", "min": 1, "max": 100}}]}}"#
+    ));
+    assert!(
+        e.starts_with("parameters: 2 free parameters but only 1 target modes"),
+        "{e}"
+    );
+    let e = refused(&format!(
+        r#"{{"modes": [{{"frequency_hz": 2, "kind": "modal"}}], "parameters": [{p}]}}"#
+    ));
+    assert!(e.starts_with("modes[0].kind: unknown variant"), "{e}");
+    let e = refused(&format!(
+        r#"{{"modes": [{{"frequency_hz": 2, "shape": {{"pilot/nose": [0,0,1,0,0,0]}}}}], "parameters": [{p}]}}"#
+    ));
+    assert!(
+        e.starts_with("modes[0].shape.pilot/nose: no such node"),
+        "{e}"
+    );
+}

@@ -399,3 +399,84 @@ fn bad_targets_are_refused_with_the_field_path() {
         "{e}"
     );
 }
+
+fn run_cli(args: &[&str]) -> (i32, String, String) {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stdout).into_owned(),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
+}
+
+/// The CLI contract: `calibrate SCENARIO --targets T.json [--json]` and its JSON keys; the seat
+/// stiffness that puts the first mode of the rig at a frequency computed from a 10 % stiffer
+/// seat comes back as 1.1 × 22 600 N/m (to 1e-6).
+#[test]
+fn cli_calibrates_the_seat_rig_and_refuses_bad_targets_with_exit_2() {
+    let truth = with(
+        &seat_rig(),
+        &[("components[0].seat.seat_stiffness_n_m", 1.1)],
+    );
+    let f0 = modes_of(&truth)[0].0;
+    let dir = std::env::temp_dir().join(format!("uam-calibrate-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let t = dir.join("t.json");
+    std::fs::write(
+        &t,
+        format!(r#"{{"modes": [{{"frequency_hz": {f0}, "label": "seat"}}],
+            "parameters": [{{"path": "components[0].seat.seat_stiffness_n_m", "min": 1e4, "max": 1e5}}]}}"#),
+    )
+    .unwrap();
+    let scenario = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/scenarios/seat-rig.json"
+    );
+    let (code, out, err) = run_cli(&[
+        "calibrate",
+        scenario,
+        "--targets",
+        t.to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: Value = serde_json::from_str(&out).unwrap();
+    let fin = v["parameters"][0]["final"].as_f64().unwrap();
+    assert!((fin / 24_860.0 - 1.0).abs() < 1e-6, "{fin}");
+    assert_eq!(v["parameters"][0]["initial"].as_f64().unwrap(), 22_600.0);
+    assert!((v["modes"][0]["model_hz"].as_f64().unwrap() / f0 - 1.0).abs() < 1e-9);
+    assert!((v["modes"][0]["target_hz"].as_f64().unwrap() / f0 - 1.0).abs() < 1e-15);
+    assert!(v["iterations"].as_u64().unwrap() >= 1);
+    assert!(v["residual"].as_f64().unwrap() < 1e-9);
+    assert_eq!(v["status"], "converged");
+    assert_eq!(
+        v["identifiability"]["singular_values"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
+    assert!(
+        (v["scenario"]["components"][0]["seat_stiffness_n_m"]
+            .as_f64()
+            .unwrap()
+            - fin)
+            .abs()
+            < 1e-9
+    );
+    std::fs::write(
+        &t,
+        r#"{"modes": [{"frequency_hz": 2}], "parameters": [{"path": "components[0].seat.cushion", "min": 1, "max": 2}]}"#,
+    )
+    .unwrap();
+    let (code, _, err) = run_cli(&["calibrate", scenario, "--targets", t.to_str().unwrap()]);
+    assert_eq!(code, 2);
+    assert!(
+        err.contains("t.json: parameters[0].path: 'components[0].seat.cushion'"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&dir).ok();
+}

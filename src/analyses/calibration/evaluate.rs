@@ -68,6 +68,11 @@ impl Evaluator {
         })
     }
 
+    /// `p⁰` (the value at each parameter's `path`).
+    pub fn initial_values(&self) -> Vec<f64> {
+        self.initial.iter().map(|v| v[0]).collect()
+    }
+
     /// `ln p⁰`.
     pub fn x0(&self) -> Vec<f64> {
         self.initial.iter().map(|v| v[0].ln()).collect()

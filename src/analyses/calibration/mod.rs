@@ -495,7 +495,7 @@ fn result(
     min_tracking: &[f64],
 ) -> CalibrationResult {
     let (lo, hi) = ev.bounds();
-    let x0 = ev.x0();
+    let p0 = ev.initial_values();
     let parameters = ev
         .params()
         .iter()
@@ -503,7 +503,7 @@ fn result(
         .map(|(j, p)| ParameterResult {
             path: p.path.clone(),
             tied: p.tied.clone(),
-            initial: x0[j].exp(),
+            initial: p0[j],
             final_value: path::get(&it.point.value, &p.path).unwrap_or(f64::NAN),
             at_bound: it.point.x[j] <= lo[j] + 1e-12 || it.point.x[j] >= hi[j] - 1e-12,
         })

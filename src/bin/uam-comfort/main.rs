@@ -4,6 +4,8 @@
 #[cfg(not(target_arch = "wasm32"))]
 mod analyses;
 #[cfg(not(target_arch = "wasm32"))]
+mod calibrate;
+#[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
@@ -59,6 +61,8 @@ enum Command {
     SeatMap(studies::SeatMapArgs),
     /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
     VibratoryLoads(studies::VibratoryLoadsArgs),
+    /// Calibrate parameters to measured or published modes (docs/calibration.md).
+    Calibrate(calibrate::CalibrateArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -91,6 +95,7 @@ fn main() -> std::process::ExitCode {
         Command::BladePassage(args) => studies::blade_passage_cmd(&args),
         Command::SeatMap(args) => studies::seat_map_cmd(&args),
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
+        Command::Calibrate(args) => calibrate::calibrate_cmd(&args),
     };
     match result {
         Ok(text) => {

@@ -163,7 +163,7 @@ fn seat_mode_frequency_and_label_are_stable_across_wing_reductions() {
             "wing modes {modes:?}: seat mode {:.6} Hz '{}'; next {:.4} Hz '{}'",
             m[0].frequency_hz, m[0].label, m[1].frequency_hz, m[1].label
         );
-        assert_eq!(m[0].label, "pilot (pelvis)", "{modes:?}");
+        assert_eq!(m[0].label, "pilot (pelvis), symmetric", "{modes:?}");
         freqs.push(m[0].frequency_hz);
     }
     for w in freqs.windows(2) {
@@ -173,4 +173,42 @@ fn seat_mode_frequency_and_label_are_stable_across_wing_reductions() {
     for f in &freqs {
         assert!((f / full - 1.0).abs() < 1e-3, "{freqs:?}");
     }
+}
+
+/// The paper vehicle is symmetric about y = 0 but for the pilot's seat (y = 0.33 m). Its coupled
+/// mode near 13.1 Hz (airframe + wings) is antisymmetric: wing bending with airframe roll. The
+/// independent check is physical: equal in-phase engine thrusts (the paper's loading) do no work
+/// on it. Its generalised force `Σ_engines φ_uzᵀ F` is below 1 % of that on the symmetric wing mode
+/// near 9.8 Hz (measured 1.7e-3; the pilot's offset seat breaks the symmetry slightly).
+#[test]
+fn the_13_1_hz_airframe_and_wing_mode_is_antisymmetric() {
+    use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis};
+    let spec = presets::paper_vehicle("t", PaperOptions::default()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let modes = modal_analysis(&sys, &ModeOptions::default()).unwrap().modes;
+    let engines: Vec<usize> = sys
+        .nodes
+        .iter()
+        .enumerate()
+        .filter(|(_, n)| n.node == "engine_inner" || n.node == "engine_outer")
+        .map(|(k, _)| k)
+        .collect();
+    assert_eq!(engines.len(), 4);
+    let force = |f_hz: f64| {
+        let m = modes
+            .iter()
+            .find(|m| (m.frequency_hz - f_hz).abs() < 0.05)
+            .unwrap();
+        let g: f64 = engines.iter().map(|&k| m.node_shapes[k][2]).sum();
+        (m, g.abs())
+    };
+    let (anti, g_anti) = force(13.10);
+    let (sym, g_sym) = force(9.76);
+    eprintln!(
+        "{:.3} Hz '{}' share {:?}, force {g_anti:.3e}; {:.3} Hz '{}' force {g_sym:.3e}",
+        anti.frequency_hz, anti.label, anti.symmetric_share, sym.frequency_hz, sym.label
+    );
+    assert!(anti.label.ends_with(", antisymmetric"), "{}", anti.label);
+    assert!(sym.label.ends_with(", symmetric"), "{}", sym.label);
+    assert!(g_anti < 1e-2 * g_sym, "{g_anti} vs {g_sym}");
 }

@@ -41,6 +41,8 @@
 //! "airframe + wing_left"), each with its dominant sub-part in brackets when that holds at least
 //! half of the component's share ("pilot (pelvis)"); if none reaches the threshold, the largest
 //! component; rigid-body modes are labelled "rigid body", mechanisms "mechanism: " and the label.
+//! For a model with a plane of symmetry `y = 0`, an elastic mode's label ends in ", symmetric" or
+//! ", antisymmetric" when its symmetric share is decisive ([`super::symmetry`]).
 //!
 //! # Damped poles and their pairing with the modes
 //!
@@ -132,6 +134,9 @@ pub struct Mode {
     /// Share of kinetic energy per entry of `mass_by_part`, in that order.
     pub energy_fraction: Vec<(String, f64)>,
     pub label: String,
+    /// Symmetric share about the plane `y = 0` when the model has it
+    /// ([`super::symmetry`]); the label says "symmetric" / "antisymmetric" when it is decisive.
+    pub symmetric_share: Option<f64>,
     /// Damping ratio of the paired pole(s): `−Re λ/|λ|`, or `−(σ₁+σ₂)/(2√(σ₁σ₂)) ≥ 1` when
     /// overdamped. `None` when no pole was paired: zero modes, or an elastic mode left with a
     /// single real pole (strong non-proportional damping: real poles of two modes re-paired).
@@ -475,10 +480,15 @@ fn classified_modes(
             .filter(|k| !zero.contains(k))
             .map(|k| (ep.lambdas[k], ep.shapes[k].clone(), ModeKind::Elastic)),
     );
+    let mirror = super::symmetry::mirror_pairs(&sys.nodes);
     let modes: Vec<Mode> = ordered
         .into_iter()
         .enumerate()
-        .map(|(index, (lam, shape, kind))| build_mode(sys, opts, index, lam, shape, kind))
+        .map(|(index, (lam, shape, kind))| {
+            let mut m = build_mode(sys, opts, index, lam, shape, kind);
+            label_symmetry(&mut m, mirror.as_deref());
+            m
+        })
         .collect();
     let rigid_count = modes
         .iter()
@@ -566,12 +576,26 @@ fn build_mode(
         node_shapes,
         energy_fraction,
         label,
+        symmetric_share: None,
         damping_ratio: None,
         damped_frequency_hz: None,
         pole_natural_frequency_hz: None,
         pole: None,
         overdamped_poles: None,
         pole_share: None,
+    }
+}
+
+/// Adds the symmetry about `y = 0` to an elastic mode of a model with that plane (label
+/// "<parts>, symmetric" / ", antisymmetric"; mixed modes unlabelled, see [`super::symmetry`]).
+fn label_symmetry(mode: &mut Mode, mirror: Option<&[(usize, usize)]>) {
+    let Some(pairs) = mirror else { return };
+    if mode.kind != ModeKind::Elastic {
+        return;
+    }
+    mode.symmetric_share = super::symmetry::symmetric_share(pairs, &mode.node_shapes);
+    if let Some(s) = mode.symmetric_share.and_then(super::symmetry::classify) {
+        mode.label = format!("{}, {}", mode.label, s.name());
     }
 }
 

@@ -88,6 +88,7 @@ pub fn modes(args: &ModesArgs) -> Result<String, UserError> {
                         ModeKind::Mechanism => "mechanism",
                     },
                     "label": m.label,
+                    "symmetric_share": m.symmetric_share,
                     "energy_fraction": shares,
                 })
             })

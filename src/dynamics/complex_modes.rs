@@ -293,7 +293,7 @@ mod tests {
             .iter()
             .find(|m| (m.frequency_hz - 9.265).abs() < 1e-3)
             .unwrap();
-        assert_eq!(seat.label, "pilot (seat)");
+        assert_eq!(seat.label, "pilot (seat), symmetric");
         let (f, z) = (
             seat.pole_natural_frequency_hz.unwrap(),
             seat.damping_ratio.unwrap(),

@@ -7,6 +7,9 @@
 //!
 //! `cargo run --example generate_presets --no-default-features -- assets/scenarios/`
 //! (`--release` for speed; add `--no-sensitivity` to skip the sweep).
+//!
+//! The calibrated presets (`presets::calibrated`, `docs/calibration.md`) are written after
+//! running the calibration; its before/after table is printed.
 
 use std::path::PathBuf;
 
@@ -28,6 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         std::fs::write(&path, presets::to_json(&spec)?)?;
         println!("wrote {}", path.display());
     }
+    calibrated_presets(&dir)?;
 
     println!("\nvehicle presets (docs/vehicles.md): mass breakdown, DOFs, first elastic modes");
     for (file, spec) in presets::vehicle_presets()? {
@@ -156,6 +160,40 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 .map(|m| format!("{:.2}", m.freq_hz))
                 .collect();
             println!("| {fb:.1} | {} |", f.join(" | "));
+        }
+    }
+    Ok(())
+}
+
+/// Runs the calibrations of `presets::calibrated`, writes their scenarios and prints the tables.
+fn calibrated_presets(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    for c in presets::calibrated::calibrated_presets()? {
+        let path = dir.join(c.file);
+        std::fs::write(&path, presets::to_json(&c.spec)?)?;
+        let r = &c.result;
+        println!(
+            "wrote {} (calibration {:?}, {} iterations, residual {:.3e} from {:.3e}, singular values {:?})",
+            path.display(),
+            r.status,
+            r.iterations,
+            r.residual,
+            r.initial_residual,
+            r.identifiability.singular_values
+        );
+        for p in &r.parameters {
+            println!("  {} {:.6} -> {:.6}", p.path, p.initial, p.final_value);
+        }
+        for m in &r.modes {
+            println!(
+                "  | {} | {:.2} | {:?} | {:.3} | {:.3} | {:+.2} % | {} |",
+                m.label.as_deref().unwrap_or(""),
+                m.target_hz,
+                m.kind,
+                m.initial_model_hz,
+                m.model_hz,
+                100.0 * m.relative_error,
+                m.model_label
+            );
         }
     }
     Ok(())

@@ -79,6 +79,8 @@ fn target(f: f64, kind: TargetKind) -> ModeTarget {
         label: None,
         shape: None,
         weight: None,
+        symmetry: None,
+        component: None,
     }
 }
 

@@ -31,6 +31,6 @@ pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
 pub mod signals;
-pub mod symmetry;
 pub mod state_space;
+pub mod symmetry;
 pub mod synthetic;

@@ -108,10 +108,18 @@ mod tests {
         // two nodes at y = ±1 and one on the plane
         let pairs = vec![(0, 1), (2, 2)];
         // vertical heave: both up, the plane node up
-        let heave = [[0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0, 0.0, 0.0]];
+        let heave = [
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0, 0.0, 0.0],
+        ];
         assert_eq!(symmetric_share(&pairs, &heave), Some(1.0));
         // roll about x: left up, right down, rotation rx equal at both; the plane node rolls
-        let roll = [[0.0, 0.0, 1.0, 1.0, 0.0, 0.0], [0.0, 0.0, -1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0, 0.0, 0.0]];
+        let roll = [
+            [0.0, 0.0, 1.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, -1.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0, 0.0, 0.0],
+        ];
         assert_eq!(symmetric_share(&pairs, &roll), Some(0.0));
         // lateral translation y of everything is antisymmetric
         let sway = [[0.0, 1.0, 0.0, 0.0, 0.0, 0.0]; 3];

@@ -9,6 +9,7 @@
 //! built from [`parts`]; their invented numbers and the reasons for them: `docs/vehicles.md`.
 
 pub mod bo105;
+pub mod calibrated;
 pub mod lift_cruise;
 pub mod multicopter;
 pub mod parts;

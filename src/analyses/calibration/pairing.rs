@@ -3,13 +3,13 @@
 //! MAC (Allemang & Brown 1982; Ewins, *Modal Testing*, 2nd ed., §8.4):
 //! `MAC(a, b) = |aᵀb|² / ((aᵀa)(bᵀb))` on the vectors of nodal DOFs `[ux..rz]` of the listed nodes.
 //!
-//! First pairing: targets with a shape take the unused mode of largest MAC (largest MAC first);
-//! the others the unused mode nearest in relative frequency (of the target's kind), nearest
-//! first. Later iterations track: each target takes the unused mode whose shape at every node has
+//! First pairing, among the modes a target admits (its optional `symmetry` and `component`):
+//! targets with a shape take the unused mode of largest MAC (largest MAC first); the others the
+//! unused mode nearest in relative frequency (of the target's kind), nearest first. Later iterations track: each target takes the unused mode whose shape at every node has
 //! the largest MAC with the mode it was paired with at the last accepted point, so a target
 //! follows its mode through a crossing instead of jumping to whatever is nearest in frequency.
 
-use super::targets::{ModeTarget, TargetKind};
+use super::targets::{COMPONENT_SHARE, ModeTarget, SymmetryKind, TargetKind};
 use crate::dynamics::modes::Mode;
 
 /// `|aᵀb|² / (aᵀa bᵀb)` (0 if either is zero).
@@ -38,6 +38,28 @@ pub fn model_frequency_hz(mode: &Mode, kind: TargetKind) -> Option<f64> {
             .filter(|d| *d > 0.0)
             .map(|d| d.sqrt() / two_pi),
     }
+}
+
+/// Whether `mode` may be paired with `target` (its `symmetry` and `component` restrictions).
+pub fn admissible(target: &ModeTarget, mode: &Mode) -> bool {
+    let symmetry_ok = match target.symmetry {
+        None => true,
+        Some(want) => mode.symmetric_share.is_some_and(|s| match want {
+            SymmetryKind::Symmetric => s >= crate::dynamics::symmetry::LABEL_SHARE,
+            SymmetryKind::Antisymmetric => s <= 1.0 - crate::dynamics::symmetry::LABEL_SHARE,
+        }),
+    };
+    let component_ok = target.component.as_ref().is_none_or(|c| {
+        let prefix = format!("{c}/");
+        let share: f64 = mode
+            .energy_fraction
+            .iter()
+            .filter(|(p, _)| p == c || p.starts_with(&prefix))
+            .map(|(_, s)| s)
+            .sum();
+        share >= COMPONENT_SHARE
+    });
+    symmetry_ok && component_ok
 }
 
 /// The target's measured shape and the mode's shape at the same DOFs (nodes `"<comp>/<node>"`
@@ -69,6 +91,9 @@ pub fn pair_initial(
     let mut by_freq: Vec<(f64, usize, usize)> = Vec::new();
     for (t, target) in targets.iter().enumerate() {
         for (m, mode) in modes.iter().enumerate() {
+            if !admissible(target, mode) {
+                continue;
+            }
             if let Some(Some(s)) = shapes.get(t) {
                 let (a, b) = shape_vectors(s, mode);
                 by_mac.push((-mac(&a, &b), t, m));

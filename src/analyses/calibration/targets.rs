@@ -12,6 +12,12 @@
 //! of Vibrations*, §3.2). `shape`: node `"<component>/<node>"` → `[ux, uy, uz, rx, ry, rz]`; when
 //! given, the target is paired by MAC. A parameter may carry `tied` paths that move with it by the
 //! same factor (a left/right pair kept symmetric).
+//!
+//! Beyond the shape, two optional fields restrict which modes a target may be paired with:
+//! `"symmetry": "symmetric" | "antisymmetric"` (about `y = 0`, [`crate::dynamics::symmetry`]) and
+//! `"component": "<name>"` (the mode holds at least [`COMPONENT_SHARE`] of its kinetic energy in
+//! that component), so that a published "airframe + wing bending" mode is not paired with a
+//! nearer antisymmetric or occupant mode.
 
 use std::collections::BTreeMap;
 
@@ -50,6 +56,26 @@ pub struct ModeTarget {
     /// Weight of its residual (default 1, > 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub weight: Option<f64>,
+    /// Only a mode of this symmetry about `y = 0` may be paired (a model with that plane).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub symmetry: Option<SymmetryKind>,
+    /// Only a mode with at least [`COMPONENT_SHARE`] of its kinetic energy in this component
+    /// (scenario name, e.g. "pilot", "airframe") may be paired.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub component: Option<String>,
+}
+
+/// Least kinetic-energy share of a target's `component` in its paired mode (the label threshold).
+pub const COMPONENT_SHARE: f64 = 0.25;
+
+/// A target's symmetry about `y = 0`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SymmetryKind {
+    /// Symmetric share ≥ 0.9.
+    Symmetric,
+    /// Symmetric share ≤ 0.1.
+    Antisymmetric,
 }
 
 /// One free parameter, bounded: `0 < min ≤ initial ≤ max` (the optimiser works on `ln p`).

@@ -4,6 +4,8 @@
 //! kind the docs state (undamped `√λ/2π` or damped `Im s/2π`); the mode a hypothesis cannot meet
 //! must stay unmet (so the docs' "not reproduced" cannot silently go stale).
 
+#![allow(clippy::unwrap_used)]
+
 use serde_json::Value;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::modes::{Mode, ModeKind, ModeOptions, modal_analysis};

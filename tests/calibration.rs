@@ -1,6 +1,8 @@
 //! Calibration to modes (`analyses::calibration`): recovery of known parameter changes, analytic
 //! sensitivities against finite differences of the eigenvalues, identifiability, bad targets.
 
+#![allow(clippy::unwrap_used)]
+
 use serde_json::{Value, json};
 use uam_comfort::analyses::calibration::targets::{
     ModeTarget, ParameterSpec, TargetKind, Targets, parse,

@@ -100,6 +100,7 @@ pub fn classify(share: f64) -> Option<Symmetry> {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -87,6 +87,7 @@ pub fn identifiability(jac: &[Vec<f64>], names: &[String]) -> Identifiability {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -150,6 +150,7 @@ pub fn target_mac(shape: &ResolvedShape, mode: &Mode) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

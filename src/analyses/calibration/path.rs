@@ -178,6 +178,7 @@ fn missing(walked: &str, key: &str, names: &[&str]) -> String {
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
     use serde_json::json;

@@ -232,7 +232,7 @@ fn check_parameter(
     }
     let value =
         super::path::get(scenario, &p.path).map_err(|e| in_field(e, &format!("{q}.path")))?;
-    if !(value > 0.0) {
+    if value.is_nan() || value <= 0.0 {
         return Err(bad(
             format!("{q}.path"),
             format!(

@@ -282,6 +282,50 @@ fn mark_modes(p: &mut Plot, ours: &[CoupledMode], upto_hz: f64) {
     }
 }
 
+/// Fig. 7 analogue of the calibrated preset next to the uncalibrated one: a_v (cruise) of both,
+/// the calibrated coupled modes (grey) and Table 5 (red); prints a_v at the Table 5 frequencies.
+fn calibrated_fig7(dir: &Path) -> Res<()> {
+    let (spec, sys) = load("paper-uam.json")?;
+    let (cal_spec, cal) = load("paper-uam-calibrated.json")?;
+    let modes = coupled_modes(&sys)?;
+    let cal_modes = coupled_modes(&cal)?;
+    let study = Study::new(&spec, &sys, None)?;
+    let cal_study = Study::new(&cal_spec, &cal, None)?;
+    let freqs = log_grid(0.5, 80.0, 400)?;
+    let r = seat_response(&study, CRUISE, &freqs, &modes)?.remove(0);
+    let c = seat_response(&cal_study, CRUISE, &freqs, &cal_modes)?.remove(0);
+    let mut p = Plot::new(
+        "Fig. 7 analogue, calibrated preset: a_v at the seat pad, cruise, 4 × 160 N in phase",
+        "frequency (Hz)",
+        "weighted RMS acceleration a_v (m/s²)",
+        (0.5, 80.0),
+        (1e-4, 2.0),
+    );
+    p.log_x = true;
+    p.log_y = true;
+    p.line(
+        &freqs,
+        &r.a_v_m_s2,
+        "#888",
+        true,
+        "paper-uam (uncalibrated)",
+    );
+    p.line(&freqs, &c.a_v_m_s2, "black", false, "paper-uam-calibrated");
+    p.hline(LIMIT_M_S2, "#d62728", "0.03 g limit (RMS)");
+    mark_modes(&mut p, &c.modes, 80.0);
+    p.write(dir, "validation-calibrated-fig7.svg")?;
+    println!("## Calibrated Fig. 7 (cruise): a_v (m/s²) uncalibrated vs calibrated");
+    for (f, label) in TABLE5 {
+        let a = seat_response(&study, CRUISE, &[f], &modes)?.remove(0);
+        let b = seat_response(&cal_study, CRUISE, &[f], &cal_modes)?.remove(0);
+        println!(
+            "  {f:>6} Hz {label:<28} {:.4}  {:.4}",
+            a.a_v_m_s2[0], b.a_v_m_s2[0]
+        );
+    }
+    Ok(())
+}
+
 fn main() -> Res<()> {
     let dir = PathBuf::from(
         std::env::args()
@@ -289,6 +333,10 @@ fn main() -> Res<()> {
             .unwrap_or_else(|| "docs/img".to_owned()),
     );
     std::fs::create_dir_all(&dir)?;
+    calibrated_fig7(&dir)?;
+    if std::env::args().any(|a| a == "--only-calibrated") {
+        return Ok(());
+    }
     let (spec, sys) = load("paper-uam.json")?;
     let (rigid_spec, rigid) = load("paper-uam-rigid-pilot.json")?;
     let (replace_spec, replace) = load("paper-uam-cushion-replace.json")?;

@@ -199,17 +199,10 @@ pub fn calibrate(
             stopped = true;
             break;
         }
-        let delta = lm_step(&jac, &g, mu)?;
-        let x_new: Vec<f64> = (0..delta.len())
-            .map(|j| (it.point.x[j] + delta[j]).clamp(lo[j], hi[j]))
-            .collect();
-        let step: Vec<f64> = x_new.iter().zip(&it.point.x).map(|(a, b)| a - b).collect();
-        let xmax = it.point.x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
-        if step.iter().fold(0.0f64, |m, v| m.max(v.abs())) <= 1e-12 * (1.0 + xmax) {
+        let Some((x_new, predicted)) = projected_step(&jac, &g, mu, &it.point.x, &lo, &hi)? else {
             stopped = true;
             break;
-        }
-        let predicted = -(dot(&g, &step) + 0.5 * quad_jtj(&jac, &step));
+        };
         let trial = ev
             .point(&x_new)
             .and_then(|(p, _)| tracked(p, &it.shapes, targets));
@@ -466,6 +459,29 @@ fn projected_gradient_norm(x: &[f64], g: &[f64], lo: &[f64], hi: &[f64]) -> f64 
     (0..x.len())
         .map(|j| ((x[j] - g[j]).clamp(lo[j], hi[j]) - x[j]).abs())
         .fold(0.0f64, f64::max)
+}
+
+/// The LM step projected onto the box and its predicted reduction `−(gᵀs + ½ sᵀJᵀJ s)`, or
+/// `None` when the projected step is below `1e-12 (1 + ‖x‖∞)` (converged in `x`).
+fn projected_step(
+    jac: &[Vec<f64>],
+    g: &[f64],
+    mu: f64,
+    x: &[f64],
+    lo: &[f64],
+    hi: &[f64],
+) -> Result<Option<(Vec<f64>, f64)>, CalibrationError> {
+    let delta = lm_step(jac, g, mu)?;
+    let x_new: Vec<f64> = (0..delta.len())
+        .map(|j| (x[j] + delta[j]).clamp(lo[j], hi[j]))
+        .collect();
+    let step: Vec<f64> = x_new.iter().zip(x).map(|(a, b)| a - b).collect();
+    let xmax = x.iter().fold(0.0f64, |m, v| m.max(v.abs()));
+    if step.iter().fold(0.0f64, |m, v| m.max(v.abs())) <= 1e-12 * (1.0 + xmax) {
+        return Ok(None);
+    }
+    let predicted = -(dot(g, &step) + 0.5 * quad_jtj(jac, &step));
+    Ok(Some((x_new, predicted)))
 }
 
 /// Solves `(JᵀJ + μ I) δ = −g` by Cholesky (symmetric positive definite for `μ > 0`).

@@ -38,6 +38,14 @@ fn beam() -> Value {
 
 /// Elastic modes (undamped frequency, damped frequency) of a scenario value.
 fn modes_of(v: &Value) -> Vec<(f64, Option<f64>)> {
+    modes_with_peaks(v)
+        .into_iter()
+        .map(|m| (m.0, m.1))
+        .collect()
+}
+
+/// Elastic modes (undamped, damped, peak `√((Im s)² − (Re s)²)/2π` frequency).
+fn modes_with_peaks(v: &Value) -> Vec<(f64, Option<f64>, Option<f64>)> {
     let spec: VehicleSpec = serde_json::from_value(v.clone()).unwrap();
     let sys = assemble(&spec).unwrap().system;
     let opts = ModeOptions {
@@ -49,7 +57,12 @@ fn modes_of(v: &Value) -> Vec<(f64, Option<f64>)> {
         .modes
         .into_iter()
         .filter(|m| m.kind == ModeKind::Elastic)
-        .map(|m| (m.frequency_hz, m.damped_frequency_hz))
+        .map(|m| {
+            let peak = m.pole.map(|p| {
+                (p.im * p.im - p.re * p.re).max(0.0).sqrt() / (2.0 * std::f64::consts::PI)
+            });
+            (m.frequency_hz, m.damped_frequency_hz, peak)
+        })
         .collect()
 }
 
@@ -483,4 +496,43 @@ fn cli_calibrates_the_seat_rig_and_refuses_bad_targets_with_exit_2() {
         "{err}"
     );
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// The peak-frequency derivative (from the pole derivative) against a central difference of the
+/// peak frequencies computed from the poles, 1e-6 of the largest derivative. The seat rig's
+/// lowest mode (ζ 0.19) has a resonance peak; the heavily damped ones do not all have one.
+#[test]
+fn peak_sensitivities_match_finite_differences() {
+    let base = seat_rig();
+    let params = [
+        "components[0].seat.seat_stiffness_n_m",
+        "components[0].seat.seat_damping_n_s_m",
+    ];
+    let peaks = modes_with_peaks(&base);
+    let f0 = peaks[0].2.unwrap();
+    let targets = Targets {
+        modes: vec![
+            target(f0, TargetKind::Peak),
+            target(peaks[0].0, TargetKind::Undamped),
+        ],
+        parameters: free(&params),
+    };
+    let (freqs, jac) = frequencies_and_sensitivities(&base, &targets).unwrap();
+    assert!((freqs[0] / f0 - 1.0).abs() < 1e-12);
+    let h: f64 = 1e-5;
+    for (j, p) in params.iter().enumerate() {
+        let fp = modes_with_peaks(&with(&base, &[(p, h.exp())]))[0]
+            .2
+            .unwrap();
+        let fm = modes_with_peaks(&with(&base, &[(p, (-h).exp())]))[0]
+            .2
+            .unwrap();
+        let fd = (fp - fm) / (2.0 * h);
+        let scale = jac.iter().map(|r| r[j].abs()).fold(0.0f64, f64::max);
+        assert!(
+            (jac[0][j] - fd).abs() < 1e-6 * scale,
+            "{p}: {} vs {fd}",
+            jac[0][j]
+        );
+    }
 }

@@ -17,14 +17,17 @@
 
 pub mod desync;
 pub mod harmonics;
+pub mod load_csv;
 pub mod loads;
 pub mod phases;
 pub mod report;
 pub mod response;
+pub mod schedule;
 pub mod seat_map;
 pub mod seat_response;
 pub mod seat_vs_floor;
 pub mod speed_sweep;
+pub mod transient;
 
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::assembly::AssemblyError;

@@ -27,9 +27,11 @@ pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, PartMass, SecondOrderSystem};
 pub mod complex_modes;
+pub mod expm;
 pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
 pub mod signals;
 pub mod state_space;
 pub mod synthetic;
+pub mod time_response;

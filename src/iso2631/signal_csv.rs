@@ -476,6 +476,21 @@ pub fn read_accel_csv<R: BufRead>(
             }
         }
     }
+    uniform_record(times, &lines, data, time_col + 1, options)
+}
+
+/// Checks parsed samples and returns them uniformly sampled (the part of [`read_accel_csv`] after
+/// parsing, so that a simulated record is rated exactly like the same samples read from a file):
+/// `lines[i]` is the file line of sample `i`, `time_column` the 1-based time column (both only
+/// name places in errors).
+pub fn uniform_record(
+    times: Vec<f64>,
+    lines: &[usize],
+    data: [Vec<f64>; 3],
+    time_column: usize,
+    options: &CsvOptions,
+) -> Result<AccelRecord, CsvError> {
+    let time_col = time_column.saturating_sub(1);
     let rows = times.len();
     if rows < MIN_ROWS {
         return Err(CsvError::TooFewRows {
@@ -492,7 +507,7 @@ pub fn read_accel_csv<R: BufRead>(
     drop(sorted);
     if let Some(i) = dts.iter().position(|&dt| dt > options.gap_factor * median) {
         return Err(CsvError::Gap {
-            line: lines[i + 1],
+            line: lines.get(i + 1).copied().unwrap_or(i + 2),
             column: time_col + 1,
             dt_s: dts[i],
             median_dt_s: median,

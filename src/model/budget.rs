@@ -347,6 +347,50 @@ pub fn check_response_size(
     Ok(())
 }
 
+/// Most samples of one transient simulation (the load CSV reader's row limit).
+pub const MAX_SIMULATION_SAMPLES: usize = 10_000_000;
+/// Most work of one transient simulation, samples × (states² + states × inputs) multiply-adds
+/// (about a minute of a release build; an hour at 1 kHz of a 150-state model).
+pub const MAX_SIMULATION_WORK: f64 = 1e11;
+
+/// Checks one transient simulation of `states` states and `inputs` inputs over `samples`
+/// samples keeping `kept` values per sample against [`MAX_SIMULATION_SAMPLES`],
+/// [`MAX_RESPONSE_ENTRIES`] (values kept) and [`MAX_SIMULATION_WORK`]; `what` names the options.
+pub fn check_simulation_size(
+    what: &str,
+    states: usize,
+    inputs: usize,
+    kept: usize,
+    samples: usize,
+) -> Result<(), ScenarioError> {
+    if samples > MAX_SIMULATION_SAMPLES {
+        return Err(too_big(what, "samples", samples, MAX_SIMULATION_SAMPLES));
+    }
+    let entries = kept.saturating_mul(samples);
+    if entries > MAX_RESPONSE_ENTRIES {
+        return Err(ScenarioError {
+            path: what.into(),
+            reason: format!(
+                "{samples} samples x {kept} kept signals = {entries} values, at most {MAX_RESPONSE_ENTRIES}{}: ask for fewer --output or a shorter --duration",
+                ratio(entries as f64, MAX_RESPONSE_ENTRIES as f64)
+            ),
+        });
+    }
+    let (s, u) = (states as f64, inputs as f64);
+    let work = samples as f64 * (s * s + s * u);
+    if work > MAX_SIMULATION_WORK {
+        return Err(ScenarioError {
+            path: what.into(),
+            reason: format!(
+                "{samples} samples on a {states}-state model is too much work ({} multiply-adds, at most {})",
+                crate::model::validate::fmt_num(work),
+                crate::model::validate::fmt_num(MAX_SIMULATION_WORK)
+            ),
+        });
+    }
+    Ok(())
+}
+
 /// Why a scenario's bytes were refused before parsing.
 #[derive(Debug, thiserror::Error)]
 pub enum ReadError {

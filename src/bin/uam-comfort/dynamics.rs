@@ -172,7 +172,11 @@ pub struct FrfArgs {
 }
 
 /// Matches a user's output name against the scenario form or the signal form.
-fn pick_output<'a>(spec: &VehicleSpec, outputs: &'a [Output], name: &str) -> Option<&'a Output> {
+pub(crate) fn pick_output<'a>(
+    spec: &VehicleSpec,
+    outputs: &'a [Output],
+    name: &str,
+) -> Option<&'a Output> {
     spec.outputs
         .iter()
         .position(|s| s == name)

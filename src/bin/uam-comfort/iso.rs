@@ -119,49 +119,7 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     let rating = rate_record(&record, &options)?;
     let flags: Vec<String> = rating.flags.iter().map(ToString::to_string).collect();
     if args.json {
-        let mut axes = serde_json::Map::new();
-        for a in &rating.axes {
-            axes.insert(
-                a.axis.name().to_string(),
-                serde_json::json!({
-                    "weighting": a.weighting.name(),
-                    "k": a.k,
-                    "a_w": a.metrics.a_w,
-                    "mtvv": a.metrics.mtvv,
-                    "vdv": a.metrics.vdv,
-                    "crest_factor": a.metrics.crest_factor,
-                }),
-            );
-        }
-        let health = rating.health.map(|h| {
-            serde_json::json!({
-                "note": "ISO 2631-1 Annex B guidance, not a verdict",
-                "exposure_h": h.exposure_s / 3600.0,
-                "a_w_health": h.a_w_health_m_s2,
-                "root_t_zone": [h.zone_root_t_m_s2.0, h.zone_root_t_m_s2.1],
-                "root_t": h.root_t.label(),
-                "fourth_root_t_zone": [h.zone_fourth_root_t_m_s2.0, h.zone_fourth_root_t_m_s2.1],
-                "fourth_root_t": h.fourth_root_t.label(),
-                "vdv_exposure": h.vdv_exposure_m_s1_75,
-                "vdv": h.vdv.label(),
-            })
-        });
-        let out = serde_json::json!({
-            "sample_rate_hz": rating.sample_rate_hz,
-            "duration_s": rating.duration_s,
-            "location": rating.location.name(),
-            "resampled": record.resampled,
-            "axes": axes,
-            "a_v": rating.a_v_m_s2,
-            "comfort": {
-                "iso": rating.iso_comfort.label(),
-                "paper": rating.paper_level.label(),
-            },
-            "msdv_z": rating.msdv_z_m_s1_5,
-            "health": health,
-            "flags": flags,
-        });
-        return Ok(out.to_string());
+        return Ok(rating_json(&rating, record.resampled).to_string());
     }
     let mut out = format!(
         "{}: {:.3} s at {:.3} Hz{}, location {}\n",
@@ -218,4 +176,55 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
         out.push_str(&format!("flags: {}", flags.join("; ")));
     }
     Ok(out)
+}
+
+/// The `rate-signal --json` structure of a rating (also `simulate`'s `rating`): one builder, so
+/// both print the same keys.
+pub fn rating_json(
+    rating: &uam_comfort::iso2631::rating::Rating,
+    resampled: bool,
+) -> serde_json::Value {
+    let flags: Vec<String> = rating.flags.iter().map(ToString::to_string).collect();
+    let mut axes = serde_json::Map::new();
+    for a in &rating.axes {
+        axes.insert(
+            a.axis.name().to_string(),
+            serde_json::json!({
+                "weighting": a.weighting.name(),
+                "k": a.k,
+                "a_w": a.metrics.a_w,
+                "mtvv": a.metrics.mtvv,
+                "vdv": a.metrics.vdv,
+                "crest_factor": a.metrics.crest_factor,
+            }),
+        );
+    }
+    let health = rating.health.map(|h| {
+        serde_json::json!({
+            "note": "ISO 2631-1 Annex B guidance, not a verdict",
+            "exposure_h": h.exposure_s / 3600.0,
+            "a_w_health": h.a_w_health_m_s2,
+            "root_t_zone": [h.zone_root_t_m_s2.0, h.zone_root_t_m_s2.1],
+            "root_t": h.root_t.label(),
+            "fourth_root_t_zone": [h.zone_fourth_root_t_m_s2.0, h.zone_fourth_root_t_m_s2.1],
+            "fourth_root_t": h.fourth_root_t.label(),
+            "vdv_exposure": h.vdv_exposure_m_s1_75,
+            "vdv": h.vdv.label(),
+        })
+    });
+    serde_json::json!({
+        "sample_rate_hz": rating.sample_rate_hz,
+        "duration_s": rating.duration_s,
+        "location": rating.location.name(),
+        "resampled": resampled,
+        "axes": axes,
+        "a_v": rating.a_v_m_s2,
+        "comfort": {
+            "iso": rating.iso_comfort.label(),
+            "paper": rating.paper_level.label(),
+        },
+        "msdv_z": rating.msdv_z_m_s1_5,
+        "health": health,
+        "flags": flags,
+    })
 }

@@ -14,6 +14,8 @@ mod report;
 #[cfg(not(target_arch = "wasm32"))]
 mod scenario;
 #[cfg(not(target_arch = "wasm32"))]
+mod simulate;
+#[cfg(not(target_arch = "wasm32"))]
 mod studies;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -59,6 +61,8 @@ enum Command {
     SeatMap(studies::SeatMapArgs),
     /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
     VibratoryLoads(studies::VibratoryLoadsArgs),
+    /// Transient response to a load record or a rotor speed schedule, rated per ISO 2631-1.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -91,6 +95,7 @@ fn main() -> std::process::ExitCode {
         Command::BladePassage(args) => studies::blade_passage_cmd(&args),
         Command::SeatMap(args) => studies::seat_map_cmd(&args),
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
+        Command::Simulate(args) => simulate::simulate_cmd(&args),
     };
     match result {
         Ok(text) => {

@@ -1,0 +1,200 @@
+//! CLI integration tests of `uam-comfort simulate`: the JSON contract, the rating equal to
+//! `rate-signal` on the same samples, and the refusals of bad input naming line or field.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::f64::consts::PI;
+use std::path::PathBuf;
+use std::process::{Command, Output};
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
+}
+
+fn temp_file(name: &str, contents: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("uam-comfort-sim-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(name);
+    std::fs::write(&path, contents).unwrap();
+    path
+}
+
+fn run(args: &[&str]) -> Output {
+    bin().args(args).output().unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// 12 s of a 5 Hz shaker acceleration with a 1-cos bump, sampled at 250 Hz.
+fn rig_loads_csv() -> String {
+    let mut s = String::from("t,shaker/uz\n");
+    for k in 0..3001 {
+        let t = k as f64 / 250.0;
+        let bump = if (3.0..3.5).contains(&t) {
+            2.0 * (1.0 - (2.0 * PI * (t - 3.0) / 0.5).cos())
+        } else {
+            0.0
+        };
+        s.push_str(&format!(
+            "{t},{}\n",
+            0.8 * (2.0 * PI * 5.0 * t).sin() + bump
+        ));
+    }
+    s
+}
+
+/// The `rating` of `simulate --json` is exactly (every number, every label) what `rate-signal
+/// --json` prints for the seat signals written with `--seat-csv`: both rate the same samples
+/// through one record builder and one JSON builder. `time_s` and `outputs` follow the contract.
+#[test]
+fn rating_equals_rate_signal_on_the_same_samples() {
+    let loads = temp_file("rig.csv", &rig_loads_csv());
+    let seat =
+        std::env::temp_dir().join(format!("uam-comfort-sim-seat-{}.csv", std::process::id()));
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--loads",
+        loads.to_str().unwrap(),
+        "--output",
+        "pilot/seat_pad/uz,pilot/head/uz",
+        "--seat-csv",
+        seat.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let sim: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let time = sim["time_s"].as_array().unwrap();
+    assert_eq!(time.len(), 3001);
+    let outputs = sim["outputs"].as_array().unwrap();
+    assert_eq!(outputs.len(), 2);
+    assert_eq!(outputs[0]["name"], "pilot/seat_pad/az");
+    assert_eq!(outputs[0]["values"].as_array().unwrap().len(), 3001);
+    let rs = run(&["rate-signal", seat.to_str().unwrap(), "--json"]);
+    assert!(rs.status.success(), "{}", stderr(&rs));
+    let rated: serde_json::Value = serde_json::from_slice(&rs.stdout).unwrap();
+    assert_eq!(sim["rating"], rated);
+    assert!(rated["axes"]["z"]["vdv"].as_f64().unwrap() > 0.0);
+    // The seat-pad output and the rated z signal are the same samples.
+    let csv = std::fs::read_to_string(&seat).unwrap();
+    let z: Vec<f64> = csv
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').nth(1).unwrap().parse().unwrap())
+        .collect();
+    let pad: Vec<f64> = outputs[0]["values"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|v| v.as_f64().unwrap())
+        .collect();
+    for (a, b) in z.iter().zip(&pad) {
+        assert!(
+            (a - b).abs() <= 1e-15 * a.abs().max(1e-300) * 4.0,
+            "{a} vs {b}"
+        );
+    }
+}
+
+/// A speed schedule on the paper's UAM runs and reports its seat rating; refusals name the
+/// field: negative speed, an unknown rotor, a sample rate below twice the highest line.
+#[test]
+fn schedule_runs_and_bad_schedules_are_refused() {
+    let ok = run(&[
+        "simulate",
+        "assets/scenarios/paper-uam.json",
+        "--schedule",
+        "assets/schedules/paper-uam-spin-up.json",
+        "--duration",
+        "3",
+        "--fs",
+        "200",
+        "--output",
+        "pilot/seat_pad/uz",
+        "--json",
+    ]);
+    assert!(ok.status.success(), "{}", stderr(&ok));
+    let v: serde_json::Value = serde_json::from_slice(&ok.stdout).unwrap();
+    assert_eq!(v["time_s"].as_array().unwrap().len(), 601);
+    assert!(v["rating"]["axes"]["z"]["mtvv"].as_f64().is_some());
+    let cases = [
+        (
+            r#"{"rotors": [{"select": "wing_left/engine_inner", "speed_hz": [[0, 5], [1, -2]]}]}"#,
+            vec![],
+            "rotors[0].speed_hz[1][1]: speed must be finite, >= 0",
+        ),
+        (
+            r#"{"rotors": [{"select": "nope", "speed_hz": [[0, 5]]}]}"#,
+            vec![],
+            "rotors[0].select: 'nope' names no rotor and no group",
+        ),
+        (
+            r#"{"rotors": [{"select": "wing_left/engine_inner", "speed_hz": [[0, 5], [0, 6]]}]}"#,
+            vec![],
+            "rotors[0].speed_hz[1][0]: time not strictly increasing",
+        ),
+        (r#"{"bogus": 1}"#, vec![], "bogus: unknown field"),
+        (
+            r#"{"duration_s": 1}"#,
+            vec!["--fs", "15"],
+            "--fs: 15 Hz is below twice the highest load line",
+        ),
+    ];
+    for (i, (text, extra, expected)) in cases.iter().enumerate() {
+        let path = temp_file(&format!("bad{i}.json"), text);
+        let mut args = vec![
+            "simulate",
+            "assets/scenarios/paper-uam.json",
+            "--schedule",
+            path.to_str().unwrap(),
+        ];
+        args.extend(extra.iter());
+        let out = run(&args);
+        assert_eq!(out.status.code(), Some(2), "{text}");
+        let e = stderr(&out);
+        assert!(e.contains(expected), "{text}: {e}");
+    }
+}
+
+/// A load record is refused with its line and column: non-monotonic time, a column that names
+/// no input, NaN; and a duration beyond the record.
+#[test]
+fn bad_load_records_are_refused_with_line_and_column() {
+    let cases = [
+        (
+            "t,shaker/uz\n0,1\n0.1,2\n0.1,3\n",
+            "line 4, column 1: time 0.1 s not after",
+        ),
+        (
+            "t,shaker/ux\n0,1\n0.1,2\n",
+            "line 1, column 2: 'shaker/ux' names no input",
+        ),
+        (
+            "t,shaker/uz\n0,1\n0.1,NaN\n",
+            "line 3, column 2 ('shaker/uz'): not finite",
+        ),
+    ];
+    for (i, (text, expected)) in cases.iter().enumerate() {
+        let path = temp_file(&format!("bad{i}.csv"), text);
+        let out = run(&[
+            "simulate",
+            "assets/scenarios/seat-rig.json",
+            "--loads",
+            path.to_str().unwrap(),
+        ]);
+        assert_eq!(out.status.code(), Some(2), "{text}");
+        let e = stderr(&out);
+        assert!(e.contains(expected), "{text}: {e}");
+    }
+    let path = temp_file("short.csv", "t,shaker/uz\n0,0\n1,1\n2,0\n");
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--loads",
+        path.to_str().unwrap(),
+        "--duration",
+        "5",
+    ]);
+    assert!(stderr(&out).contains("--duration: 5 s is longer than the load record"));
+}

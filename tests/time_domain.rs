@@ -1,0 +1,279 @@
+//! Time-domain solver (`dynamics::time_response`) against independent references: scipy's
+//! `lsim` and `solve_ivp` (tests/fixtures/time/gen.py), the frequency response with the exact
+//! effect of the first-order hold, superposition, and the schedule's loads against the
+//! frequency-domain load lines.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use faer::Mat;
+use num_complex::Complex64;
+use std::f64::consts::PI;
+use uam_comfort::analyses::schedule::{LoadHistory, ScheduleSpec, parse_schedule};
+use uam_comfort::analyses::transient::ScheduleInputs;
+use uam_comfort::dynamics::diagnostics::load_and_assemble;
+use uam_comfort::dynamics::frf::frf_fast;
+use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+use uam_comfort::dynamics::state_space::{
+    Partition, Signal, StateLayout, StateSpace, build_state_space,
+};
+use uam_comfort::dynamics::time_response::{discretise_foh, simulate};
+
+fn scenario_ss(name: &str) -> (StateSpace, uam_comfort::dynamics::SecondOrderSystem) {
+    let text = std::fs::read_to_string(format!("assets/scenarios/{name}.json")).unwrap();
+    let (spec, asm, _) = load_and_assemble(&text).unwrap();
+    let sys = asm.system;
+    let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();
+    let outputs = resolve_all(&sys, "outputs", &spec.outputs, resolve_output).unwrap();
+    (build_state_space(&sys, &inputs, &outputs).unwrap(), sys)
+}
+
+/// Runs `ss` at `fs` over `n` samples with input `u(t)` (one function per input).
+fn run(ss: &StateSpace, fs: f64, n: usize, u: &dyn Fn(f64, &mut [f64])) -> Vec<Vec<f64>> {
+    let d = discretise_foh(ss, fs).unwrap();
+    let mut out = Vec::with_capacity(n);
+    simulate(&d, 0.0, n, u, |_, _, y| out.push(y.to_vec())).unwrap();
+    out
+}
+
+fn read_csv(path: &str) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|v| v.parse().unwrap()).collect())
+        .collect()
+}
+
+/// The seat rig (base acceleration in, absolute accelerations out) driven by a 0.5 → 20 Hz
+/// chirp at 200 Hz equals scipy.signal.lsim with linear input interpolation (the same
+/// first-order hold, an independent implementation) at every stored sample to 1e-9 of the
+/// output's peak (rounding and scipy's own expm; measured ~1e-13).
+#[test]
+fn seat_rig_chirp_matches_scipy_lsim() {
+    let (ss, _) = scenario_ss("seat-rig");
+    let reference = read_csv("tests/fixtures/time/lsim-chirp.csv");
+    let (fs, dur, f0, f1) = (200.0, 10.0, 0.5, 20.0);
+    let chirp = |t: f64| (2.0 * PI * (f0 * t + (f1 - f0) * t * t / (2.0 * dur))).sin();
+    let y = run(&ss, fs, 2001, &|t, u| u[0] = chirp(t));
+    for o in 0..ss.outputs.len() {
+        let peak = reference.iter().map(|r| r[2 + o].abs()).fold(0.0, f64::max);
+        for row in &reference {
+            let k = (row[0] * fs).round() as usize;
+            assert!((chirp(row[0]) - row[1]).abs() < 1e-12);
+            let err = (y[k][o] - row[2 + o]).abs();
+            assert!(
+                err <= 1e-9 * peak,
+                "{} at {} s: {err:e}",
+                ss.outputs[o].name,
+                row[0]
+            );
+        }
+    }
+}
+
+/// The samples of the steady response to a sampled sine `sin(2π f t_k)` under first-order hold
+/// are `Im(G e^{i2πf t_k})` with the image sum `G = Σ_m H(f + m fs) sinc²((f + m fs)/fs)`
+/// (the hold's triangle kernel has the transform `Δt sinc²(νΔt)`; the images `f + m fs` alias
+/// back onto `f` at the samples). The seat rig's 60 s sine response, projected on the last 10 s
+/// (40 whole periods), equals G from the FRF to 1e-6 relative (the image sum is truncated at
+/// |m| ≤ 400 with the exact tail of the D term, Σ sinc² = 1; truncation < 1e-8). Fails for a
+/// zero-order hold or a half-sample delay (errors of order πf/fs = 6e-2).
+#[test]
+fn steady_sine_equals_frf_with_the_hold_factor() {
+    let (ss, _) = scenario_ss("seat-rig");
+    let (fs, f) = (200.0_f64, 4.0_f64);
+    let n = (60.0 * fs) as usize + 1;
+    let y = run(&ss, fs, n, &|t, u| u[0] = (2.0 * PI * f * t).sin());
+    let window = (10.0 * fs) as usize;
+    let project = |o: usize, end: usize| -> Complex64 {
+        let (mut re, mut im) = (0.0, 0.0);
+        for k in end - window..end {
+            let t = k as f64 / fs;
+            re += y[k][o] * (2.0 * PI * f * t).sin();
+            im += y[k][o] * (2.0 * PI * f * t).cos();
+        }
+        Complex64::new(re, im) * (2.0 / window as f64)
+    };
+    let m_max = 400i32;
+    let nus: Vec<f64> = (-m_max..=m_max).map(|m| f + f64::from(m) * fs).collect();
+    let mut grid: Vec<f64> = nus.iter().map(|v| v.abs()).collect();
+    grid.sort_by(f64::total_cmp);
+    grid.dedup();
+    let (h, _) = frf_fast(&ss, &grid).unwrap();
+    for o in 0..ss.outputs.len() {
+        let d = ss.d[(o, 0)];
+        let mut g = Complex64::new(d, 0.0);
+        for &nu in &nus {
+            let k = grid.partition_point(|x| *x < nu.abs());
+            let hv = h.get(k, o, 0);
+            let hv = if nu < 0.0 { hv.conj() } else { hv };
+            let x = PI * nu / fs;
+            g += (hv - d) * (x.sin() / x).powi(2);
+        }
+        let sim = project(o, n - 1);
+        let earlier = project(o, n - 1 - window);
+        assert!(
+            (sim - earlier).norm() < 1e-9 * g.norm(),
+            "transient not decayed"
+        );
+        let err = (sim - g).norm() / g.norm();
+        assert!(err < 1e-6, "{}: {sim} vs {g}: {err:e}", ss.outputs[o].name);
+        // And G differs from H(f) by the hold's low-pass, ≈ (π f/fs)²/3 = 1.3e-3 here.
+        let k = grid.partition_point(|x| *x < f);
+        let h_f = h.get(k, o, 0);
+        assert!((g - h_f).norm() / h_f.norm() > 1e-4);
+    }
+}
+
+/// Superposition on the paper's UAM (55 states, free vehicle with rigid-body Jordan blocks):
+/// y(u₁ + 2u₂) = y(u₁) + 2y(u₂) to 1e-9 of each output's peak (the map is linear; rounding
+/// only, raised above ε by the rigid-body displacement states, which drift under the net impulse
+/// and are large next to the small head acceleration: measured 1e-11).
+#[test]
+fn superposition_holds_on_the_paper_uam() {
+    let (ss, _) = scenario_ss("paper-uam");
+    let fs = 500.0;
+    let n = 1000;
+    let u1 = |t: f64| (2.0 * PI * (2.0 * t + 5.0 * t * t)).sin() * 100.0;
+    let u2 = |t: f64| {
+        if (0.3..0.8).contains(&t) {
+            50.0 * (1.0 - (2.0 * PI * (t - 0.3) / 0.5).cos())
+        } else {
+            0.0
+        }
+    };
+    let y1 = run(&ss, fs, n, &|t, u| u[0] = u1(t));
+    let y2 = run(&ss, fs, n, &|t, u| u[3] = u2(t));
+    let y12 = run(&ss, fs, n, &|t, u| {
+        u[0] = u1(t);
+        u[3] = 2.0 * u2(t);
+    });
+    for o in 0..ss.outputs.len() {
+        let peak = y12.iter().map(|r| r[o].abs()).fold(0.0, f64::max);
+        assert!(peak > 0.0);
+        for k in 0..n {
+            let err = (y12[k][o] - y1[k][o] - 2.0 * y2[k][o]).abs();
+            assert!(err <= 1e-9 * peak, "{} at {k}: {err:e}", ss.outputs[o].name);
+        }
+    }
+}
+
+fn sdof(m: f64, fn_hz: f64, zeta: f64) -> StateSpace {
+    let wn = 2.0 * PI * fn_hz;
+    let (k, c) = (m * wn * wn, 2.0 * zeta * m * wn);
+    let sig = |n: &str| Signal {
+        name: n.into(),
+        unit: String::new(),
+    };
+    StateSpace {
+        a: Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-k / m, -c / m]][i][j]),
+        b: Mat::from_fn(2, 1, |i, _| [0.0, 1.0 / m][i]),
+        c: Mat::from_fn(1, 2, |_, j| [1.0, 0.0][j]),
+        d: Mat::zeros(1, 1),
+        inputs: vec![sig("f")],
+        outputs: vec![sig("x")],
+        states: vec!["x".into(), "v".into()],
+        layout: StateLayout {
+            n_massive: 1,
+            n_damped_massless: 0,
+            n_base: 0,
+        },
+        partition: Partition {
+            massive: vec![0],
+            damped_massless: vec![],
+            static_massless: vec![],
+        },
+    }
+}
+
+/// Passage through resonance (Lewis 1932; Markert & Seidler 2001): an SDOF (5 Hz, ζ = 0.02)
+/// under a unit force swept linearly from 2 Hz at 0.5 and 4 Hz/s. Against scipy solve_ivp of the
+/// continuous ODE with the analytic force (DOP853, rtol 1e-11): the history to 1e-4 of its peak
+/// (first-order hold error ≈ (π f/fs)²/3 ≈ 5e-5 at 8 Hz, fs = 2 kHz), the peak to 2e-4 and its
+/// time to 2 samples. The physics the reference shows: the peak falls below the steady
+/// resonant 1/(2ζk) and comes after the instant of resonance, more so for the faster sweep.
+#[test]
+fn sweep_through_resonance_matches_solve_ivp() {
+    let (fn_hz, zeta, f0, fs) = (5.0, 0.02, 2.0, 2000.0);
+    let ss = sdof(1.0, fn_hz, zeta);
+    let history = read_csv("tests/fixtures/time/sweep-sdof.csv");
+    let peaks = read_csv("tests/fixtures/time/sweep-peaks.csv");
+    let k_stiff = (2.0 * PI * fn_hz).powi(2);
+    let steady_peak = 1.0 / (2.0 * zeta * k_stiff);
+    let mut ratios = Vec::new();
+    for p in &peaks {
+        let (r, t_peak, x_peak) = (p[0], p[1], p[2]);
+        let n = ((8.0 - f0) / r * fs).round() as usize + 1;
+        let y = run(&ss, fs, n, &|t, u| {
+            u[0] = (2.0 * PI * (f0 * t + 0.5 * r * t * t)).cos();
+        });
+        for row in history.iter().filter(|row| row[0] == r) {
+            let k = (row[1] * fs).round() as usize;
+            let err = (y[k][0] - row[2]).abs();
+            assert!(err <= 1e-4 * x_peak, "rate {r}, t {}: {err:e}", row[1]);
+        }
+        let (k_max, y_max) = y
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (k, v[0].abs()))
+            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        assert!(
+            (y_max - x_peak).abs() <= 2e-4 * x_peak,
+            "rate {r}: {y_max} vs {x_peak}"
+        );
+        assert!((k_max as f64 / fs - t_peak).abs() <= 2.0 / fs, "rate {r}");
+        let t_res = (fn_hz - f0) / r;
+        ratios.push((y_max / steady_peak, k_max as f64 / fs - t_res));
+    }
+    // Slower sweep: higher peak, shorter lag (and both below the steady resonance).
+    assert!(ratios[0].0 < 1.0 && ratios[1].0 < ratios[0].0);
+    assert!(ratios[0].1 > 0.0 && ratios[1].1 > 0.0);
+}
+
+/// At constant speed a schedule's hub loads are the frequency-domain load lines of the same
+/// flight condition (`OperationSpec::lines`): `Σ_lines Re(L̂ e^{i2πft})` per hub and component,
+/// to 1e-12 of the amplitude, for every flight of the paper's UAM.
+#[test]
+fn constant_speed_schedule_gives_the_report_lines() {
+    let text = std::fs::read_to_string("assets/scenarios/paper-uam.json").unwrap();
+    let (spec, asm, _) = load_and_assemble(&text).unwrap();
+    let op = spec.operation_or_default();
+    for (fi, flight) in op.flights.iter().enumerate() {
+        let schedule = ScheduleSpec {
+            flight: Some(flight.name.clone()),
+            duration_s: Some(1.0),
+            ..Default::default()
+        };
+        let history = LoadHistory::new(&op, &schedule).unwrap();
+        let inputs = ScheduleInputs::new(&asm.system, &history).unwrap();
+        let lines = op.lines(fi);
+        let amp: f64 = lines
+            .iter()
+            .flat_map(|l| l.load.iter().map(|c| c.norm()))
+            .sum();
+        for t in [0.0, 0.0123, 0.37, 0.99] {
+            let mut u = vec![0.0; inputs.inputs.len()];
+            inputs.sample(&history, t, &mut u);
+            let mut expected = vec![0.0; u.len()];
+            for l in &lines {
+                let node = &op.rotors[l.rotor].node;
+                for (d, c) in l.load.iter().enumerate() {
+                    let name = format!("{node}/{}", ["fx", "fy", "fz", "mx", "my", "mz"][d]);
+                    if let Some(col) = inputs.inputs.iter().position(|i| i.signal.name == name) {
+                        expected[col] +=
+                            (c * Complex64::from_polar(1.0, 2.0 * PI * l.freq_hz * t)).re;
+                    } else {
+                        assert_eq!(c.norm(), 0.0);
+                    }
+                }
+            }
+            for (a, b) in u.iter().zip(&expected) {
+                assert!(
+                    (a - b).abs() <= 1e-12 * amp,
+                    "{} t {t}: {a} vs {b}",
+                    flight.name
+                );
+            }
+        }
+    }
+    assert!(parse_schedule(r#"{"flight": "cruise"}"#).is_ok());
+}

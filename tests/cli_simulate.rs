@@ -164,7 +164,7 @@ fn bad_load_records_are_refused_with_line_and_column() {
     let cases = [
         (
             "t,shaker/uz\n0,1\n0.1,2\n0.1,3\n",
-            "line 4, column 1: time 0.1 s not after",
+            "line 4, column 1: 0.1 not after the previous 0.1",
         ),
         (
             "t,shaker/ux\n0,1\n0.1,2\n",

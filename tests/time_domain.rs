@@ -277,3 +277,107 @@ fn constant_speed_schedule_gives_the_report_lines() {
     }
     assert!(parse_schedule(r#"{"flight": "cruise"}"#).is_ok());
 }
+
+/// Gaussian samples from a seeded SplitMix64 and Box–Muller (deterministic).
+fn gaussian(seed: u64, n: usize) -> Vec<f64> {
+    let mut s = seed;
+    let mut uniform = move || {
+        s = s.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = s;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^= z >> 31;
+        ((z >> 11) as f64 + 0.5) / (1u64 << 53) as f64
+    };
+    (0..n)
+        .map(|_| {
+            let (u1, u2) = (uniform(), uniform());
+            (-2.0 * u1.ln()).sqrt() * (2.0 * PI * u2).cos()
+        })
+        .collect()
+}
+
+/// Random excitation: the response PSD `Σ|H|²S` and its (Wk-weighted) r.m.s. against a 300 s
+/// time simulation of the seat rig driven by white Gaussian base-acceleration samples (σ = 1
+/// m/s², fs = 200 Hz). Under the first-order hold those samples are a process with the one-sided
+/// PSD `S(f) = 2σ²Δt sinc⁴(fΔt)` (the triangle kernel's transform squared), which is the load
+/// PSD given to `response_psd` (0.05-200 Hz, 0.05 Hz steps, half-power bandwidths ≥ 0.5 Hz).
+/// Statistical agreement: the mean-square estimate over T has relative standard deviation
+/// `ε = √(∫S_o² df / T) / ∫S_o df` (Bendat & Piersol, *Random Data*, §8.2.2); asserted within 4ε
+/// (ε ≈ 3.5 % here) for the unweighted and the Wk-weighted seat-pad acceleration (the latter
+/// through the rating's digital filter, whose bilinear warping at 200 Hz is below 1 %).
+#[test]
+fn random_load_psd_matches_time_simulation() {
+    use uam_comfort::analyses::load_csv::LoadRecord;
+    use uam_comfort::analyses::random_response::{response_psd, weighted_rms};
+    use uam_comfort::iso2631::Weighting;
+    use uam_comfort::iso2631::rating::{Method, axis_metrics};
+    let (ss, _) = scenario_ss("seat-rig");
+    let o = ss
+        .outputs
+        .iter()
+        .position(|s| s.name == "pilot/seat_pad/az")
+        .unwrap();
+    let fs = 200.0_f64;
+    let dt = 1.0 / fs;
+    let freq: Vec<f64> = (1..=4000).map(|k| 0.05 * k as f64).collect();
+    let s_in: Vec<f64> = freq
+        .iter()
+        .map(|f| {
+            let x = PI * f * dt;
+            2.0 * dt * (x.sin() / x).powi(4)
+        })
+        .collect();
+    let loads = LoadRecord {
+        t_s: freq.clone(),
+        columns: vec![(0, s_in)],
+    };
+    let r = response_psd(&ss, &loads).unwrap();
+    let skip = (5.0 * fs) as usize;
+    let n = (300.0 * fs) as usize + skip;
+    let noise = gaussian(17, n);
+    let y = run(&ss, fs, n, &|t, u| {
+        u[0] = noise[((t * fs).round() as usize).min(n - 1)]
+    });
+    let z: Vec<f64> = y[skip..].iter().map(|v| v[o]).collect();
+    let t_len = z.len() as f64 / fs;
+    let eps_of = |g: &[f64]| {
+        let int = |h: &dyn Fn(f64) -> f64| {
+            freq.windows(2)
+                .zip(g.windows(2))
+                .map(|(f, g)| 0.5 * (h(g[0]) + h(g[1])) * (f[1] - f[0]))
+                .sum::<f64>()
+        };
+        (int(&|v| v * v) / t_len).sqrt() / int(&|v| v)
+    };
+    // Unweighted mean square.
+    let ms_theory = weighted_rms(&freq, &r.psd[o], None).powi(2);
+    let mean = z.iter().sum::<f64>() / z.len() as f64;
+    let ms_sim = z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64;
+    let eps = eps_of(&r.psd[o]);
+    assert!(eps < 0.05, "ε {eps}");
+    let rel = (ms_sim / ms_theory - 1.0).abs();
+    assert!(
+        rel < 4.0 * eps,
+        "mean square {ms_sim} vs {ms_theory}: {rel} > 4 × {eps}"
+    );
+    // Wk-weighted r.m.s. (a_w of ISO 2631-1 on z).
+    let wk: Vec<f64> = freq
+        .iter()
+        .zip(&r.psd[o])
+        .map(|(f, s)| Weighting::Wk.magnitude(*f).powi(2) * s)
+        .collect();
+    let aw_theory = weighted_rms(&freq, &r.psd[o], Some(Weighting::Wk));
+    let aw_sim = axis_metrics(&z, fs, Weighting::Wk, Method::DigitalFilter)
+        .unwrap()
+        .a_w;
+    let eps_w = eps_of(&wk);
+    let rel_w = (aw_sim.powi(2) / aw_theory.powi(2) - 1.0).abs();
+    eprintln!(
+        "mean square {ms_sim:.5e} vs {ms_theory:.5e} (ε {eps:.3}); a_w {aw_sim:.5e} vs {aw_theory:.5e} (ε {eps_w:.3})"
+    );
+    assert!(
+        rel_w < 4.0 * eps_w + 0.02,
+        "a_w {aw_sim} vs {aw_theory}: {rel_w}, ε {eps_w}"
+    );
+}

@@ -56,8 +56,8 @@ pub enum LoadCsvError {
         column: usize,
         name: String,
     },
-    /// No `t` column.
-    #[error("line {line}: no time column 't'")]
+    /// No `t` (or `f`) column.
+    #[error("line {line}: no time column 't' (or frequency column 'f' in a PSD table)")]
     MissingTime { line: usize },
     /// Wrong number of fields.
     #[error("line {line}: {found} fields, expected {expected}")]
@@ -76,7 +76,9 @@ pub enum LoadCsvError {
         reason: String,
     },
     /// Time not strictly increasing.
-    #[error("line {line}, column {column}: time {t_s} s not after the previous {previous_t_s} s")]
+    #[error(
+        "line {line}, column {column}: {t_s} not after the previous {previous_t_s} (the first column must increase strictly)"
+    )]
     NonMonotonicTime {
         line: usize,
         column: usize,
@@ -98,10 +100,47 @@ fn delimiter(header: &str) -> char {
         .unwrap_or(',')
 }
 
+/// The first, strictly increasing column of a table: time (load records) or frequency (PSDs).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// `t` (or `t_s`), s.
+    Time,
+    /// `f` (or `freq_hz`), Hz.
+    Frequency,
+}
+
+impl Key {
+    fn matches(self, header: &str) -> bool {
+        let names: &[&str] = match self {
+            Key::Time => &["t", "t_s"],
+            Key::Frequency => &["f", "freq_hz"],
+        };
+        names.iter().any(|n| header.eq_ignore_ascii_case(n))
+    }
+}
+
 /// Reads a load record; `names[i]` lists the accepted names of input `i`.
 pub fn read_load_csv<R: BufRead>(
+    reader: R,
+    names: &[Vec<String>],
+) -> Result<LoadRecord, LoadCsvError> {
+    read_table(reader, names, Key::Time)
+}
+
+/// Reads a load PSD table: `f` (Hz, strictly increasing) and one column per input, one-sided
+/// PSD in (N)²/Hz, (N m)²/Hz or (m/s²)²/Hz; negative values are refused. Returned as a
+/// [`LoadRecord`] whose `t_s` holds the frequencies.
+pub fn read_psd_csv<R: BufRead>(
+    reader: R,
+    names: &[Vec<String>],
+) -> Result<LoadRecord, LoadCsvError> {
+    read_table(reader, names, Key::Frequency)
+}
+
+fn read_table<R: BufRead>(
     mut reader: R,
     names: &[Vec<String>],
+    key: Key,
 ) -> Result<LoadRecord, LoadCsvError> {
     let mut buf = String::new();
     let mut line = 0usize;
@@ -137,7 +176,7 @@ pub fn read_load_csv<R: BufRead>(
         .split(delim)
         .map(|s| s.trim().trim_matches('"').trim().to_string())
         .collect();
-    let (time_col, col_input) = classify_header(&heads, names, header_line)?;
+    let (time_col, col_input) = classify_header(&heads, names, header_line, key)?;
     let mut t_s: Vec<f64> = Vec::new();
     let mut data: Vec<Vec<f64>> = vec![Vec::new(); heads.len()];
     while next(&mut buf, &mut line)? {
@@ -174,6 +213,15 @@ pub fn read_load_csv<R: BufRead>(
                 }
                 t_s.push(v);
             } else {
+                if key == Key::Frequency && v < 0.0 {
+                    return Err(LoadCsvError::BadValue {
+                        line,
+                        column: c + 1,
+                        name: heads[c].clone(),
+                        text: field.trim().chars().take(40).collect(),
+                        reason: "a PSD cannot be negative".into(),
+                    });
+                }
                 data[c].push(v);
             }
         }
@@ -194,12 +242,13 @@ fn classify_header(
     heads: &[String],
     names: &[Vec<String>],
     line: usize,
+    key: Key,
 ) -> Result<(usize, Vec<Option<usize>>), LoadCsvError> {
     let mut time_col = None;
     let mut col_input = Vec::with_capacity(heads.len());
     let mut seen = vec![false; names.len()];
     for (c, h) in heads.iter().enumerate() {
-        if h.eq_ignore_ascii_case("t") || h.eq_ignore_ascii_case("t_s") {
+        if key.matches(h) {
             if time_col.is_some() {
                 return Err(LoadCsvError::DuplicateColumn {
                     line,
@@ -334,7 +383,7 @@ mod tests {
             ),
             (
                 "t,shaker/uz\n0,1\n0,2\n",
-                "line 3, column 1: time 0 s not after",
+                "line 3, column 1: 0 not after the previous 0",
             ),
             (
                 "t,shaker/uz\n0,1\n1,NaN\n",

@@ -20,6 +20,7 @@ pub mod harmonics;
 pub mod load_csv;
 pub mod loads;
 pub mod phases;
+pub mod random_response;
 pub mod report;
 pub mod response;
 pub mod schedule;

@@ -23,7 +23,7 @@ const MIN_DEFAULT_FS_HZ: f64 = 256.0;
 const SAMPLES_PER_LINE_PERIOD: f64 = 10.0;
 
 #[derive(Args)]
-#[command(group(ArgGroup::new("excitation").required(true).args(["loads", "schedule"])))]
+#[command(group(ArgGroup::new("excitation").required(true).args(["loads", "schedule", "load_psd"])))]
 pub struct SimulateArgs {
     /// Scenario file (JSON, docs/scenario.md).
     scenario: PathBuf,
@@ -34,6 +34,10 @@ pub struct SimulateArgs {
     /// Rotor speed schedule and gusts (JSON, docs/time-domain.md).
     #[arg(long)]
     schedule: Option<PathBuf>,
+    /// Random loads instead of a time history (CSV): an `f` column (Hz) and one column per input,
+    /// one-sided PSD; prints the response PSDs and the weighted r.m.s. (no time simulation).
+    #[arg(long)]
+    load_psd: Option<PathBuf>,
     /// Output names, comma-separated (default: the scenario's outputs).
     #[arg(long, value_delimiter = ',')]
     output: Vec<String>,
@@ -263,6 +267,9 @@ fn write_seat_csv(path: &Path, kept: &Kept, seat_axes: &[usize]) -> Result<(), U
 pub fn simulate_cmd(args: &SimulateArgs) -> Result<String, UserError> {
     let (spec, assembly) = crate::scenario::load(&args.scenario)?;
     let sys = &assembly.system;
+    if let Some(path) = &args.load_psd {
+        return random_cmd(args, path, &spec, sys);
+    }
     let (ex, inputs) = excitation(args, &spec, sys)?;
     let requested = requested_outputs(args, &spec, sys)?;
     let seat: Option<SeatSignals> = seat_signals(&spec, sys);
@@ -427,4 +434,107 @@ fn text_output(
         ));
     }
     out.trim_end().to_owned()
+}
+
+/// `simulate SCENARIO --load-psd FILE.csv [--output NAMES] [--json]`: response PSDs
+/// `Σ|H|²S` and the ISO 2631-1 weighted r.m.s. of the seat signals (docs/time-domain.md).
+fn random_cmd(
+    args: &SimulateArgs,
+    path: &Path,
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+) -> Result<String, UserError> {
+    use uam_comfort::analyses::load_csv::read_psd_csv;
+    use uam_comfort::analyses::random_response::{response_psd, weighted_rms};
+    use uam_comfort::iso2631::evaluation::{AxisFactors, Location, Purpose, vector_sum};
+    let inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
+    let names: Vec<Vec<String>> = spec
+        .inputs
+        .iter()
+        .zip(&inputs)
+        .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
+        .collect();
+    let table = read_psd_csv(read_file(path)?, &names)
+        .map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    options::points("--load-psd rows", table.t_s.len())?;
+    let requested = requested_outputs(args, spec, sys)?;
+    let seat = seat_signals(spec, sys);
+    let mut outputs = requested.clone();
+    if let Some(s) = &seat {
+        outputs.extend(s.axes.iter().map(|(_, o)| o.clone()));
+    }
+    options::response_size(
+        "--load-psd",
+        2 * sys.mass.nrows(),
+        inputs.len(),
+        outputs.len(),
+        table.t_s.len(),
+    )?;
+    let ss = build_state_space(sys, &inputs, &outputs)
+        .map_err(|e| UserError(format!("{}: {e}", args.scenario.display())))?;
+    let r = response_psd(&ss, &table).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+    let factors = AxisFactors::new(Location::SeatSurface, Purpose::Comfort)?;
+    let mut axes = serde_json::Map::new();
+    let mut a_w = [0.0; 3];
+    if let Some(s) = &seat {
+        for (j, (axis, _)) in s.axes.iter().enumerate() {
+            let row = requested.len() + j;
+            if output_is_zero(&ss, row) {
+                continue;
+            }
+            let w = factors.weighting[*axis];
+            a_w[*axis] = weighted_rms(&r.freq_hz, &r.psd[row], Some(w));
+            axes.insert(
+                ["x", "y", "z"][*axis].to_owned(),
+                json!({"weighting": w.name(), "k": factors.k[*axis], "a_w": a_w[*axis]}),
+            );
+        }
+    }
+    let a_v = vector_sum(&a_w, &factors.k);
+    if args.json {
+        let outs: Vec<Value> = requested
+            .iter()
+            .enumerate()
+            .map(|(o, out)| {
+                json!({
+                    "name": out.signal.name,
+                    "unit": format!("({})²/Hz", out.signal.unit),
+                    "psd": r.psd[o],
+                    "rms": weighted_rms(&r.freq_hz, &r.psd[o], None),
+                })
+            })
+            .collect();
+        return Ok(json!({
+            "frequencies_hz": r.freq_hz,
+            "outputs": outs,
+            "rated": seat.as_ref().map(|s| json!({"occupant": s.occupant, "node": s.node})),
+            "rating": {"axes": axes, "a_v": a_v},
+        })
+        .to_string());
+    }
+    let mut out = format!(
+        "response PSD on {} frequencies ({} to {} Hz), uncorrelated inputs\n{:<32} {:>12}\n",
+        r.freq_hz.len(),
+        r.freq_hz.first().copied().unwrap_or(0.0),
+        r.freq_hz.last().copied().unwrap_or(0.0),
+        "output",
+        "rms"
+    );
+    for (o, req) in requested.iter().enumerate() {
+        out.push_str(&format!(
+            "{:<32} {:>12.5e}  {}\n",
+            req.signal.name,
+            weighted_rms(&r.freq_hz, &r.psd[o], None),
+            req.signal.unit
+        ));
+    }
+    for (name, v) in &axes {
+        out.push_str(&format!(
+            "seat {name}: a_w {:.4} m/s2 ({})\n",
+            v["a_w"].as_f64().unwrap_or(f64::NAN),
+            v["weighting"].as_str().unwrap_or("")
+        ));
+    }
+    out.push_str(&format!("a_v = {a_v:.4} m/s2"));
+    Ok(out)
 }

@@ -54,12 +54,14 @@ fn seat_rig_chirp_matches_scipy_lsim() {
     let (fs, dur, f0, f1) = (200.0, 10.0, 0.5, 20.0);
     let chirp = |t: f64| (2.0 * PI * (f0 * t + (f1 - f0) * t * t / (2.0 * dur))).sin();
     let y = run(&ss, fs, 2001, &|t, u| u[0] = chirp(t));
+    let mut worst = 0.0_f64;
     for o in 0..ss.outputs.len() {
         let peak = reference.iter().map(|r| r[2 + o].abs()).fold(0.0, f64::max);
         for row in &reference {
             let k = (row[0] * fs).round() as usize;
             assert!((chirp(row[0]) - row[1]).abs() < 1e-12);
             let err = (y[k][o] - row[2 + o]).abs();
+            worst = worst.max(err / peak);
             assert!(
                 err <= 1e-9 * peak,
                 "{} at {} s: {err:e}",
@@ -68,6 +70,7 @@ fn seat_rig_chirp_matches_scipy_lsim() {
             );
         }
     }
+    eprintln!("lsim: worst error {worst:.2e} of the peak");
 }
 
 /// The samples of the steady response to a sampled sine `sin(2π f t_k)` under first-order hold
@@ -86,10 +89,10 @@ fn steady_sine_equals_frf_with_the_hold_factor() {
     let window = (10.0 * fs) as usize;
     let project = |o: usize, end: usize| -> Complex64 {
         let (mut re, mut im) = (0.0, 0.0);
-        for k in end - window..end {
+        for (k, yk) in y.iter().enumerate().take(end).skip(end - window) {
             let t = k as f64 / fs;
-            re += y[k][o] * (2.0 * PI * f * t).sin();
-            im += y[k][o] * (2.0 * PI * f * t).cos();
+            re += yk[o] * (2.0 * PI * f * t).sin();
+            im += yk[o] * (2.0 * PI * f * t).cos();
         }
         Complex64::new(re, im) * (2.0 / window as f64)
     };
@@ -116,6 +119,7 @@ fn steady_sine_equals_frf_with_the_hold_factor() {
             "transient not decayed"
         );
         let err = (sim - g).norm() / g.norm();
+        eprintln!("steady sine {}: {err:.2e} relative", ss.outputs[o].name);
         assert!(err < 1e-6, "{}: {sim} vs {g}: {err:e}", ss.outputs[o].name);
         // And G differs from H(f) by the hold's low-pass, ≈ (π f/fs)²/3 = 1.3e-3 here.
         let k = grid.partition_point(|x| *x < f);
@@ -150,8 +154,8 @@ fn superposition_holds_on_the_paper_uam() {
     for o in 0..ss.outputs.len() {
         let peak = y12.iter().map(|r| r[o].abs()).fold(0.0, f64::max);
         assert!(peak > 0.0);
-        for k in 0..n {
-            let err = (y12[k][o] - y1[k][o] - 2.0 * y2[k][o]).abs();
+        for (k, ((a, b), c)) in y12.iter().zip(&y1).zip(&y2).enumerate() {
+            let err = (a[o] - b[o] - 2.0 * c[o]).abs();
             assert!(err <= 1e-9 * peak, "{} at {k}: {err:e}", ss.outputs[o].name);
         }
     }
@@ -206,11 +210,14 @@ fn sweep_through_resonance_matches_solve_ivp() {
         let y = run(&ss, fs, n, &|t, u| {
             u[0] = (2.0 * PI * (f0 * t + 0.5 * r * t * t)).cos();
         });
+        let mut worst = 0.0_f64;
         for row in history.iter().filter(|row| row[0] == r) {
             let k = (row[1] * fs).round() as usize;
             let err = (y[k][0] - row[2]).abs();
+            worst = worst.max(err / x_peak);
             assert!(err <= 1e-4 * x_peak, "rate {r}, t {}: {err:e}", row[1]);
         }
+        eprintln!("sweep {r} Hz/s: history error {worst:.2e} of the peak");
         let (k_max, y_max) = y
             .iter()
             .enumerate()

@@ -415,15 +415,7 @@ mod tests {
         });
         ss.a = a;
         ss.b = Mat::from_fn(4, 1, |i, _| if i % 2 == 1 { 1.0 } else { 0.0 });
-        ss.c = Mat::from_fn(2, 4, |i, j| {
-            if i == 0 && j == 0 {
-                1.0
-            } else if i == 1 && j == 2 {
-                1.0
-            } else {
-                0.0
-            }
-        });
+        ss.c = Mat::from_fn(2, 4, |i, j| if j == 2 * i { 1.0 } else { 0.0 });
         ss.d = Mat::zeros(2, 1);
         let fs = 100.0;
         let d = discretise_foh(&ss, fs).unwrap();

@@ -46,7 +46,7 @@ fn read_csv(path: &str) -> Vec<Vec<f64>> {
 /// The seat rig (base acceleration in, absolute accelerations out) driven by a 0.5 → 20 Hz
 /// chirp at 200 Hz equals scipy.signal.lsim with linear input interpolation (the same
 /// first-order hold, an independent implementation) at every stored sample to 1e-9 of the
-/// output's peak (rounding and scipy's own expm; measured ~1e-13).
+/// output's peak (rounding and scipy's own, unbalanced, expm; measured 2.4e-11).
 #[test]
 fn seat_rig_chirp_matches_scipy_lsim() {
     let (ss, _) = scenario_ss("seat-rig");

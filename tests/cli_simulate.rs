@@ -198,3 +198,48 @@ fn bad_load_records_are_refused_with_line_and_column() {
     ]);
     assert!(stderr(&out).contains("--duration: 5 s is longer than the load record"));
 }
+
+/// The app's preset events run the same simulation as the CLI: the core's `seat_transient` on
+/// the paper's UAM spin-up and gust equals `simulate --schedule` of the same schedule (a_v and
+/// every axis's a_w, MTVV, VDV to 1e-14 relative: JSON float parsing only).
+#[test]
+fn app_events_equal_the_cli_schedule() {
+    use uam_comfort::analyses::transient::{PresetEvent, seat_transient};
+    let text = std::fs::read_to_string("assets/scenarios/paper-uam.json").unwrap();
+    let (spec, asm, _) = uam_comfort::dynamics::diagnostics::load_and_assemble(&text).unwrap();
+    for event in [PresetEvent::SpinUp, PresetEvent::Gust] {
+        let mut schedule = event.schedule(&spec.operation_or_default());
+        schedule.duration_s = Some(3.0);
+        let core = seat_transient(&spec, &asm.system, &schedule).unwrap();
+        let rating = core.rating.unwrap();
+        let path = temp_file(
+            &format!("event-{event:?}.json"),
+            &serde_json::to_string(&schedule).unwrap(),
+        );
+        let out = run(&[
+            "simulate",
+            "assets/scenarios/paper-uam.json",
+            "--schedule",
+            path.to_str().unwrap(),
+            "--output",
+            "pilot/seat_pad/uz",
+            "--json",
+        ]);
+        assert!(out.status.success(), "{}", stderr(&out));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let close = |a: f64, b: &serde_json::Value| {
+            let b = b.as_f64().unwrap();
+            assert!(
+                (a - b).abs() <= 1e-14 * a.abs().max(1e-300),
+                "{event:?}: {a} vs {b}"
+            );
+        };
+        close(rating.a_v_m_s2, &v["rating"]["a_v"]);
+        for a in &rating.axes {
+            let j = &v["rating"]["axes"][a.axis.name()];
+            close(a.metrics.a_w, &j["a_w"]);
+            close(a.metrics.vdv, &j["vdv"]);
+            close(a.metrics.mtvv.unwrap(), &j["mtvv"]);
+        }
+    }
+}

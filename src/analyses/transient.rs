@@ -7,11 +7,17 @@
 
 use super::AnalysesError;
 use super::response::occupants;
-use super::schedule::{LoadHistory, gust_shape};
+use super::schedule::{
+    AmplitudeScaling, GustSpec, LoadHistory, RotorSpeedSchedule, ScheduleSpec, gust_shape,
+};
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::signals::{resolve_input, resolve_output};
-use crate::dynamics::state_space::{Input, Output, StateSpace};
+use crate::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
+use crate::dynamics::time_response::{discretise_foh, simulate};
+use crate::iso2631::rating::{Rating, RatingOptions, rate_record};
+use crate::iso2631::signal_csv::{CsvOptions, uniform_record};
 use crate::model::VehicleSpec;
+use crate::model::operation::OperationSpec;
 
 /// Load-component suffixes in the order of a 6-component load.
 const LOAD_SUFFIX: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
@@ -150,4 +156,190 @@ pub fn seat_signals(spec: &VehicleSpec, sys: &SecondOrderSystem) -> Option<SeatS
 /// Whether output row `o` of `ss` is identically zero (an axis the model does not move).
 pub fn output_is_zero(ss: &StateSpace, o: usize) -> bool {
     (0..ss.c.ncols()).all(|j| ss.c[(o, j)] == 0.0) && (0..ss.d.ncols()).all(|j| ss.d[(o, j)] == 0.0)
+}
+
+/// Events the app offers for any scenario (`docs/time-domain.md`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum PresetEvent {
+    /// The rotors of group `lift` (every rotor if there is no such group) stop over 10 s, from
+    /// 2 s to 12 s, loads ∝ speed², in the `transition` flight (else the first); 20 s.
+    LiftRotorsStop,
+    /// Every rotor spins up from 0 to its flight speed over 10 s, loads ∝ speed²; 15 s.
+    SpinUp,
+    /// A 0.5 s, 1 kN vertical `1 − cos` gust at the first rotor's hub at 1 s; 6 s.
+    Gust,
+}
+
+impl PresetEvent {
+    /// All events, in display order.
+    pub const ALL: [PresetEvent; 3] = [
+        PresetEvent::LiftRotorsStop,
+        PresetEvent::SpinUp,
+        PresetEvent::Gust,
+    ];
+
+    /// Label shown in pickers.
+    pub fn label(self) -> &'static str {
+        match self {
+            PresetEvent::LiftRotorsStop => "lift rotors stop over 10 s",
+            PresetEvent::SpinUp => "spin-up over 10 s",
+            PresetEvent::Gust => "1 − cos gust at a hub",
+        }
+    }
+
+    /// The schedule of this event for operation `op`.
+    pub fn schedule(self, op: &OperationSpec) -> ScheduleSpec {
+        let flight_of = |name: &str| {
+            op.flight_index(name)
+                .or((!op.flights.is_empty()).then_some(0))
+                .and_then(|i| op.flights.get(i))
+                .map(|f| f.name.clone())
+        };
+        let first = flight_of("");
+        let speeds = |flight: Option<&String>| -> Vec<f64> {
+            let i = flight.and_then(|n| op.flight_index(n)).unwrap_or(0);
+            op.rotor_states(i).iter().map(|s| s.speed_hz).collect()
+        };
+        match self {
+            PresetEvent::LiftRotorsStop => {
+                let flight = flight_of("transition");
+                let sp = speeds(flight.as_ref());
+                let has_lift = op.rotors.iter().any(|r| r.group == "lift");
+                let rotors = op
+                    .rotors
+                    .iter()
+                    .zip(&sp)
+                    .filter(|(r, _)| !has_lift || r.group == "lift")
+                    .map(|(r, f)| RotorSpeedSchedule {
+                        select: r.name.clone(),
+                        speed_hz: vec![[0.0, *f], [2.0, *f], [12.0, 0.0]],
+                    })
+                    .collect();
+                ScheduleSpec {
+                    flight,
+                    duration_s: Some(20.0),
+                    amplitude: AmplitudeScaling::SpeedSquared,
+                    rotors,
+                    gusts: Vec::new(),
+                }
+            }
+            PresetEvent::SpinUp => {
+                let sp = speeds(first.as_ref());
+                ScheduleSpec {
+                    rotors: op
+                        .rotors
+                        .iter()
+                        .zip(&sp)
+                        .map(|(r, f)| RotorSpeedSchedule {
+                            select: r.name.clone(),
+                            speed_hz: vec![[0.0, 0.0], [10.0, *f]],
+                        })
+                        .collect(),
+                    flight: first,
+                    duration_s: Some(15.0),
+                    amplitude: AmplitudeScaling::SpeedSquared,
+                    gusts: Vec::new(),
+                }
+            }
+            PresetEvent::Gust => ScheduleSpec {
+                flight: first,
+                duration_s: Some(6.0),
+                amplitude: AmplitudeScaling::Constant,
+                // Every rotor stopped except through the gust: zero-speed knots.
+                rotors: op
+                    .rotors
+                    .iter()
+                    .map(|r| RotorSpeedSchedule {
+                        select: r.name.clone(),
+                        speed_hz: vec![[0.0, 0.0]],
+                    })
+                    .collect(),
+                gusts: op
+                    .rotors
+                    .first()
+                    .map(|r| GustSpec {
+                        node: r.node.clone(),
+                        force_n: [0.0, 0.0, 1000.0],
+                        moment_n_m: [0.0; 3],
+                        start_s: 1.0,
+                        duration_s: 0.5,
+                    })
+                    .into_iter()
+                    .collect(),
+            },
+        }
+    }
+}
+
+/// The seat's response to a schedule and its ISO 2631-1 rating (what the app's Transient tab
+/// shows).
+#[derive(Clone, Debug)]
+pub struct SeatTransient {
+    /// Sample rate, Hz (max(256, 10 × the highest line)).
+    pub sample_rate_hz: f64,
+    /// Seat accelerations x, y, z (m/s²); `None` for an axis the model does not move.
+    pub axes: [Option<Vec<f64>>; 3],
+    /// The rating (`None` with the reason when the record cannot be rated).
+    pub rating: Result<Rating, String>,
+    /// Modes above the Nyquist frequency (count).
+    pub modes_above_nyquist: usize,
+    /// The compiled schedule (speeds and lines, for a Campbell plot).
+    pub history: LoadHistory,
+    /// Occupant and node rated.
+    pub occupant: String,
+}
+
+/// Simulates `schedule` on the scenario and rates the first occupant's seat signals exactly as
+/// `uam-comfort simulate` does (same record builder, same rating options).
+pub fn seat_transient(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+    schedule: &ScheduleSpec,
+) -> Result<SeatTransient, AnalysesError> {
+    let bad = |e: String| AnalysesError::InvalidParameter(e);
+    let history =
+        LoadHistory::new(&spec.operation_or_default(), schedule).map_err(|e| bad(e.to_string()))?;
+    let inputs = ScheduleInputs::new(sys, &history)?;
+    let seat = seat_signals(spec, sys)
+        .ok_or_else(|| bad("the scenario has no seat signal to rate".into()))?;
+    let outputs: Vec<Output> = seat.axes.iter().map(|(_, o)| o.clone()).collect();
+    let ss = build_state_space(sys, &inputs.inputs, &outputs)?;
+    let fs = (10.0 * history.max_line_freq_hz()).max(256.0).ceil();
+    let n = (history.duration_s * fs * (1.0 + 1e-12)).floor() as usize + 1;
+    crate::model::budget::check_simulation_size("transient", ss.a.nrows(), ss.b.ncols(), 4, n)
+        .map_err(|e| bad(e.to_string()))?;
+    let disc = discretise_foh(&ss, fs)?;
+    let mut times = Vec::with_capacity(n);
+    let mut data: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    let live: Vec<(usize, usize)> = seat
+        .axes
+        .iter()
+        .enumerate()
+        .filter(|(row, _)| !output_is_zero(&ss, *row))
+        .map(|(row, (axis, _))| (row, *axis))
+        .collect();
+    simulate(
+        &disc,
+        0.0,
+        n,
+        |t, u| inputs.sample(&history, t, u),
+        |_, t, y| {
+            times.push(t);
+            for &(row, axis) in &live {
+                data[axis].push(y[row]);
+            }
+        },
+    )?;
+    let lines: Vec<usize> = (0..times.len()).map(|k| k + 2).collect();
+    let rating = uniform_record(times, &lines, data.clone(), 1, &CsvOptions::default())
+        .map_err(|e| e.to_string())
+        .and_then(|r| rate_record(&r, &RatingOptions::default()).map_err(|e| e.to_string()));
+    Ok(SeatTransient {
+        sample_rate_hz: fs,
+        axes: data.map(|v| (!v.is_empty()).then_some(v)),
+        rating,
+        modes_above_nyquist: disc.above_nyquist.len(),
+        history,
+        occupant: format!("{}/{}", seat.occupant, seat.node),
+    })
 }

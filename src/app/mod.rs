@@ -16,6 +16,7 @@ pub mod png;
 pub mod session;
 pub mod share;
 pub mod studies;
+pub mod transient;
 pub mod view;
 pub mod views;
 
@@ -58,11 +59,13 @@ pub enum Tab {
     Modes,
     /// A measured CSV record.
     Measured,
+    /// A transient event simulated in the time domain (`transient.rs`).
+    Transient,
 }
 
 impl Tab {
     /// All tabs in display order.
-    pub const ALL: [Tab; 10] = [
+    pub const ALL: [Tab; 11] = [
         Tab::Response,
         Tab::SeatVsFloor,
         Tab::WeightedVsUnweighted,
@@ -73,6 +76,7 @@ impl Tab {
         Tab::Weightings,
         Tab::Modes,
         Tab::Measured,
+        Tab::Transient,
     ];
 
     /// Short name (also the published rect `tab_<name>`).
@@ -88,6 +92,7 @@ impl Tab {
             Tab::Weightings => "weightings",
             Tab::Modes => "modes",
             Tab::Measured => "measured",
+            Tab::Transient => "transient",
         }
     }
 
@@ -103,6 +108,7 @@ impl Tab {
             Tab::Weightings => "Weightings",
             Tab::Modes => "Modes",
             Tab::Measured => "Measured data",
+            Tab::Transient => "Transient",
         }
     }
 }
@@ -1020,6 +1026,7 @@ impl UamComfortApp {
             Tab::Weightings => self.weightings_tab(ui),
             Tab::Modes => self.modes_tab(ui),
             Tab::Measured => self.measured_tab(ui),
+            Tab::Transient => transient::transient_ui(ui, self.session.results.as_ref()),
             Tab::Desync | Tab::Phases => self.rotor_study_tab(ui),
             tab => {
                 let Some(results) = &self.session.results else {

@@ -189,11 +189,10 @@ struct Kept {
 fn run(
     disc: &Discretised,
     ex: &Excitation,
-    (fs, t0, n): (f64, f64, usize),
+    (t0, n): (f64, usize),
     n_requested: usize,
     seat_rows: &[usize],
 ) -> Result<Kept, UserError> {
-    let _ = fs;
     let mut kept = Kept {
         time_s: Vec::with_capacity(n),
         outputs: vec![Vec::with_capacity(n); n_requested],
@@ -307,7 +306,13 @@ pub fn simulate_cmd(args: &SimulateArgs) -> Result<String, UserError> {
             m.aliased_freq_hz
         ));
     }
-    let kept = run(&disc, &ex, timing, requested.len(), &seat_rows)?;
+    let kept = run(
+        &disc,
+        &ex,
+        (timing.1, timing.2),
+        requested.len(),
+        &seat_rows,
+    )?;
     let rating = if seat_axes.is_empty() {
         None
     } else {

@@ -243,3 +243,70 @@ fn app_events_equal_the_cli_schedule() {
         }
     }
 }
+
+/// `--load-psd`: the printed response r.m.s. and seat a_w are the library's `Σ|H|²S` and
+/// `√∫|W|²S df` on the same table and state space (1e-14 relative: JSON float parsing only);
+/// a negative PSD is refused with its line and column.
+#[test]
+fn load_psd_prints_the_library_psd_and_refuses_negative_values() {
+    use uam_comfort::analyses::load_csv::LoadRecord;
+    use uam_comfort::analyses::random_response::{response_psd, weighted_rms};
+    use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+    use uam_comfort::dynamics::state_space::build_state_space;
+    use uam_comfort::iso2631::Weighting;
+    let freq: Vec<f64> = (1..=400).map(|k| 0.2 * k as f64).collect();
+    let psd: Vec<f64> = freq
+        .iter()
+        .map(|f| 0.01 / (1.0 + (f / 20.0).powi(2)))
+        .collect();
+    let mut text = String::from("f,shaker/uz\n");
+    for (f, s) in freq.iter().zip(&psd) {
+        text.push_str(&format!("{f},{s}\n"));
+    }
+    let path = temp_file("psd.csv", &text);
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--load-psd",
+        path.to_str().unwrap(),
+        "--json",
+    ]);
+    assert!(out.status.success(), "{}", stderr(&out));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let scenario = std::fs::read_to_string("assets/scenarios/seat-rig.json").unwrap();
+    let (spec, asm, _) = uam_comfort::dynamics::diagnostics::load_and_assemble(&scenario).unwrap();
+    let sys = asm.system;
+    let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();
+    let outputs = resolve_all(&sys, "outputs", &spec.outputs, resolve_output).unwrap();
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    let r = response_psd(
+        &ss,
+        &LoadRecord {
+            t_s: freq.clone(),
+            columns: vec![(0, psd)],
+        },
+    )
+    .unwrap();
+    let pad = outputs
+        .iter()
+        .position(|o| o.signal.name == "pilot/seat_pad/az")
+        .unwrap();
+    let close = |a: f64, b: f64| assert!((a - b).abs() <= 1e-14 * a.abs(), "{a} vs {b}");
+    close(
+        weighted_rms(&freq, &r.psd[pad], None),
+        v["outputs"][pad]["rms"].as_f64().unwrap(),
+    );
+    close(
+        weighted_rms(&freq, &r.psd[pad], Some(Weighting::Wk)),
+        v["rating"]["axes"]["z"]["a_w"].as_f64().unwrap(),
+    );
+    let bad = temp_file("psd-bad.csv", "f,shaker/uz\n1,0.1\n2,-1\n");
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--load-psd",
+        bad.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("line 3, column 2 ('shaker/uz'): a PSD cannot be negative"));
+}

@@ -27,6 +27,7 @@ pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, PartMass, SecondOrderSystem};
 pub mod complex_modes;
+pub mod expm;
 pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
@@ -34,3 +35,4 @@ pub mod signals;
 pub mod state_space;
 pub mod symmetry;
 pub mod synthetic;
+pub mod time_response;

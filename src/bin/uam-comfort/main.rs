@@ -16,6 +16,8 @@ mod report;
 #[cfg(not(target_arch = "wasm32"))]
 mod scenario;
 #[cfg(not(target_arch = "wasm32"))]
+mod simulate;
+#[cfg(not(target_arch = "wasm32"))]
 mod studies;
 
 #[cfg(not(target_arch = "wasm32"))]
@@ -63,6 +65,8 @@ enum Command {
     VibratoryLoads(studies::VibratoryLoadsArgs),
     /// Calibrate parameters to measured or published modes (docs/calibration.md).
     Calibrate(calibrate::CalibrateArgs),
+    /// Transient response to a load record or a rotor speed schedule, rated per ISO 2631-1.
+    Simulate(simulate::SimulateArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -96,6 +100,7 @@ fn main() -> std::process::ExitCode {
         Command::SeatMap(args) => studies::seat_map_cmd(&args),
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
         Command::Calibrate(args) => calibrate::calibrate_cmd(&args),
+        Command::Simulate(args) => simulate::simulate_cmd(&args),
     };
     match result {
         Ok(text) => {

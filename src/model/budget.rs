@@ -24,6 +24,7 @@
 //! | `inputs × outputs × frequencies` of one response | [`MAX_RESPONSE_ENTRIES`] |
 //! | `frequencies × states²` of one response | [`MAX_RESPONSE_WORK`] |
 //! | `nodes × 6 × coordinates` (node recoveries) | [`MAX_RECOVERY_ENTRIES`] |
+//! | imported files: bytes, line length, grids, shape values, modes, samples | `MAX_IMPORT_*` |
 //!
 //! An excess is a [`ScenarioError`] naming the field, the size and the limit, e.g.
 //! `components[0].modal.modes: 20000 modes, at most 2000 (10 x the limit)`.
@@ -60,6 +61,21 @@ pub const MAX_RESPONSE_WORK: f64 = 1e10;
 /// Most entries of all node recoveries together (`nodes × 6 × coordinates`, 8 bytes each:
 /// 400 MB); a 20 000-node modal airframe with 2 000 modes would otherwise hold 1.9 GB.
 pub const MAX_RECOVERY_ENTRIES: usize = 50_000_000;
+
+/// Largest file an importer reads (`.f06`, `.pch`, `.bdf`, `.unv`), bytes (4 GiB: the print file
+/// of a 100 000-grid airframe with 200 modes is about 2 GB). Read line by line, never held.
+pub const MAX_IMPORT_BYTES: u64 = 4 * 1024 * 1024 * 1024;
+/// Longest line an importer accepts, bytes (the formats' records are 80 or 132 columns; free-field
+/// bulk data may run longer).
+pub const MAX_IMPORT_LINE_BYTES: usize = 64 * 1024;
+/// Most grids (nodes) an importer keeps the positions of.
+pub const MAX_IMPORT_GRIDS: usize = 2_000_000;
+/// Most mode-shape values an importer keeps (`modes × grids × 6`, 8 bytes each: 240 MB).
+pub const MAX_IMPORT_SHAPE_VALUES: usize = 30_000_000;
+/// Most rows of an eigenvalue table and most modes of a file an importer reads.
+pub const MAX_IMPORT_MODES: usize = 100_000;
+/// Most samples of one measured function (universal file dataset 58).
+pub const MAX_IMPORT_SAMPLES: usize = 50_000_000;
 
 /// The size of a scenario's model, as counted before assembly.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

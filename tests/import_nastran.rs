@@ -1,0 +1,256 @@
+//! NASTRAN import against real NASTRAN-95 runs (`tests/fixtures/nastran/run.py`): the print and
+//! punch files of a cantilever and of a free-free stick airframe, read to their printed digits,
+//! checked against the decks' analytic content (point-mass sums, Euler-Bernoulli roots) and
+//! against this crate's own beam element.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::collections::BTreeMap;
+
+use uam_comfort::dynamics::beam::build_beam;
+use uam_comfort::dynamics::linalg::undamped_frequencies_hz;
+use uam_comfort::import::component::{MassSource, NodeRequest, Request, from_nastran, weight_generator_properties};
+use uam_comfort::import::nastran::bdf::read_bulk_str;
+use uam_comfort::import::nastran::f06::read_f06_str;
+use uam_comfort::import::nastran::pch::read_pch_str;
+use uam_comfort::import::rigid::properties_difference;
+use uam_comfort::import::MassProperties;
+use uam_comfort::model::components::*;
+use uam_comfort::model::ComponentSpec;
+
+const STICK_F06: &str = include_str!("fixtures/nastran/stick.f06");
+const STICK_PCH: &str = include_str!("fixtures/nastran/stick.pch");
+const STICK_DAT: &str = include_str!("fixtures/nastran/stick.dat");
+const CANT_F06: &str = include_str!("fixtures/nastran/cantilever.f06");
+const CANT_PCH: &str = include_str!("fixtures/nastran/cantilever.pch");
+
+/// The stick deck's mass by hand: CONM2 masses and inertias (grid 10's with a 0.2 m z offset)
+/// plus each CBAR's ρAL lumped half at each end (NASTRAN-95 lumped bar mass), summed about the
+/// CG with the tensor convention `I = Σ m (|d|² 1 − d dᵀ) + Σ I_conm2`.
+fn stick_by_hand() -> MassProperties {
+    let g: BTreeMap<u64, [f64; 3]> = [
+        (1, [0.0, 0.0, 0.0]),
+        (2, [2.0, 0.0, 0.0]),
+        (3, [4.0, 0.0, 0.0]),
+        (4, [6.0, 0.0, 0.0]),
+        (5, [8.0, 0.0, 0.3]),
+        (10, [4.0, 0.0, 1.0]),
+        (11, [4.0, 2.0, 1.0]),
+        (12, [4.0, 4.0, 1.0]),
+        (21, [4.0, -2.0, 1.0]),
+        (22, [4.0, -4.0, 1.0]),
+    ]
+    .into_iter()
+    .collect();
+    let conm2: [(u64, f64, [f64; 3]); 10] = [
+        (1, 120.0, [20.0, 30.0, 30.0]),
+        (2, 150.0, [25.0, 40.0, 40.0]),
+        (3, 200.0, [30.0, 50.0, 50.0]),
+        (4, 150.0, [25.0, 40.0, 40.0]),
+        (5, 80.0, [10.0, 15.0, 15.0]),
+        (10, 60.0, [5.0, 5.0, 5.0]),
+        (11, 30.0, [2.0, 2.0, 2.0]),
+        (12, 45.0, [3.0, 3.0, 3.0]),
+        (21, 30.0, [2.0, 2.0, 2.0]),
+        (22, 45.0, [3.0, 3.0, 3.0]),
+    ];
+    let mut points: Vec<(f64, [f64; 3])> = Vec::new();
+    let mut own = [[0.0; 3]; 3];
+    for (grid, m, i) in conm2 {
+        let mut x = g[&grid];
+        if grid == 10 {
+            x[2] += 0.2;
+        }
+        points.push((m, x));
+        for k in 0..3 {
+            own[k][k] += i[k];
+        }
+    }
+    // (a, b, ρA kg/m): PBAR 1 A = 5e-3, PBAR 2 A = 2e-3, ρ = 2700.
+    let bars = [(1, 2, 13.5), (2, 3, 13.5), (3, 4, 13.5), (4, 5, 13.5), (10, 11, 5.4), (11, 12, 5.4), (10, 21, 5.4), (21, 22, 5.4)];
+    for (a, b, mu) in bars {
+        let (xa, xb) = (g[&a], g[&b]);
+        let l = ((xb[0] - xa[0]).powi(2) + (xb[1] - xa[1]).powi(2) + (xb[2] - xa[2]).powi(2)).sqrt();
+        points.push((mu * l / 2.0, xa));
+        points.push((mu * l / 2.0, xb));
+    }
+    let m: f64 = points.iter().map(|p| p.0).sum();
+    let mut cg = [0.0; 3];
+    for (mi, x) in &points {
+        for k in 0..3 {
+            cg[k] += mi * x[k] / m;
+        }
+    }
+    let mut inertia = own;
+    for (mi, x) in &points {
+        let d = [x[0] - cg[0], x[1] - cg[1], x[2] - cg[2]];
+        let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+        for i in 0..3 {
+            for j in 0..3 {
+                inertia[i][j] += mi * (if i == j { d2 } else { 0.0 } - d[i] * d[j]);
+            }
+        }
+    }
+    MassProperties { mass_kg: m, cg_m: cg, inertia_kg_m2: inertia }
+}
+
+/// The REAL EIGENVALUES table of a Givens run prints all 54 roots but vectors only for 14
+/// (generalised mass 0.0 on the others), negative rigid-body λ with a positive cyclic frequency;
+/// values as printed (E13.6).
+#[test]
+fn f06_eigenvalue_table_as_printed() {
+    let f = read_f06_str("stick.f06", STICK_F06).unwrap();
+    assert_eq!(f.eigenvalues.len(), 54);
+    let with_vectors: Vec<_> = f.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).collect();
+    assert_eq!(with_vectors.len(), 14);
+    let r1 = &f.eigenvalues[0];
+    assert_eq!((r1.mode, r1.eigenvalue, r1.freq_hz), (1, -2.874635e-6, 2.698432e-4));
+    let r7 = &f.eigenvalues[6];
+    assert_eq!((r7.mode, r7.eigenvalue, r7.freq_hz, r7.generalized_mass, r7.generalized_stiffness), (7, 1.354113e2, 1.852028, 1.0, 1.354113e2));
+    // the table continues over the page break (row 48 on the next page)
+    assert_eq!(f.eigenvalues[47].mode, 48);
+    assert_eq!(f.eigenvalues[53].freq_hz, 3.450701e2);
+    assert_eq!(f.vectors.len(), 14);
+    let v14 = &f.vectors[&14];
+    assert_eq!(v14.eigenvalue, Some(0.628345e4));
+    assert_eq!(v14.grids[&12].0, [7.879096e-4, 3.261049e-14, 2.280584e-2, 1.094084e-1, -8.647466e-3, -1.847227e-3]);
+    // the sorted bulk data echo gives the grids
+    let echo = f.echo.as_ref().unwrap();
+    assert_eq!(echo.grids.len(), 10);
+    assert_eq!(echo.basic_position(5).unwrap(), [8.0, 0.0, 0.3]);
+}
+
+/// The weight generator (D exponents) against the deck's masses summed by hand: mass, CG and
+/// the inertia tensor about the CG, whose products are the negative of I(S)'s printed
+/// off-diagonals. Tolerance 1e-7 of the mass / radius of gyration / trace: the generator works
+/// in single precision (FORMATS: `1.24999997D+02` for 125).
+#[test]
+fn weight_generator_against_the_hand_sum() {
+    let f = read_f06_str("stick.f06", STICK_F06).unwrap();
+    let w = f.weight.as_ref().unwrap();
+    assert_eq!(w.reference_grid, 0);
+    assert_eq!(w.mo[0][0], 1.06150206e3);
+    assert_eq!(w.mo[3][5], -1.28556249e3);
+    assert_eq!(w.inertia_printed[0][2], 1.563392062e2);
+    let got = weight_generator_properties("stick.f06", w, [0.0; 3]).unwrap();
+    let want = stick_by_hand();
+    let d = properties_difference(&want, &got);
+    assert!(d < 1e-7, "{d:e}: {got:?} vs {want:?}");
+    assert!(got.inertia_kg_m2[0][2] < 0.0, "positive-products tensor: I_xz = −Σ m Δx Δz");
+}
+
+/// The punch file: NASTRAN-95 banner, E15.7 eigenvalues (negative for rigid-body modes),
+/// `-CONT-` cards; every value equals the print file's vector at every grid (both 7 digits).
+#[test]
+fn punch_matches_the_print_file() {
+    let p = read_pch_str("stick.pch", STICK_PCH).unwrap();
+    let f = read_f06_str("stick.f06", STICK_F06).unwrap();
+    assert_eq!(p.modes.len(), 14);
+    assert_eq!(p.grids.len(), 10);
+    assert_eq!(p.modes[0].eigenvalue, -0.2874635e-5);
+    assert_eq!(p.modes[0].grids[&1].0, [-7.726579e-3, 1.272472e-2, -4.700148e-3, 7.639158e-3, 1.512918e-3, 3.440219e-3]);
+    for m in &p.modes {
+        let row = f.eigenvalues.iter().find(|r| r.mode == m.mode).unwrap();
+        assert!((m.eigenvalue - row.eigenvalue).abs() <= 1e-6 * row.eigenvalue.abs() + 1e-12);
+        for (g, (u, _)) in &m.grids {
+            assert_eq!(*u, f.vectors[&m.mode].grids[g].0, "mode {} grid {g}", m.mode);
+        }
+    }
+}
+
+fn stick_request() -> Request {
+    Request {
+        name: "airframe".into(),
+        nodes: [("nose", 1), ("wing_root", 10), ("tip_left", 12), ("tip_right", 22), ("tail", 5)]
+            .iter()
+            .map(|(n, g)| NodeRequest { name: (*n).into(), id: *g })
+            .collect(),
+        mass: None,
+    }
+}
+
+/// The import: rigid-body modes 1–6 replaced by the weight generator's mass properties; the
+/// rigid-body modes' own `(Q Qᵀ)⁻¹` agrees with them (measured, printed in the note); the 8
+/// elastic modes keep the table's frequency and generalised mass and the punch's shapes at the
+/// named grids.
+#[test]
+fn stick_imports_as_a_free_free_modal_component() {
+    let f = read_f06_str("stick.f06", STICK_F06).unwrap();
+    let p = read_pch_str("stick.pch", STICK_PCH).unwrap();
+    let b = read_bulk_str("stick.dat", STICK_DAT).unwrap();
+    let imp = from_nastran(&f, Some(&p), Some(&b), &stick_request()).unwrap();
+    assert_eq!(imp.rigid_modes, vec![1, 2, 3, 4, 5, 6]);
+    assert_eq!(imp.mass_source, MassSource::WeightGenerator);
+    let ComponentSpec::Modal(m) = &imp.entry.model else { panic!() };
+    assert!(m.free);
+    let want = stick_by_hand();
+    assert!((m.mass_kg - want.mass_kg).abs() < 1e-6 * want.mass_kg);
+    assert_eq!(m.modes.len(), 8);
+    assert_eq!(m.modes[0].freq_hz, 1.852028);
+    assert_eq!(m.modes[7].freq_hz, 1.261592e1);
+    assert!(m.modes.iter().all(|x| x.modal_mass_kg == 1.0));
+    let tip = m.nodes.iter().find(|n| n.name == "tip_left").unwrap();
+    assert_eq!(tip.position_m, [4.0, 4.0, 1.0]);
+    assert_eq!(m.modes[7].shape["tip_left"], p.modes[13].grids[&12].0);
+    let note = imp.notes.iter().find(|n| n.contains("rigid-body modes fitted")).unwrap();
+    eprintln!("{note}");
+    // without the bulk data: the print file's echo gives the same component
+    let echo_only = from_nastran(&f, Some(&p), None, &stick_request()).unwrap();
+    assert_eq!(echo_only.entry, imp.entry);
+    // without the punch: the printed vectors give the same shapes
+    let f06_only = from_nastran(&f, None, None, &stick_request()).unwrap();
+    assert_eq!(f06_only.entry, imp.entry);
+}
+
+/// Euler-Bernoulli cantilever `f_n = (β_n L)² / (2π L²) √(EI/ρA)`, β_n L = 1.875104, 4.694091,
+/// 7.854757, 10.995541, 14.137168 (Blevins, *Formulas for Natural Frequency and Mode Shape*,
+/// Table 8-1). NASTRAN-95 (10 CBAR, coupled mass) and this crate's beam (10 Hermite elements,
+/// consistent mass) use the same element, so they agree to the printed digits (2e-6); both
+/// differ from the continuum by the discretisation error (below 2e-6 for the first root, growing
+/// to ~1e-3 for the fifth), and 4 elements of ours differ from both by that error, larger.
+#[test]
+fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
+    let f = read_f06_str("cantilever.f06", CANT_F06).unwrap();
+    let p = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
+    assert_eq!(p.modes.len(), 6);
+    let nastran: Vec<f64> = f.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).map(|r| r.freq_hz).collect();
+    let (ei, rho_a, l) = (7.0e10 * 1.0e-7, 2700.0 * 1.0e-3, 2.0);
+    let roots = [1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839];
+    let analytic: Vec<f64> = roots.iter().map(|b: &f64| b * b / (2.0 * std::f64::consts::PI * l * l) * (ei / rho_a).sqrt()).collect();
+    let ours = |elements: usize| -> Vec<f64> {
+        let spec = BeamSpec {
+            stations: vec![
+                StationSpec { name: "root".into(), position_m: [0.0; 3] },
+                StationSpec { name: "tip".into(), position_m: [l, 0.0, 0.0] },
+            ],
+            sections: vec![SectionSpec {
+                ea_n: 7.0e10 * 1.0e-3,
+                ei_flap_n_m2: ei,
+                ei_chord_n_m2: 3.0 * ei, // the chordwise family moved away from the flap one
+                gj_n_m2: 1.0e4,
+                mass_per_length_kg_m: rho_a,
+                polar_inertia_per_length_kg_m: 1e-4,
+            }],
+            elements_per_segment: elements,
+            flap_direction: [0.0, 1.0, 0.0],
+            point_masses: vec![],
+            clamps: vec!["root".into()],
+            damping: DampingSpec::None,
+            reduction: ReductionSpec::None,
+        };
+        let fe = build_beam(&spec).unwrap();
+        let all = undamped_frequencies_hz(fe.stiffness.as_ref(), fe.mass.as_ref()).unwrap();
+        // the flap family: within 5 % of an analytic root
+        analytic.iter().map(|a| *all.iter().min_by(|x, y| ((*x - a).abs()).total_cmp(&(*y - a).abs())).unwrap()).collect()
+    };
+    let ours10 = ours(10);
+    let ours4 = ours(4);
+    for k in 0..5 {
+        let same_element = (nastran[k] - ours10[k]).abs() / nastran[k];
+        let discretisation = (nastran[k] - analytic[k]).abs() / analytic[k];
+        let coarse = (ours4[k] - analytic[k]).abs() / analytic[k];
+        eprintln!("mode {}: NASTRAN {:.6} Hz, ours(10) {:.6}, ours(4) {:.6}, EB {:.6}; |N-ours10| {same_element:.1e}, |N-EB| {discretisation:.1e}, |ours4-EB| {coarse:.1e}", k + 1, nastran[k], ours10[k], ours4[k], analytic[k]);
+        assert!(same_element < 2e-6, "mode {}: {same_element:e}", k + 1);
+        assert!(discretisation < 2e-3, "mode {}: {discretisation:e}", k + 1);
+        assert!(coarse >= discretisation, "4 elements are coarser than 10");
+    }
+}

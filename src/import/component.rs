@@ -490,28 +490,25 @@ fn compare_shapes(
     Ok(())
 }
 
-/// Convert a universal file's normal modes (dataset 55) at its nodes (2411 or 15).
-pub fn from_uff(uff: &Uff, req: &Request) -> Result<Imported, ImportError> {
-    if let Some(u) = &uff.units {
-        if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
-            return Err(ImportError::new(
-                &uff.file,
-                u.line,
-                "dataset 164 (units)",
-                format!("'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI", u.description, u.factors[0], u.factors[1]),
-            ));
-        }
+/// The mass properties of a universal file's six mass-normalised rigid-body modes (those below
+/// [`RIGID_BELOW_HZ`]), `(Q Qᵀ)⁻¹` fitted over every node in the global system, with the fit
+/// residual; `None` without six such modes.
+pub fn rigid_mass_of_uff(uff: &Uff) -> Result<Option<(MassProperties, f64)>, ImportError> {
+    let (positions, modes, translations_only) = uff_modes(uff);
+    let rigid: Vec<SourceMode> = modes.into_iter().filter(|m| m.freq_hz < RIGID_BELOW_HZ).collect();
+    if rigid.len() != 6 {
+        return Ok(None);
     }
-    let mut positions = BTreeMap::new();
-    for (id, n) in &uff.nodes {
-        if n.def_cs != 0 || n.disp_cs != 0 {
-            if req.nodes.iter().any(|r| r.id == *id) {
-                return Err(ImportError::new(&uff.file, n.line, format!("node {id}"), format!("in coordinate system {} / {} (only the global system 0 is read)", n.def_cs, n.disp_cs)));
-            }
-            continue;
-        }
-        positions.insert(*id, n.position);
-    }
+    fit_rigid(&uff.file, &rigid, &positions, translations_only)
+}
+
+fn uff_modes(uff: &Uff) -> (BTreeMap<u64, [f64; 3]>, Vec<SourceMode>, bool) {
+    let positions = uff
+        .nodes
+        .iter()
+        .filter(|(_, n)| n.def_cs == 0 && n.disp_cs == 0)
+        .map(|(id, n)| (*id, n.position))
+        .collect();
     let translations_only = uff.modes.iter().any(|m| m.values_per_node == 3);
     let modes = uff
         .modes
@@ -526,6 +523,27 @@ pub fn from_uff(uff: &Uff, req: &Request) -> Result<Imported, ImportError> {
             shape: m.shape.iter().map(|(g, (u, _))| (*g, *u)).collect(),
         })
         .collect();
+    (positions, modes, translations_only)
+}
+
+/// Convert a universal file's normal modes (dataset 55) at its nodes (2411 or 15).
+pub fn from_uff(uff: &Uff, req: &Request) -> Result<Imported, ImportError> {
+    if let Some(u) = &uff.units {
+        if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
+            return Err(ImportError::new(
+                &uff.file,
+                u.line,
+                "dataset 164 (units)",
+                format!("'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI", u.description, u.factors[0], u.factors[1]),
+            ));
+        }
+    }
+    for (id, n) in &uff.nodes {
+        if (n.def_cs != 0 || n.disp_cs != 0) && req.nodes.iter().any(|r| r.id == *id) {
+            return Err(ImportError::new(&uff.file, n.line, format!("node {id}"), format!("in coordinate system {} / {} (only the global system 0 is read)", n.def_cs, n.disp_cs)));
+        }
+    }
+    let (positions, modes, translations_only) = uff_modes(uff);
     let mut imported = convert(req, Model { file: &uff.file, modes, positions, hint: None, translations_only, what_grid: "node" })?;
     if uff.units.is_none() {
         imported.notes.push("no units dataset (164): SI assumed".to_owned());

@@ -11,6 +11,7 @@
 
 pub mod component;
 pub mod error;
+pub mod inspect;
 pub mod lines;
 pub mod nastran;
 pub mod rigid;

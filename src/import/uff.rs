@@ -574,3 +574,49 @@ pub fn read_uff_str(file: &str, text: &str) -> Result<Uff, ImportError> {
     super::lines::feed_str(&mut r, file, text)?;
     r.finish()
 }
+
+/// The measured acceleration record of a universal file for the ISO 2631-1 rating: its dataset
+/// 58 time responses (function type 1, real, evenly spaced), one per direction +X/+Y/+Z (−X…
+/// negated) at one response node, as `t, ax, ay, az` would be in a CSV. Units must be SI
+/// (dataset 164, if any); an ordinate typed other than acceleration (specific data type 12) or
+/// unknown (0) is refused.
+pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord, ImportError> {
+    let e = |line: usize, field: &str, reason: String| ImportError::new(&uff.file, line, field, reason);
+    if let Some(u) = &uff.units {
+        if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
+            return Err(e(u.line, "dataset 164 (units)", format!("'{}': only SI files are read", u.description)));
+        }
+    }
+    let records: Vec<&Function> = uff.functions.iter().filter(|f| f.func_type == 1).collect();
+    let Some(first) = records.first() else {
+        return Err(e(0, "dataset 58", "no time response (function type 1) in the file".to_owned()));
+    };
+    let mut axes: [Option<Vec<f64>>; 3] = [None, None, None];
+    for f in &records {
+        let field = "dataset 58";
+        if f.is_complex() || f.x.is_some() {
+            return Err(e(f.line, field, "a time response must be real and evenly spaced".to_owned()));
+        }
+        if !matches!(f.ordinate_spec, 0 | 12) {
+            return Err(e(f.line, "dataset 58 record 9 (ordinate specific data type)", format!("{}: not an acceleration (12)", f.ordinate_spec)));
+        }
+        if f.response.0 != first.response.0 {
+            return Err(e(f.line, "dataset 58 record 6 (response node)", format!("node {}, the first record is at node {}: one measurement point per file", f.response.0, first.response.0)));
+        }
+        if f.abscissa != first.abscissa || f.y.len() != first.y.len() {
+            return Err(e(f.line, "dataset 58 record 7", "the records' sampling differs".to_owned()));
+        }
+        let dir = f.response.1;
+        let k = usize::try_from(dir.unsigned_abs()).unwrap_or(0);
+        if !(1..=3).contains(&k) {
+            return Err(e(f.line, "dataset 58 record 6 (response direction)", format!("{dir}: expected ±1, ±2, ±3 (X, Y, Z translation)")));
+        }
+        if axes[k - 1].is_some() {
+            return Err(e(f.line, "dataset 58 record 6 (response direction)", format!("direction {dir} given twice")));
+        }
+        let sign = if dir < 0 { -1.0 } else { 1.0 };
+        axes[k - 1] = Some(f.y.iter().map(|v| sign * v).collect());
+    }
+    let (t0, dt) = first.abscissa;
+    Ok(crate::iso2631::signal_csv::AccelRecord { sample_rate_hz: 1.0 / dt, t0_s: t0, axes, resampled: false, dt_rel_std: 0.0 })
+}

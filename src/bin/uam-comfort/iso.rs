@@ -63,7 +63,8 @@ pub enum LocationArg {
 
 #[derive(Args)]
 pub struct RateSignalArgs {
-    /// CSV file: header `t,ax,ay,az` (s, m/s²; any subset of axes) or a phyphox export.
+    /// CSV file: header `t,ax,ay,az` (s, m/s²; any subset of axes) or a phyphox export; or a
+    /// universal file (`.unv`/`.uff`) with dataset 58 time responses at one node.
     file: std::path::PathBuf,
     /// Contact location (selects weightings and multiplying factors).
     #[arg(long, value_enum, default_value = "seat")]
@@ -88,14 +89,28 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     use uam_comfort::iso2631::rating::{Method, RatingOptions, rate_record};
     use uam_comfort::iso2631::signal_csv::{CsvOptions, read_accel_csv, unit_warnings};
 
-    let file = std::fs::File::open(&args.file)
-        .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
     let csv_options = CsvOptions {
         in_g: args.in_g,
         ..Default::default()
     };
-    let record = read_accel_csv(std::io::BufReader::new(file), &csv_options)
-        .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
+    let is_uff = uam_comfort::import::inspect::Format::of_name(&args.file.display().to_string())
+        == Some(uam_comfort::import::inspect::Format::Uff);
+    let record = if is_uff {
+        // A universal file's dataset 58 time responses, like the CSV's columns.
+        let uff = crate::import::read_uff(&args.file)?;
+        let mut r = uam_comfort::import::uff::accel_record(&uff).map_err(|e| UserError(e.to_string()))?;
+        if args.in_g {
+            for a in r.axes.iter_mut().flatten() {
+                a.iter_mut().for_each(|x| *x *= uam_comfort::iso2631::comfort::STANDARD_GRAVITY_M_S2);
+            }
+        }
+        r
+    } else {
+        let file = std::fs::File::open(&args.file)
+            .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?;
+        read_accel_csv(std::io::BufReader::new(file), &csv_options)
+            .map_err(|e| UserError(format!("{}: {e}", args.file.display())))?
+    };
     for w in unit_warnings(&record, &csv_options) {
         crate::scenario::warn(format!("warning: {}: {w}", args.file.display()));
     }

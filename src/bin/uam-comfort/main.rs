@@ -6,6 +6,8 @@ mod analyses;
 #[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
+mod import;
+#[cfg(not(target_arch = "wasm32"))]
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod options;
@@ -59,6 +61,10 @@ enum Command {
     SeatMap(studies::SeatMapArgs),
     /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
     VibratoryLoads(studies::VibratoryLoadsArgs),
+    /// What NASTRAN (.f06, .pch, .bdf) and universal (.unv) files hold: grids, modes, mass.
+    Inspect(import::InspectArgs),
+    /// A component entry from a NASTRAN run or a universal file (`import nastran`, `import uff`).
+    Import(import::ImportArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -91,6 +97,8 @@ fn main() -> std::process::ExitCode {
         Command::BladePassage(args) => studies::blade_passage_cmd(&args),
         Command::SeatMap(args) => studies::seat_map_cmd(&args),
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
+        Command::Inspect(args) => import::inspect_cmd(&args),
+        Command::Import(args) => import::import_cmd(&args),
     };
     match result {
         Ok(text) => {

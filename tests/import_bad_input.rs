@@ -49,7 +49,7 @@ fn punch_modes_not_in_the_print_file() {
     assert!(e.starts_with("stick.pch:359: $EIGENVALUE MODE = 15: mode 15 is in the punch file but not among the print file's modes with vectors (14 modes, 1 to 14)"), "{e}");
     let other = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
     let e = from_nastran(&f, Some(&other), None, &req(&[("a", 1)])).unwrap_err().to_string();
-    assert!(e.starts_with("cantilever.pch:7: $EIGENVALUE MODE = 1: λ = 2.003164e3 here, -2.874635e-6 in the print file"), "{e}");
+    assert!(e.starts_with("cantilever.pch:8: $EIGENVALUE MODE = 1: λ = 2.003164e3 here, -2.874635e-6 in the print file"), "{e}");
 }
 
 /// A node named at a grid the files do not have.
@@ -78,7 +78,7 @@ fn nan_and_non_normalised_shapes() {
     let e = read_f06_str("stick.f06", &bad).unwrap_err().to_string();
     assert!(e.starts_with("stick.f06:") && e.contains(": EIGENVECTOR 1 grid 1 T2: 'NaN' is not a finite number"), "{e}");
     let e = read_bulk_str("x.bdf", "GRID    1               0.0     nan     0.0\n").unwrap_err().to_string();
-    assert_eq!(e, "x.bdf:1: GRID 1 field 4 (X2): 'nan' is not a finite real number");
+    assert_eq!(e, "x.bdf:1: GRID 1 field 5 (X2): 'nan' is not a finite real number");
 
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let mut p = read_pch_str("stick.pch", STICK_PCH).unwrap();

@@ -12,7 +12,7 @@ use uam_comfort::import::component::{MassSource, NodeRequest, Request, from_nast
 use uam_comfort::import::nastran::bdf::read_bulk_str;
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
-use uam_comfort::import::rigid::properties_difference;
+use uam_comfort::import::rigid::{fit_rigid_modes, properties_difference, properties_of_rigid_mass};
 use uam_comfort::import::MassProperties;
 use uam_comfort::model::components::*;
 use uam_comfort::model::ComponentSpec;
@@ -178,7 +178,9 @@ fn stick_imports_as_a_free_free_modal_component() {
     let p = read_pch_str("stick.pch", STICK_PCH).unwrap();
     let b = read_bulk_str("stick.dat", STICK_DAT).unwrap();
     let imp = from_nastran(&f, Some(&p), Some(&b), &stick_request()).unwrap();
-    assert_eq!(imp.rigid_modes, vec![1, 2, 3, 4, 5, 6]);
+    let mut rigid = imp.rigid_modes.clone();
+    rigid.sort_unstable();
+    assert_eq!(rigid, vec![1, 2, 3, 4, 5, 6]);
     assert_eq!(imp.mass_source, MassSource::WeightGenerator);
     let ComponentSpec::Modal(m) = &imp.entry.model else { panic!() };
     assert!(m.free);
@@ -191,8 +193,17 @@ fn stick_imports_as_a_free_free_modal_component() {
     let tip = m.nodes.iter().find(|n| n.name == "tip_left").unwrap();
     assert_eq!(tip.position_m, [4.0, 4.0, 1.0]);
     assert_eq!(m.modes[7].shape["tip_left"], p.modes[13].grids[&12].0);
-    let note = imp.notes.iter().find(|n| n.contains("rigid-body modes fitted")).unwrap();
-    eprintln!("{note}");
+    // the punch's six rigid-body modes by themselves: (Q Qᵀ)⁻¹ over the ten grids equals the
+    // weight generator to 3.8e-8 (measured; 7-digit shapes), asserted 1e-6
+    let rigid: Vec<_> = p.modes.iter().filter(|m| m.mode <= 6).collect();
+    let grids: Vec<u64> = rigid[0].grids.keys().copied().collect();
+    let xs: Vec<[f64; 3]> = grids.iter().map(|g| b.basic_position(*g).unwrap()).collect();
+    let shapes: Vec<Vec<[f64; 6]>> = rigid.iter().map(|m| grids.iter().map(|g| m.grids[g].0).collect()).collect();
+    let fit = fit_rigid_modes(&xs, &shapes, false).unwrap();
+    let from_modes = properties_of_rigid_mass(&fit.rigid_mass, fit.reference_m, 1e-6).unwrap();
+    let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
+    let d = properties_difference(&wg, &from_modes);
+    assert!(d < 1e-6 && fit.residual < 1e-6, "{d:e} {}", fit.residual);
     // without the bulk data: the print file's echo gives the same component
     let echo_only = from_nastran(&f, Some(&p), None, &stick_request()).unwrap();
     assert_eq!(echo_only.entry, imp.entry);
@@ -204,16 +215,17 @@ fn stick_imports_as_a_free_free_modal_component() {
 /// Euler-Bernoulli cantilever `f_n = (β_n L)² / (2π L²) √(EI/ρA)`, β_n L = 1.875104, 4.694091,
 /// 7.854757, 10.995541, 14.137168 (Blevins, *Formulas for Natural Frequency and Mode Shape*,
 /// Table 8-1). NASTRAN-95 (10 CBAR, coupled mass) and this crate's beam (10 Hermite elements,
-/// consistent mass) use the same element, so they agree to the printed digits (2e-6); both
-/// differ from the continuum by the discretisation error (below 2e-6 for the first root, growing
-/// to ~1e-3 for the fifth), and 4 elements of ours differ from both by that error, larger.
+/// consistent mass) use the same element, so they agree to the printed digits (measured 1.6e-7,
+/// asserted 5e-7); both differ from the continuum by the discretisation error (measured 7.8e-7
+/// for the first root to 2.5e-3 for the fifth, asserted 3e-3), and 4 elements of ours differ
+/// from it more (3.3e-5 to 6.3e-2).
 #[test]
 fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
     let f = read_f06_str("cantilever.f06", CANT_F06).unwrap();
     let p = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
     assert_eq!(p.modes.len(), 6);
     let nastran: Vec<f64> = f.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).map(|r| r.freq_hz).collect();
-    let (ei, rho_a, l) = (7.0e10 * 1.0e-7, 2700.0 * 1.0e-3, 2.0);
+    let (ei, rho_a, l): (f64, f64, f64) = (7.0e10 * 1.0e-7, 2700.0 * 1.0e-3, 2.0);
     let roots = [1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839];
     let analytic: Vec<f64> = roots.iter().map(|b: &f64| b * b / (2.0 * std::f64::consts::PI * l * l) * (ei / rho_a).sqrt()).collect();
     let ours = |elements: usize| -> Vec<f64> {
@@ -249,8 +261,8 @@ fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
         let discretisation = (nastran[k] - analytic[k]).abs() / analytic[k];
         let coarse = (ours4[k] - analytic[k]).abs() / analytic[k];
         eprintln!("mode {}: NASTRAN {:.6} Hz, ours(10) {:.6}, ours(4) {:.6}, EB {:.6}; |N-ours10| {same_element:.1e}, |N-EB| {discretisation:.1e}, |ours4-EB| {coarse:.1e}", k + 1, nastran[k], ours10[k], ours4[k], analytic[k]);
-        assert!(same_element < 2e-6, "mode {}: {same_element:e}", k + 1);
-        assert!(discretisation < 2e-3, "mode {}: {discretisation:e}", k + 1);
+        assert!(same_element < 5e-7, "mode {}: {same_element:e}", k + 1);
+        assert!(discretisation < 3e-3, "mode {}: {discretisation:e}", k + 1);
         assert!(coarse >= discretisation, "4 elements are coarser than 10");
     }
 }

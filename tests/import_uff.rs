@@ -56,8 +56,7 @@ fn datasets_164_2411_55_read_to_six_digits() {
 
 /// The rigid-body mass `(Q Qᵀ)⁻¹` of the six mass-normalised rigid-body modes (six digits)
 /// against NASTRAN's own grid-point weight generator: an independent computation of the same
-/// mass properties. Measured agreement ~1e-5; asserted 1e-4 (6-digit shapes, and the Givens
-/// rigid-body vectors carry round-off of λ ~ 1e-5 against elastic λ ~ 1e2).
+/// mass properties. Measured agreement 1.75e-6, asserted 1e-5 (6-digit shapes).
 #[test]
 fn rigid_mass_from_rigid_modes_equals_the_weight_generator() {
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
@@ -66,8 +65,8 @@ fn rigid_mass_from_rigid_modes_equals_the_weight_generator() {
     let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
     let d = properties_difference(&wg, &props);
     eprintln!("(Q Qᵀ)⁻¹ vs weight generator: {d:.2e} (fit residual {residual:.1e}); m = {} vs {}", props.mass_kg, wg.mass_kg);
-    assert!(d < 1e-4, "{d:e}");
-    assert!(residual < 1e-4);
+    assert!(d < 1e-5, "{d:e}");
+    assert!(residual < 1e-5);
 }
 
 /// `import uff`: the six rigid-body modes become the rigid-body description, the eight elastic

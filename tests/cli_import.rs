@@ -73,7 +73,8 @@ const PAPER_NODES: [&str; 6] = ["--node", "wing_attach_left=11", "--node", "wing
 /// of the airframe it validates and gives a report.
 #[test]
 fn import_nastran_entry_goes_into_the_paper_scenario() {
-    let mut args = vec!["import", "nastran", "--f06", &fixture("nastran/stick.f06")];
+    let f06 = fixture("nastran/stick.f06");
+    let mut args = vec!["import", "nastran", "--f06", &f06];
     let pch = fixture("nastran/stick.pch");
     let bdf = fixture("nastran/stick.dat");
     args.extend(["--pch", &pch, "--bdf", &bdf]);

@@ -66,10 +66,12 @@ pub fn properties_of_rigid_mass(
     }
     let d = [d_abs[0] - p[0], d_abs[1] - p[1], d_abs[2] - p[2]];
     let s = crate::dynamics::linalg::skew(d);
-    let scale = m * (d.iter().map(|x| x * x).sum::<f64>().sqrt() + 1e-300);
+    // Lengths against the radius of gyration about P, sqrt(tr(M_rot) / m).
+    let gyration = ((r[(3, 3)] + r[(4, 4)] + r[(5, 5)]).abs() / m).sqrt();
+    let scale = m * gyration;
     for i in 0..3 {
         for j in 0..3 {
-            if (r[(3 + i, j)] - m * s[i][j]).abs() > tol * scale.max(tol * m) {
+            if (r[(3 + i, j)] - m * s[i][j]).abs() > tol * scale {
                 return Err(format!(
                     "coupling block is not m[d]× (entry ({}, {}))",
                     4 + i,

@@ -16,14 +16,23 @@ fn fixture(p: &str) -> String {
 
 fn run(args: &[&str]) -> (bool, String, String) {
     let o = bin().args(args).output().unwrap();
-    (o.status.success(), String::from_utf8_lossy(&o.stdout).into_owned(), String::from_utf8_lossy(&o.stderr).into_owned())
+    (
+        o.status.success(),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
 }
 
 /// `inspect --json`: `grids`, `modes` with `frequency_hz` and `generalized_mass`, `mass_kg`,
 /// `cg_m`, `inertia_kg_m2` (the weight generator's, tensor convention).
 #[test]
 fn inspect_json_contract() {
-    let (ok, out, err) = run(&["inspect", &fixture("nastran/stick.f06"), &fixture("nastran/stick.pch"), "--json"]);
+    let (ok, out, err) = run(&[
+        "inspect",
+        &fixture("nastran/stick.f06"),
+        &fixture("nastran/stick.pch"),
+        "--json",
+    ]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["grids"], 10);
@@ -54,20 +63,34 @@ fn temp_file(name: &str, contents: &str) -> PathBuf {
 /// The paper scenario with its airframe replaced by `entry` (same component name, the paper's
 /// attachment node names), reported by the CLI.
 fn report_with_airframe(entry: &str, tag: &str) {
-    let paper = std::fs::read_to_string(format!("{}/assets/scenarios/paper-uam.json", env!("CARGO_MANIFEST_DIR"))).unwrap();
+    let paper = std::fs::read_to_string(format!(
+        "{}/assets/scenarios/paper-uam.json",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
     let mut scenario: serde_json::Value = serde_json::from_str(&paper).unwrap();
     let entry: serde_json::Value = serde_json::from_str(entry).unwrap();
     let comps = scenario["components"].as_array_mut().unwrap();
     let slot = comps.iter_mut().find(|c| c["name"] == "airframe").unwrap();
     *slot = entry;
-    let path = temp_file(&format!("paper-with-{tag}.json"), &serde_json::to_string(&scenario).unwrap());
+    let path = temp_file(
+        &format!("paper-with-{tag}.json"),
+        &serde_json::to_string(&scenario).unwrap(),
+    );
     let (ok, out, err) = run(&["report", path.to_str().unwrap(), "--json"]);
     assert!(ok, "{err}");
     let r: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert!(r.is_object());
 }
 
-const PAPER_NODES: [&str; 6] = ["--node", "wing_attach_left=11", "--node", "wing_attach_right=21", "--node", "pilot_floor=2"];
+const PAPER_NODES: [&str; 6] = [
+    "--node",
+    "wing_attach_left=11",
+    "--node",
+    "wing_attach_right=21",
+    "--node",
+    "pilot_floor=2",
+];
 
 /// `import nastran … --json` prints one component entry; pasted into the paper scenario in place
 /// of the airframe it validates and gives a report.
@@ -104,9 +127,19 @@ fn import_uff_entry_goes_into_the_paper_scenario() {
 /// Bad input through the CLI: exit code 2, one `error:` line naming file, line and field.
 #[test]
 fn cli_errors_name_file_line_field() {
-    let (ok, _, err) = run(&["import", "uff", &fixture("uff/stick.unv"), "--node", "hub=99", "--json"]);
+    let (ok, _, err) = run(&[
+        "import",
+        "uff",
+        &fixture("uff/stick.unv"),
+        "--node",
+        "hub=99",
+        "--json",
+    ]);
     assert!(!ok);
-    assert!(err.contains("stick.unv: --node hub=99: node 99 is not in the mode shapes"), "{err}");
+    assert!(
+        err.contains("stick.unv: --node hub=99: node 99 is not in the mode shapes"),
+        "{err}"
+    );
     let (ok, _, err) = run(&["inspect", &fixture("nastran/run.py")]);
     assert!(!ok);
     assert!(err.contains("unknown format"), "{err}");

@@ -16,13 +16,23 @@ const STICK_UNV: &str = include_str!("fixtures/uff/stick.unv");
 const REC58: &str = include_str!("fixtures/uff/record58.unv");
 
 fn lines_without(text: &str, drop: impl Fn(usize) -> bool) -> String {
-    text.lines().enumerate().filter(|(i, _)| !drop(i + 1)).map(|(_, l)| format!("{l}\n")).collect()
+    text.lines()
+        .enumerate()
+        .filter(|(i, _)| !drop(i + 1))
+        .map(|(_, l)| format!("{l}\n"))
+        .collect()
 }
 
 fn req(nodes: &[(&str, u64)]) -> Request {
     Request {
         name: "airframe".into(),
-        nodes: nodes.iter().map(|(n, g)| NodeRequest { name: (*n).into(), id: *g }).collect(),
+        nodes: nodes
+            .iter()
+            .map(|(n, g)| NodeRequest {
+                name: (*n).into(),
+                id: *g,
+            })
+            .collect(),
         mass: None,
     }
 }
@@ -32,7 +42,10 @@ fn req(nodes: &[(&str, u64)]) -> Request {
 fn truncated_punch() {
     let cut = lines_without(STICK_PCH, |n| n >= 379);
     let e = read_pch_str("stick.pch", &cut).unwrap_err().to_string();
-    assert_eq!(e, "stick.pch:378: mode 14 grid 22 R1 R2 R3: truncated: the file ends before this grid's -CONT- card");
+    assert_eq!(
+        e,
+        "stick.pch:378: mode 14 grid 22 R1 R2 R3: truncated: the file ends before this grid's -CONT- card"
+    );
     let cut = lines_without(STICK_PCH, |n| n >= 364);
     let e = read_pch_str("stick.pch", &cut).unwrap_err().to_string();
     assert!(e.starts_with("stick.pch:359: $EIGENVALUE MODE = 14: truncated or inconsistent: 2 grids punched, mode 1 has 10"), "{e}");
@@ -45,10 +58,14 @@ fn punch_modes_not_in_the_print_file() {
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let renumbered = STICK_PCH.replace("MODE =    14", "MODE =    15");
     let p = read_pch_str("stick.pch", &renumbered).unwrap();
-    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)])).unwrap_err().to_string();
+    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)]))
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("stick.pch:359: $EIGENVALUE MODE = 15: mode 15 is in the punch file but not among the print file's modes with vectors (14 modes, 1 to 14)"), "{e}");
     let other = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
-    let e = from_nastran(&f, Some(&other), None, &req(&[("a", 1)])).unwrap_err().to_string();
+    let e = from_nastran(&f, Some(&other), None, &req(&[("a", 1)]))
+        .unwrap_err()
+        .to_string();
     assert!(e.starts_with("cantilever.pch:8: $EIGENVALUE MODE = 1: λ = 2.003164e3 here, -2.874635e-6 in the print file"), "{e}");
 }
 
@@ -57,13 +74,24 @@ fn punch_modes_not_in_the_print_file() {
 fn named_grid_not_in_the_file() {
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let p = read_pch_str("stick.pch", STICK_PCH).unwrap();
-    let e = from_nastran(&f, Some(&p), None, &req(&[("hub", 999)])).unwrap_err().to_string();
-    assert_eq!(e, "stick.pch: --node hub=999: grid 999 is not in the mode shapes (10 grids, 1 to 22)");
+    let e = from_nastran(&f, Some(&p), None, &req(&[("hub", 999)]))
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "stick.pch: --node hub=999: grid 999 is not in the mode shapes (10 grids, 1 to 22)"
+    );
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
     let e = from_uff(&u, &req(&[("hub", 7)])).unwrap_err().to_string();
-    assert_eq!(e, "stick.unv: --node hub=7: node 7 is not in the mode shapes (10 grids, 1 to 22)");
+    assert_eq!(
+        e,
+        "stick.unv: --node hub=7: node 7 is not in the mode shapes (10 grids, 1 to 22)"
+    );
     let b = read_bulk_str("x.bdf", "GRID,1,,0.,0.,0.\n").unwrap();
-    assert_eq!(b.basic_position(2).unwrap_err().to_string(), "x.bdf: GRID 2: no such grid in the bulk data (1 grids)");
+    assert_eq!(
+        b.basic_position(2).unwrap_err().to_string(),
+        "x.bdf: GRID 2: no such grid in the bulk data (1 grids)"
+    );
 }
 
 /// NaN in a punch value, in a printed vector and in a bulk data field; rigid-body modes that are
@@ -73,12 +101,24 @@ fn named_grid_not_in_the_file() {
 fn nan_and_non_normalised_shapes() {
     let bad = STICK_PCH.replacen("1.272472E-02", "         NaN", 1);
     let e = read_pch_str("stick.pch", &bad).unwrap_err().to_string();
-    assert_eq!(e, "stick.pch:9: mode 1 grid 1 T2: 'NaN' is not a finite number");
+    assert_eq!(
+        e,
+        "stick.pch:9: mode 1 grid 1 T2: 'NaN' is not a finite number"
+    );
     let bad = STICK_F06.replacen("1.272472E-02", "         NaN", 1);
     let e = read_f06_str("stick.f06", &bad).unwrap_err().to_string();
-    assert!(e.starts_with("stick.f06:") && e.contains(": EIGENVECTOR 1 grid 1 T2: 'NaN' is not a finite number"), "{e}");
-    let e = read_bulk_str("x.bdf", "GRID    1               0.0     nan     0.0\n").unwrap_err().to_string();
-    assert_eq!(e, "x.bdf:1: GRID 1 field 5 (X2): 'nan' is not a finite real number");
+    assert!(
+        e.starts_with("stick.f06:")
+            && e.contains(": EIGENVECTOR 1 grid 1 T2: 'NaN' is not a finite number"),
+        "{e}"
+    );
+    let e = read_bulk_str("x.bdf", "GRID    1               0.0     nan     0.0\n")
+        .unwrap_err()
+        .to_string();
+    assert_eq!(
+        e,
+        "x.bdf:1: GRID 1 field 5 (X2): 'nan' is not a finite real number"
+    );
 
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let mut p = read_pch_str("stick.pch", STICK_PCH).unwrap();
@@ -91,16 +131,35 @@ fn nan_and_non_normalised_shapes() {
     // weight generator alone
     let mut f_no_vectors = f.clone();
     f_no_vectors.vectors.clear();
-    let e = from_nastran(&f_no_vectors, Some(&p), None, &req(&[("a", 1)])).unwrap_err().to_string();
-    assert!(e.starts_with("stick.f06: rigid-body modes: their mass properties (Q Qᵀ)⁻¹ (m = 8.7727"), "{e}");
+    let e = from_nastran(&f_no_vectors, Some(&p), None, &req(&[("a", 1)]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("stick.f06: rigid-body modes: their mass properties (Q Qᵀ)⁻¹ (m = 8.7727"),
+        "{e}"
+    );
     assert!(e.contains("the shapes are not mass-normalised"), "{e}");
-    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)])).unwrap_err().to_string();
-    assert!(e.starts_with("stick.pch:9: mode 1 grid 1 T1: -8.49923") && e.contains("here, -7.726579e-3 in the print file"), "{e}");
+    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)]))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("stick.pch:9: mode 1 grid 1 T1: -8.49923")
+            && e.contains("here, -7.726579e-3 in the print file"),
+        "{e}"
+    );
 
-    let no_mass = STICK_UNV.replacen("  1.85203e+00  1.00000e+00", "  1.85203e+00  0.00000e+00", 1);
+    let no_mass = STICK_UNV.replacen(
+        "  1.85203e+00  1.00000e+00",
+        "  1.85203e+00  0.00000e+00",
+        1,
+    );
     let u = read_uff_str("stick.unv", &no_mass).unwrap();
     let e = from_uff(&u, &req(&[("a", 1)])).unwrap_err().to_string();
-    assert!(e.starts_with("stick.unv:") && e.contains("mode 7 generalized mass: 0: the shape's scaling is unknown"), "{e}");
+    assert!(
+        e.starts_with("stick.unv:")
+            && e.contains("mode 7 generalized mass: 0: the shape's scaling is unknown"),
+        "{e}"
+    );
 }
 
 /// A dataset 55 value record one value short, a dataset 2411 coordinate record short, a dataset
@@ -113,14 +172,30 @@ fn uff_records_of_the_wrong_length() {
         1,
     );
     let e = read_uff_str("stick.unv", &bad).unwrap_err().to_string();
-    assert_eq!(e, "stick.unv:41: dataset 55 mode 1 node 1 record 10: expected 6 values, got 5");
-    let bad = STICK_UNV.replacen("   8.0000000000000000e+00   0.0000000000000000e+00   2.9999999999999999e-01", "   8.0000000000000000e+00   0.0000000000000000e+00", 1);
+    assert_eq!(
+        e,
+        "stick.unv:41: dataset 55 mode 1 node 1 record 10: expected 6 values, got 5"
+    );
+    let bad = STICK_UNV.replacen(
+        "   8.0000000000000000e+00   0.0000000000000000e+00   2.9999999999999999e-01",
+        "   8.0000000000000000e+00   0.0000000000000000e+00",
+        1,
+    );
     let e = read_uff_str("stick.unv", &bad).unwrap_err().to_string();
-    assert!(e.ends_with("dataset 2411 node 5 record 2: expected 3 finite coordinates"), "{e}");
+    assert!(
+        e.ends_with("dataset 2411 node 5 record 2: expected 3 finite coordinates"),
+        "{e}"
+    );
     let bad = lines_without(REC58, |n| n == 100);
     let e = read_uff_str("record58.unv", &bad).unwrap_err().to_string();
-    assert_eq!(e, "record58.unv:269: dataset 58 record 12 (data): record 7 says 1024 points (1024 values), the data has 1020 values");
+    assert_eq!(
+        e,
+        "record58.unv:269: dataset 58 record 12 (data): record 7 says 1024 points (1024 values), the data has 1020 values"
+    );
     let bad = lines_without(REC58, |n| n >= 300);
     let e = read_uff_str("record58.unv", &bad).unwrap_err().to_string();
-    assert_eq!(e, "record58.unv:272: dataset 58: truncated: the file ends before the dataset's closing -1");
+    assert_eq!(
+        e,
+        "record58.unv:272: dataset 58: truncated: the file ends before the dataset's closing -1"
+    );
 }

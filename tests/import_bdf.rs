@@ -15,7 +15,14 @@ fn oracle() -> Vec<(u64, [f64; 3])> {
         .skip(1)
         .map(|l| {
             let f: Vec<&str> = l.split(',').collect();
-            (f[0].parse().unwrap(), [f[1].parse().unwrap(), f[2].parse().unwrap(), f[3].parse().unwrap()])
+            (
+                f[0].parse().unwrap(),
+                [
+                    f[1].parse().unwrap(),
+                    f[2].parse().unwrap(),
+                    f[3].parse().unwrap(),
+                ],
+            )
         })
         .collect()
 }
@@ -32,7 +39,10 @@ fn large_and_free_field_positions_equal_pynastrans() {
             let got = b.basic_position(id).unwrap();
             for k in 0..3 {
                 let tol = 1e-12 * want[k].abs().max(1.0);
-                assert!((got[k] - want[k]).abs() <= tol, "{name} grid {id}: {got:?} vs {want:?}");
+                assert!(
+                    (got[k] - want[k]).abs() <= tol,
+                    "{name} grid {id}: {got:?} vs {want:?}"
+                );
             }
         }
     }
@@ -50,7 +60,10 @@ fn displacement_system_of_a_grid() {
             assert!((r[i][j] - want[i][j]).abs() < 1e-15, "{r:?}");
         }
     }
-    assert_eq!(b.basic_from_displacement(1).unwrap(), [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]);
+    assert_eq!(
+        b.basic_from_displacement(1).unwrap(),
+        [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    );
 }
 
 /// Small field with a `+` continuation and an implicit-exponent real (MSC QRG "Format of Bulk

@@ -8,14 +8,18 @@ use std::collections::BTreeMap;
 
 use uam_comfort::dynamics::beam::build_beam;
 use uam_comfort::dynamics::linalg::undamped_frequencies_hz;
-use uam_comfort::import::component::{MassSource, NodeRequest, Request, from_nastran, weight_generator_properties};
+use uam_comfort::import::MassProperties;
+use uam_comfort::import::component::{
+    MassSource, NodeRequest, Request, from_nastran, weight_generator_properties,
+};
 use uam_comfort::import::nastran::bdf::read_bulk_str;
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
-use uam_comfort::import::rigid::{fit_rigid_modes, properties_difference, properties_of_rigid_mass};
-use uam_comfort::import::MassProperties;
-use uam_comfort::model::components::*;
+use uam_comfort::import::rigid::{
+    fit_rigid_modes, properties_difference, properties_of_rigid_mass,
+};
 use uam_comfort::model::ComponentSpec;
+use uam_comfort::model::components::*;
 
 const STICK_F06: &str = include_str!("fixtures/nastran/stick.f06");
 const STICK_PCH: &str = include_str!("fixtures/nastran/stick.pch");
@@ -66,10 +70,20 @@ fn stick_by_hand() -> MassProperties {
         }
     }
     // (a, b, ρA kg/m): PBAR 1 A = 5e-3, PBAR 2 A = 2e-3, ρ = 2700.
-    let bars = [(1, 2, 13.5), (2, 3, 13.5), (3, 4, 13.5), (4, 5, 13.5), (10, 11, 5.4), (11, 12, 5.4), (10, 21, 5.4), (21, 22, 5.4)];
+    let bars = [
+        (1, 2, 13.5),
+        (2, 3, 13.5),
+        (3, 4, 13.5),
+        (4, 5, 13.5),
+        (10, 11, 5.4),
+        (11, 12, 5.4),
+        (10, 21, 5.4),
+        (21, 22, 5.4),
+    ];
     for (a, b, mu) in bars {
         let (xa, xb) = (g[&a], g[&b]);
-        let l = ((xb[0] - xa[0]).powi(2) + (xb[1] - xa[1]).powi(2) + (xb[2] - xa[2]).powi(2)).sqrt();
+        let l =
+            ((xb[0] - xa[0]).powi(2) + (xb[1] - xa[1]).powi(2) + (xb[2] - xa[2]).powi(2)).sqrt();
         points.push((mu * l / 2.0, xa));
         points.push((mu * l / 2.0, xb));
     }
@@ -90,7 +104,11 @@ fn stick_by_hand() -> MassProperties {
             }
         }
     }
-    MassProperties { mass_kg: m, cg_m: cg, inertia_kg_m2: inertia }
+    MassProperties {
+        mass_kg: m,
+        cg_m: cg,
+        inertia_kg_m2: inertia,
+    }
 }
 
 /// The REAL EIGENVALUES table of a Givens run prints all 54 roots but vectors only for 14
@@ -100,19 +118,45 @@ fn stick_by_hand() -> MassProperties {
 fn f06_eigenvalue_table_as_printed() {
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     assert_eq!(f.eigenvalues.len(), 54);
-    let with_vectors: Vec<_> = f.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).collect();
+    let with_vectors: Vec<_> = f
+        .eigenvalues
+        .iter()
+        .filter(|r| r.generalized_mass != 0.0)
+        .collect();
     assert_eq!(with_vectors.len(), 14);
     let r1 = &f.eigenvalues[0];
-    assert_eq!((r1.mode, r1.eigenvalue, r1.freq_hz), (1, -2.874635e-6, 2.698432e-4));
+    assert_eq!(
+        (r1.mode, r1.eigenvalue, r1.freq_hz),
+        (1, -2.874635e-6, 2.698432e-4)
+    );
     let r7 = &f.eigenvalues[6];
-    assert_eq!((r7.mode, r7.eigenvalue, r7.freq_hz, r7.generalized_mass, r7.generalized_stiffness), (7, 1.354113e2, 1.852028, 1.0, 1.354113e2));
+    assert_eq!(
+        (
+            r7.mode,
+            r7.eigenvalue,
+            r7.freq_hz,
+            r7.generalized_mass,
+            r7.generalized_stiffness
+        ),
+        (7, 1.354113e2, 1.852028, 1.0, 1.354113e2)
+    );
     // the table continues over the page break (row 48 on the next page)
     assert_eq!(f.eigenvalues[47].mode, 48);
     assert_eq!(f.eigenvalues[53].freq_hz, 3.450701e2);
     assert_eq!(f.vectors.len(), 14);
     let v14 = &f.vectors[&14];
     assert_eq!(v14.eigenvalue, Some(0.628345e4));
-    assert_eq!(v14.grids[&12].0, [7.879096e-4, 3.261049e-14, 2.280584e-2, 1.094084e-1, -8.647466e-3, -1.847227e-3]);
+    assert_eq!(
+        v14.grids[&12].0,
+        [
+            7.879096e-4,
+            3.261049e-14,
+            2.280584e-2,
+            1.094084e-1,
+            -8.647466e-3,
+            -1.847227e-3
+        ]
+    );
     // the sorted bulk data echo gives the grids
     let echo = f.echo.as_ref().unwrap();
     assert_eq!(echo.grids.len(), 10);
@@ -135,7 +179,10 @@ fn weight_generator_against_the_hand_sum() {
     let want = stick_by_hand();
     let d = properties_difference(&want, &got);
     assert!(d < 1e-7, "{d:e}: {got:?} vs {want:?}");
-    assert!(got.inertia_kg_m2[0][2] < 0.0, "positive-products tensor: I_xz = −Σ m Δx Δz");
+    assert!(
+        got.inertia_kg_m2[0][2] < 0.0,
+        "positive-products tensor: I_xz = −Σ m Δx Δz"
+    );
 }
 
 /// The punch file: NASTRAN-95 banner, E15.7 eigenvalues (negative for rigid-body modes),
@@ -147,12 +194,26 @@ fn punch_matches_the_print_file() {
     assert_eq!(p.modes.len(), 14);
     assert_eq!(p.grids.len(), 10);
     assert_eq!(p.modes[0].eigenvalue, -0.2874635e-5);
-    assert_eq!(p.modes[0].grids[&1].0, [-7.726579e-3, 1.272472e-2, -4.700148e-3, 7.639158e-3, 1.512918e-3, 3.440219e-3]);
+    assert_eq!(
+        p.modes[0].grids[&1].0,
+        [
+            -7.726579e-3,
+            1.272472e-2,
+            -4.700148e-3,
+            7.639158e-3,
+            1.512918e-3,
+            3.440219e-3
+        ]
+    );
     for m in &p.modes {
         let row = f.eigenvalues.iter().find(|r| r.mode == m.mode).unwrap();
         assert!((m.eigenvalue - row.eigenvalue).abs() <= 1e-6 * row.eigenvalue.abs() + 1e-12);
         for (g, (u, _)) in &m.grids {
-            assert_eq!(*u, f.vectors[&m.mode].grids[g].0, "mode {} grid {g}", m.mode);
+            assert_eq!(
+                *u, f.vectors[&m.mode].grids[g].0,
+                "mode {} grid {g}",
+                m.mode
+            );
         }
     }
 }
@@ -160,10 +221,19 @@ fn punch_matches_the_print_file() {
 fn stick_request() -> Request {
     Request {
         name: "airframe".into(),
-        nodes: [("nose", 1), ("wing_root", 10), ("tip_left", 12), ("tip_right", 22), ("tail", 5)]
-            .iter()
-            .map(|(n, g)| NodeRequest { name: (*n).into(), id: *g })
-            .collect(),
+        nodes: [
+            ("nose", 1),
+            ("wing_root", 10),
+            ("tip_left", 12),
+            ("tip_right", 22),
+            ("tail", 5),
+        ]
+        .iter()
+        .map(|(n, g)| NodeRequest {
+            name: (*n).into(),
+            id: *g,
+        })
+        .collect(),
         mass: None,
     }
 }
@@ -182,7 +252,9 @@ fn stick_imports_as_a_free_free_modal_component() {
     rigid.sort_unstable();
     assert_eq!(rigid, vec![1, 2, 3, 4, 5, 6]);
     assert_eq!(imp.mass_source, MassSource::WeightGenerator);
-    let ComponentSpec::Modal(m) = &imp.entry.model else { panic!() };
+    let ComponentSpec::Modal(m) = &imp.entry.model else {
+        panic!()
+    };
     assert!(m.free);
     let want = stick_by_hand();
     assert!((m.mass_kg - want.mass_kg).abs() < 1e-6 * want.mass_kg);
@@ -197,11 +269,18 @@ fn stick_imports_as_a_free_free_modal_component() {
     // weight generator to 3.8e-8 (measured; 7-digit shapes), asserted 1e-6
     let rigid: Vec<_> = p.modes.iter().filter(|m| m.mode <= 6).collect();
     let grids: Vec<u64> = rigid[0].grids.keys().copied().collect();
-    let xs: Vec<[f64; 3]> = grids.iter().map(|g| b.basic_position(*g).unwrap()).collect();
-    let shapes: Vec<Vec<[f64; 6]>> = rigid.iter().map(|m| grids.iter().map(|g| m.grids[g].0).collect()).collect();
+    let xs: Vec<[f64; 3]> = grids
+        .iter()
+        .map(|g| b.basic_position(*g).unwrap())
+        .collect();
+    let shapes: Vec<Vec<[f64; 6]>> = rigid
+        .iter()
+        .map(|m| grids.iter().map(|g| m.grids[g].0).collect())
+        .collect();
     let fit = fit_rigid_modes(&xs, &shapes, false).unwrap();
     let from_modes = properties_of_rigid_mass(&fit.rigid_mass, fit.reference_m, 1e-6).unwrap();
-    let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
+    let wg =
+        weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
     let d = properties_difference(&wg, &from_modes);
     assert!(d < 1e-6 && fit.residual < 1e-6, "{d:e} {}", fit.residual);
     // without the bulk data: the print file's echo gives the same component
@@ -224,15 +303,35 @@ fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
     let f = read_f06_str("cantilever.f06", CANT_F06).unwrap();
     let p = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
     assert_eq!(p.modes.len(), 6);
-    let nastran: Vec<f64> = f.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).map(|r| r.freq_hz).collect();
+    let nastran: Vec<f64> = f
+        .eigenvalues
+        .iter()
+        .filter(|r| r.generalized_mass != 0.0)
+        .map(|r| r.freq_hz)
+        .collect();
     let (ei, rho_a, l): (f64, f64, f64) = (7.0e10 * 1.0e-7, 2700.0 * 1.0e-3, 2.0);
-    let roots = [1.875104069, 4.694091133, 7.854757438, 10.99554073, 14.13716839];
-    let analytic: Vec<f64> = roots.iter().map(|b: &f64| b * b / (2.0 * std::f64::consts::PI * l * l) * (ei / rho_a).sqrt()).collect();
+    let roots = [
+        1.875104069,
+        4.694091133,
+        7.854757438,
+        10.99554073,
+        14.13716839,
+    ];
+    let analytic: Vec<f64> = roots
+        .iter()
+        .map(|b: &f64| b * b / (2.0 * std::f64::consts::PI * l * l) * (ei / rho_a).sqrt())
+        .collect();
     let ours = |elements: usize| -> Vec<f64> {
         let spec = BeamSpec {
             stations: vec![
-                StationSpec { name: "root".into(), position_m: [0.0; 3] },
-                StationSpec { name: "tip".into(), position_m: [l, 0.0, 0.0] },
+                StationSpec {
+                    name: "root".into(),
+                    position_m: [0.0; 3],
+                },
+                StationSpec {
+                    name: "tip".into(),
+                    position_m: [l, 0.0, 0.0],
+                },
             ],
             sections: vec![SectionSpec {
                 ea_n: 7.0e10 * 1.0e-3,
@@ -252,7 +351,14 @@ fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
         let fe = build_beam(&spec).unwrap();
         let all = undamped_frequencies_hz(fe.stiffness.as_ref(), fe.mass.as_ref()).unwrap();
         // the flap family: within 5 % of an analytic root
-        analytic.iter().map(|a| *all.iter().min_by(|x, y| ((*x - a).abs()).total_cmp(&(*y - a).abs())).unwrap()).collect()
+        analytic
+            .iter()
+            .map(|a| {
+                *all.iter()
+                    .min_by(|x, y| ((*x - a).abs()).total_cmp(&(*y - a).abs()))
+                    .unwrap()
+            })
+            .collect()
     };
     let ours10 = ours(10);
     let ours4 = ours(4);
@@ -260,9 +366,81 @@ fn cantilever_nastran_vs_our_beam_vs_euler_bernoulli() {
         let same_element = (nastran[k] - ours10[k]).abs() / nastran[k];
         let discretisation = (nastran[k] - analytic[k]).abs() / analytic[k];
         let coarse = (ours4[k] - analytic[k]).abs() / analytic[k];
-        eprintln!("mode {}: NASTRAN {:.6} Hz, ours(10) {:.6}, ours(4) {:.6}, EB {:.6}; |N-ours10| {same_element:.1e}, |N-EB| {discretisation:.1e}, |ours4-EB| {coarse:.1e}", k + 1, nastran[k], ours10[k], ours4[k], analytic[k]);
+        eprintln!(
+            "mode {}: NASTRAN {:.6} Hz, ours(10) {:.6}, ours(4) {:.6}, EB {:.6}; |N-ours10| {same_element:.1e}, |N-EB| {discretisation:.1e}, |ours4-EB| {coarse:.1e}",
+            k + 1,
+            nastran[k],
+            ours10[k],
+            ours4[k],
+            analytic[k]
+        );
         assert!(same_element < 5e-7, "mode {}: {same_element:e}", k + 1);
         assert!(discretisation < 3e-3, "mode {}: {discretisation:e}", k + 1);
         assert!(coarse >= discretisation, "4 elements are coarser than 10");
     }
+}
+
+/// MSC/NX layout (MSC Nastran Reference Manual output descriptions; written here by hand, there is
+/// no MSC run on this machine): λ `1.1671004E+04` in the punch, the eigenvector header split over
+/// `EIGENVALUE =` and `CYCLES =` lines, `RADIANS`/`CYCLES` table columns.
+#[test]
+fn msc_style_print_and_punch() {
+    let f06 = "\
+1    MSC STYLE                                                     JANUARY   1, 2026  MSC Nastran  1/ 1/26   PAGE     3
+0                                                                                                            SUBCASE 1
+                                              R E A L   E I G E N V A L U E S
+   MODE    EXTRACTION      EIGENVALUE            RADIANS             CYCLES            GENERALIZED         GENERALIZED
+    NO.       ORDER                                                                       MASS              STIFFNESS
+        1         1        1.167100E+04        1.080324E+02        1.719389E+01        2.000000E+00        2.334200E+04
+1    MSC STYLE                                                     JANUARY   1, 2026  MSC Nastran  1/ 1/26   PAGE     4
+0                                                                                                            SUBCASE 1
+      EIGENVALUE =  1.167100E+04
+          CYCLES =  1.719389E+01         R E A L   E I G E N V E C T O R   N O .          1
+ 
+      POINT ID.   TYPE          T1             T2             T3             R1             R2             R3
+0            1      G      1.000000E+00   0.0            0.0            0.0            0.0            2.500000E-01
+             2      S      3.000000E+00
+";
+    let pch = "\
+$TITLE   = MSC STYLE                                                           1
+$SUBTITLE=                                                                     2
+$LABEL   =                                                                     3
+$EIGENVECTOR                                                                   4
+$REAL OUTPUT                                                                   5
+$SUBCASE ID =           1                                                      6
+$EIGENVALUE =  1.1671004E+04  MODE =     1                                     7
+         1       G      1.000000E+00      0.000000E+00      0.000000E+00       8
+-CONT-                  0.000000E+00      0.000000E+00      2.500000E-01       9
+         2       S      3.000000E+00                                          10
+";
+    let f = read_f06_str("msc.f06", f06).unwrap();
+    assert_eq!(f.eigenvalues.len(), 1);
+    assert_eq!(
+        (f.eigenvalues[0].freq_hz, f.eigenvalues[0].generalized_mass),
+        (1.719389e1, 2.0)
+    );
+    assert_eq!(f.vectors[&1].eigenvalue, Some(1.1671e4));
+    assert_eq!(f.vectors[&1].grids[&1].0, [1.0, 0.0, 0.0, 0.0, 0.0, 0.25]);
+    assert_eq!(f.vectors[&1].rows, 1, "the scalar point is skipped");
+    let p = read_pch_str("msc.pch", pch).unwrap();
+    assert_eq!((p.modes[0].mode, p.modes[0].eigenvalue), (1, 1.1671004e4));
+    assert_eq!(p.modes[0].grids[&1].0, [1.0, 0.0, 0.0, 0.0, 0.0, 0.25]);
+}
+
+/// The streaming driver (`BufRead`, one line at a time) gives what the `&str` driver gives.
+#[test]
+fn streaming_reader_equals_the_string_reader() {
+    use uam_comfort::import::lines::feed_reader;
+    use uam_comfort::import::nastran::f06::F06Reader;
+    let mut r = F06Reader::new("stick.f06");
+    feed_reader(
+        &mut r,
+        "stick.f06",
+        std::io::BufReader::new(STICK_F06.as_bytes()),
+    )
+    .unwrap();
+    assert_eq!(
+        r.finish().unwrap(),
+        read_f06_str("stick.f06", STICK_F06).unwrap()
+    );
 }

@@ -3,7 +3,9 @@
 //! 58 (a time record and an FRF).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use uam_comfort::import::component::{MassSource, NodeRequest, Request, from_uff, rigid_mass_of_uff, weight_generator_properties};
+use uam_comfort::import::component::{
+    MassSource, NodeRequest, Request, from_uff, rigid_mass_of_uff, weight_generator_properties,
+};
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
 use uam_comfort::import::rigid::properties_difference;
@@ -39,10 +41,18 @@ fn datasets_164_2411_55_read_to_six_digits() {
         assert!((m.freq_hz - f).abs() <= SIX_DIGITS * f, "mode {}", m.mode);
         assert_eq!(m.modal_mass, 1.0);
         assert_eq!(m.values_per_node, 6);
-        let scale = pm.grids.values().flat_map(|(v, _)| v.iter()).fold(0.0f64, |a, x| a.max(x.abs()));
+        let scale = pm
+            .grids
+            .values()
+            .flat_map(|(v, _)| v.iter())
+            .fold(0.0f64, |a, x| a.max(x.abs()));
         for (g, (v, _)) in &pm.grids {
             for k in 0..6 {
-                assert!((m.shape[g].0[k] - v[k]).abs() <= SIX_DIGITS * scale, "mode {} grid {g}", m.mode);
+                assert!(
+                    (m.shape[g].0[k] - v[k]).abs() <= SIX_DIGITS * scale,
+                    "mode {} grid {g}",
+                    m.mode
+                );
             }
         }
     }
@@ -62,9 +72,13 @@ fn rigid_mass_from_rigid_modes_equals_the_weight_generator() {
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
     let (props, residual) = rigid_mass_of_uff(&u).unwrap().unwrap();
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
-    let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
+    let wg =
+        weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
     let d = properties_difference(&wg, &props);
-    eprintln!("(Q Qᵀ)⁻¹ vs weight generator: {d:.2e} (fit residual {residual:.1e}); m = {} vs {}", props.mass_kg, wg.mass_kg);
+    eprintln!(
+        "(Q Qᵀ)⁻¹ vs weight generator: {d:.2e} (fit residual {residual:.1e}); m = {} vs {}",
+        props.mass_kg, wg.mass_kg
+    );
     assert!(d < 1e-5, "{d:e}");
     assert!(residual < 1e-5);
 }
@@ -76,12 +90,23 @@ fn uff_imports_as_a_free_free_modal_component() {
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
     let req = Request {
         name: "gvt".into(),
-        nodes: vec![NodeRequest { name: "nose".into(), id: 1 }, NodeRequest { name: "tip".into(), id: 12 }],
+        nodes: vec![
+            NodeRequest {
+                name: "nose".into(),
+                id: 1,
+            },
+            NodeRequest {
+                name: "tip".into(),
+                id: 12,
+            },
+        ],
         mass: None,
     };
     let imp = from_uff(&u, &req).unwrap();
     assert!(matches!(imp.mass_source, MassSource::RigidModes(_)));
-    let ComponentSpec::Modal(m) = &imp.entry.model else { panic!() };
+    let ComponentSpec::Modal(m) = &imp.entry.model else {
+        panic!()
+    };
     assert!(m.free);
     assert!((m.mass_kg - 1061.50206).abs() < 1e-4 * 1061.5);
     assert_eq!(m.modes.len(), 8);
@@ -121,5 +146,10 @@ fn dataset_58_time_record_rates_like_a_csv() {
     let b = rate_record(&from_csv, &opts).unwrap();
     assert_eq!(a.axes.len(), 1);
     assert!(a.a_v_m_s2 > 0.0);
-    assert!((a.a_v_m_s2 - b.a_v_m_s2).abs() <= 1e-12 * b.a_v_m_s2, "{} vs {}", a.a_v_m_s2, b.a_v_m_s2);
+    assert!(
+        (a.a_v_m_s2 - b.a_v_m_s2).abs() <= 1e-12 * b.a_v_m_s2,
+        "{} vs {}",
+        a.a_v_m_s2,
+        b.a_v_m_s2
+    );
 }

@@ -115,17 +115,23 @@ pub fn weight_generator_properties(
 ) -> Result<MassProperties, ImportError> {
     let e = |reason: String| ImportError::new(file, w.line, "GRID POINT WEIGHT GENERATOR", reason);
     let m = w.mass[0];
-    let identity = (0..3).all(|i| (0..3).all(|j| (w.s[i][j] - f64::from(u8::from(i == j))).abs() < 1e-6));
+    let identity =
+        (0..3).all(|i| (0..3).all(|j| (w.s[i][j] - f64::from(u8::from(i == j))).abs() < 1e-6));
     if !identity || w.mass.iter().any(|x| (x - m).abs() > 1e-6 * m.abs()) {
         return Err(e(format!(
             "direction-dependent mass (S is not the identity or the masses differ: {:?}): not a rigid body's mass",
             w.mass
         )));
     }
-    let from_mo = properties_of_rigid_mass(&w.mo, reference_m, 1e-6).map_err(|r| e(format!("MO: {r}")))?;
+    let from_mo =
+        properties_of_rigid_mass(&w.mo, reference_m, 1e-6).map_err(|r| e(format!("MO: {r}")))?;
     let c = &w.cg_rows;
     let cg_rel = [c[1][0], c[0][1], c[0][2]];
-    let cg = [reference_m[0] + cg_rel[0], reference_m[1] + cg_rel[1], reference_m[2] + cg_rel[2]];
+    let cg = [
+        reference_m[0] + cg_rel[0],
+        reference_m[1] + cg_rel[1],
+        reference_m[2] + cg_rel[2],
+    ];
     let mut inertia = w.inertia_printed;
     for (i, row) in inertia.iter_mut().enumerate() {
         for (j, v) in row.iter_mut().enumerate() {
@@ -134,7 +140,11 @@ pub fn weight_generator_properties(
             }
         }
     }
-    let tables = MassProperties { mass_kg: m, cg_m: cg, inertia_kg_m2: inertia };
+    let tables = MassProperties {
+        mass_kg: m,
+        cg_m: cg,
+        inertia_kg_m2: inertia,
+    };
     let d = properties_difference(&from_mo, &tables);
     if d > 1e-5 {
         return Err(e(format!(
@@ -147,17 +157,32 @@ pub fn weight_generator_properties(
 
 fn check_request(file: &str, req: &Request) -> Result<(), ImportError> {
     if req.nodes.is_empty() {
-        return Err(ImportError::new(file, 0, "--node", "name at least one node NAME=GRID"));
+        return Err(ImportError::new(
+            file,
+            0,
+            "--node",
+            "name at least one node NAME=GRID",
+        ));
     }
     if req.name.trim().is_empty() {
         return Err(ImportError::new(file, 0, "--name", "empty component name"));
     }
     for (k, n) in req.nodes.iter().enumerate() {
         if n.name.trim().is_empty() || n.name.contains('/') {
-            return Err(ImportError::new(file, 0, format!("--node {}", n.name), "a node name must be non-empty and without '/'"));
+            return Err(ImportError::new(
+                file,
+                0,
+                format!("--node {}", n.name),
+                "a node name must be non-empty and without '/'",
+            ));
         }
         if req.nodes[..k].iter().any(|o| o.name == n.name) {
-            return Err(ImportError::new(file, 0, format!("--node {}", n.name), "node name given twice"));
+            return Err(ImportError::new(
+                file,
+                0,
+                format!("--node {}", n.name),
+                "node name given twice",
+            ));
         }
     }
     Ok(())
@@ -171,7 +196,14 @@ fn range_text(ids: &BTreeSet<u64>) -> String {
 }
 
 fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
-    let Model { file, mut modes, positions, hint, translations_only, what_grid } = model;
+    let Model {
+        file,
+        mut modes,
+        positions,
+        hint,
+        translations_only,
+        what_grid,
+    } = model;
     check_request(file, req)?;
     if modes.is_empty() {
         return Err(ImportError::new(file, 0, "modes", "no mode shapes found"));
@@ -184,7 +216,11 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
                 &modes[0].file,
                 0,
                 format!("--node {}={}", n.name, n.id),
-                format!("{what_grid} {} is not in the mode shapes ({})", n.id, range_text(&shape_grids)),
+                format!(
+                    "{what_grid} {} is not in the mode shapes ({})",
+                    n.id,
+                    range_text(&shape_grids)
+                ),
             ));
         }
         if !positions.contains_key(&n.id) {
@@ -199,18 +235,29 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
     for m in &modes {
         let norm: f64 = m.shape.values().flatten().map(|x| x * x).sum();
         if norm == 0.0 {
-            return Err(ImportError::new(&m.file, m.line, format!("mode {}", m.number), "the shape is zero at every grid"));
+            return Err(ImportError::new(
+                &m.file,
+                m.line,
+                format!("mode {}", m.number),
+                "the shape is zero at every grid",
+            ));
         }
         if !(m.generalized_mass.is_finite() && m.generalized_mass > 0.0) {
             return Err(ImportError::new(
                 &m.file,
                 m.line,
                 format!("mode {} generalized mass", m.number),
-                format!("{}: the shape's scaling is unknown (a mass-normalised shape has 1)", m.generalized_mass),
+                format!(
+                    "{}: the shape's scaling is unknown (a mass-normalised shape has 1)",
+                    m.generalized_mass
+                ),
             ));
         }
     }
-    let n_rigid = modes.iter().take_while(|m| m.freq_hz < RIGID_BELOW_HZ).count();
+    let n_rigid = modes
+        .iter()
+        .take_while(|m| m.freq_hz < RIGID_BELOW_HZ)
+        .count();
     if n_rigid != 0 && n_rigid != 6 {
         return Err(ImportError::new(
             file,
@@ -227,11 +274,18 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
             file,
             0,
             "modes",
-            format!("{} elastic modes, at most {MAX_MODES_PER_COMPONENT}: extract fewer", elastic.len()),
+            format!(
+                "{} elastic modes, at most {MAX_MODES_PER_COMPONENT}: extract fewer",
+                elastic.len()
+            ),
         ));
     }
     let mut notes = Vec::new();
-    let fit = if n_rigid == 6 { fit_rigid(file, rigid, &positions, translations_only)? } else { None };
+    let fit = if n_rigid == 6 {
+        fit_rigid(file, rigid, &positions, translations_only)?
+    } else {
+        None
+    };
     let (mass, mass_source) = match (&req.mass, &hint, &fit) {
         (Some(m), _, _) => (Some(m.clone()), MassSource::Given),
         (None, Some(h), _) => (Some(h.clone()), MassSource::WeightGenerator),
@@ -268,10 +322,16 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
     crate::dynamics::modal::build_modal(&spec)
         .map_err(|e| ImportError::new(file, 0, "component", e.to_string()))?;
     if translations_only {
-        notes.push("the shapes have translations only: rotations are set to 0 at the named nodes".to_owned());
+        notes.push(
+            "the shapes have translations only: rotations are set to 0 at the named nodes"
+                .to_owned(),
+        );
     }
     Ok(Imported {
-        entry: ComponentEntry { name: req.name.clone(), model: ComponentSpec::Modal(spec) },
+        entry: ComponentEntry {
+            name: req.name.clone(),
+            model: ComponentSpec::Modal(spec),
+        },
         rigid_modes: rigid.iter().map(|m| m.number).collect(),
         mass_source,
         notes,
@@ -292,12 +352,19 @@ fn fit_rigid(
     if grids.is_empty() {
         return Ok(None);
     }
-    let xs: Vec<[f64; 3]> = grids.iter().filter_map(|g| positions.get(g).copied()).collect();
+    let xs: Vec<[f64; 3]> = grids
+        .iter()
+        .filter_map(|g| positions.get(g).copied())
+        .collect();
     let modes: Vec<Vec<[f64; 6]>> = rigid
         .iter()
         .map(|m| {
             let s = 1.0 / m.generalized_mass.sqrt();
-            grids.iter().filter_map(|g| m.shape.get(g)).map(|u| u.map(|x| x * s)).collect()
+            grids
+                .iter()
+                .filter_map(|g| m.shape.get(g))
+                .map(|u| u.map(|x| x * s))
+                .collect()
         })
         .collect();
     let fit = match fit_rigid_modes(&xs, &modes, translations_only) {
@@ -332,7 +399,10 @@ fn modal_spec(
     let nodes = req
         .nodes
         .iter()
-        .map(|n| ModalNodeSpec { name: n.name.clone(), position_m: positions.get(&n.id).copied().unwrap_or([0.0; 3]) })
+        .map(|n| ModalNodeSpec {
+            name: n.name.clone(),
+            position_m: positions.get(&n.id).copied().unwrap_or([0.0; 3]),
+        })
         .collect();
     let modes = elastic
         .iter()
@@ -384,15 +454,32 @@ pub fn from_nastran(
     req: &Request,
 ) -> Result<Imported, ImportError> {
     let geometry = bulk.or(f06.echo.as_ref()).ok_or_else(|| {
-        ImportError::new(&f06.file, 0, "grid positions", "the print file has no sorted bulk data echo: give the bulk data (--bdf)")
+        ImportError::new(
+            &f06.file,
+            0,
+            "grid positions",
+            "the print file has no sorted bulk data echo: give the bulk data (--bdf)",
+        )
     })?;
-    let rows: BTreeMap<u32, &super::nastran::f06::EigenRow> =
-        f06.eigenvalues.iter().filter(|r| r.generalized_mass != 0.0).map(|r| (r.mode, r)).collect();
+    let rows: BTreeMap<u32, &super::nastran::f06::EigenRow> = f06
+        .eigenvalues
+        .iter()
+        .filter(|r| r.generalized_mass != 0.0)
+        .map(|r| (r.mode, r))
+        .collect();
     if rows.is_empty() {
-        return Err(ImportError::new(&f06.file, 0, "REAL EIGENVALUES", "no table with generalised masses (no eigenvectors computed?)"));
+        return Err(ImportError::new(
+            &f06.file,
+            0,
+            "REAL EIGENVALUES",
+            "no table with generalised masses (no eigenvectors computed?)",
+        ));
     }
     let with_vectors: BTreeSet<u64> = rows.keys().map(|&m| u64::from(m)).collect();
-    let lam_scale = rows.values().map(|r| r.eigenvalue.abs()).fold(0.0, f64::max);
+    let lam_scale = rows
+        .values()
+        .map(|r| r.eigenvalue.abs())
+        .fold(0.0, f64::max);
     let lam_ok = |a: f64, b: f64| (a - b).abs() <= PRINT_AGREEMENT * b.abs() + 1e-9 * lam_scale;
     let mut raw: Vec<(u32, String, usize, BTreeMap<u64, [f64; 6]>)> = Vec::new();
     if let Some(p) = pch {
@@ -410,25 +497,48 @@ pub fn from_nastran(
                     &p.file,
                     m.line,
                     format!("$EIGENVALUE MODE = {}", m.mode),
-                    format!("λ = {:e} here, {:e} in the print file (line {}): files of different runs?", m.eigenvalue, row.eigenvalue, row.line),
+                    format!(
+                        "λ = {:e} here, {:e} in the print file (line {}): files of different runs?",
+                        m.eigenvalue, row.eigenvalue, row.line
+                    ),
                 ));
             }
             if let Some(v) = f06.vectors.get(&m.mode) {
                 compare_shapes(&p.file, m.mode, &m.grids, &v.grids)?;
             }
-            raw.push((m.mode, p.file.clone(), m.line, m.grids.iter().map(|(g, (u, _))| (*g, *u)).collect()));
+            raw.push((
+                m.mode,
+                p.file.clone(),
+                m.line,
+                m.grids.iter().map(|(g, (u, _))| (*g, *u)).collect(),
+            ));
         }
     } else {
         for v in f06.vectors.values() {
             let row = rows.get(&v.mode).ok_or_else(|| {
-                ImportError::new(&f06.file, v.line, format!("EIGENVECTOR NO. {}", v.mode), "not in the REAL EIGENVALUES table")
+                ImportError::new(
+                    &f06.file,
+                    v.line,
+                    format!("EIGENVECTOR NO. {}", v.mode),
+                    "not in the REAL EIGENVALUES table",
+                )
             })?;
             if let Some(lam) = v.eigenvalue {
                 if (lam - row.eigenvalue).abs() > 1e-5 * row.eigenvalue.abs() + 1e-9 * lam_scale {
-                    return Err(ImportError::new(&f06.file, v.line, format!("EIGENVECTOR NO. {} EIGENVALUE", v.mode), format!("{lam:e} differs from the table's {:e}", row.eigenvalue)));
+                    return Err(ImportError::new(
+                        &f06.file,
+                        v.line,
+                        format!("EIGENVECTOR NO. {} EIGENVALUE", v.mode),
+                        format!("{lam:e} differs from the table's {:e}", row.eigenvalue),
+                    ));
                 }
             }
-            raw.push((v.mode, f06.file.clone(), v.line, v.grids.iter().map(|(g, (u, _))| (*g, *u)).collect()));
+            raw.push((
+                v.mode,
+                f06.file.clone(),
+                v.line,
+                v.grids.iter().map(|(g, (u, _))| (*g, *u)).collect(),
+            ));
         }
     }
     let mut positions = BTreeMap::new();
@@ -448,21 +558,47 @@ pub fn from_nastran(
                 .into_iter()
                 .filter_map(|(g, u)| rotations.get(&g).map(|r| (g, rotate(r, u))))
                 .collect();
-            Some(SourceMode { number: mode, file, line, freq_hz: row.freq_hz, generalized_mass: row.generalized_mass, damping_ratio: 0.0, shape })
+            Some(SourceMode {
+                number: mode,
+                file,
+                line,
+                freq_hz: row.freq_hz,
+                generalized_mass: row.generalized_mass,
+                damping_ratio: 0.0,
+                shape,
+            })
         })
         .collect();
     let hint = match &f06.weight {
         Some(w) => {
-            let reference = if w.reference_grid == 0 { [0.0; 3] } else { geometry.basic_position(w.reference_grid)? };
+            let reference = if w.reference_grid == 0 {
+                [0.0; 3]
+            } else {
+                geometry.basic_position(w.reference_grid)?
+            };
             Some(weight_generator_properties(&f06.file, w, reference)?)
         }
         None => None,
     };
-    let mut imported = convert(req, Model { file: &f06.file, modes, positions, hint, translations_only: false, what_grid: "grid" })?;
+    let mut imported = convert(
+        req,
+        Model {
+            file: &f06.file,
+            modes,
+            positions,
+            hint,
+            translations_only: false,
+            what_grid: "grid",
+        },
+    )?;
     if let Some(w) = geometry.wtmass.filter(|&w| w != 1.0) {
-        imported.notes.push(format!("PARAM,WTMASS = {w}: the masses printed are taken as they are"));
+        imported.notes.push(format!(
+            "PARAM,WTMASS = {w}: the masses printed are taken as they are"
+        ));
     }
-    imported.notes.push("NASTRAN files carry no units: SI (kg, m, s) assumed".to_owned());
+    imported
+        .notes
+        .push("NASTRAN files carry no units: SI (kg, m, s) assumed".to_owned());
     Ok(imported)
 }
 
@@ -472,7 +608,10 @@ fn compare_shapes(
     a: &BTreeMap<u64, ([f64; 6], usize)>,
     b: &BTreeMap<u64, ([f64; 6], usize)>,
 ) -> Result<(), ImportError> {
-    let scale = a.values().flat_map(|(u, _)| u.iter()).fold(0.0f64, |m, x| m.max(x.abs()));
+    let scale = a
+        .values()
+        .flat_map(|(u, _)| u.iter())
+        .fold(0.0f64, |m, x| m.max(x.abs()));
     for (g, (u, line)) in a {
         if let Some((v, vline)) = b.get(g) {
             for k in 0..6 {
@@ -480,8 +619,14 @@ fn compare_shapes(
                     return Err(ImportError::new(
                         file,
                         *line,
-                        format!("mode {mode} grid {g} {}", ["T1", "T2", "T3", "R1", "R2", "R3"][k]),
-                        format!("{:e} here, {:e} in the print file (line {vline}): files of different runs?", u[k], v[k]),
+                        format!(
+                            "mode {mode} grid {g} {}",
+                            ["T1", "T2", "T3", "R1", "R2", "R3"][k]
+                        ),
+                        format!(
+                            "{:e} here, {:e} in the print file (line {vline}): files of different runs?",
+                            u[k], v[k]
+                        ),
                     ));
                 }
             }
@@ -495,7 +640,10 @@ fn compare_shapes(
 /// residual; `None` without six such modes.
 pub fn rigid_mass_of_uff(uff: &Uff) -> Result<Option<(MassProperties, f64)>, ImportError> {
     let (positions, modes, translations_only) = uff_modes(uff);
-    let rigid: Vec<SourceMode> = modes.into_iter().filter(|m| m.freq_hz < RIGID_BELOW_HZ).collect();
+    let rigid: Vec<SourceMode> = modes
+        .into_iter()
+        .filter(|m| m.freq_hz < RIGID_BELOW_HZ)
+        .collect();
     if rigid.len() != 6 {
         return Ok(None);
     }
@@ -534,19 +682,42 @@ pub fn from_uff(uff: &Uff, req: &Request) -> Result<Imported, ImportError> {
                 &uff.file,
                 u.line,
                 "dataset 164 (units)",
-                format!("'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI", u.description, u.factors[0], u.factors[1]),
+                format!(
+                    "'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI",
+                    u.description, u.factors[0], u.factors[1]
+                ),
             ));
         }
     }
     for (id, n) in &uff.nodes {
         if (n.def_cs != 0 || n.disp_cs != 0) && req.nodes.iter().any(|r| r.id == *id) {
-            return Err(ImportError::new(&uff.file, n.line, format!("node {id}"), format!("in coordinate system {} / {} (only the global system 0 is read)", n.def_cs, n.disp_cs)));
+            return Err(ImportError::new(
+                &uff.file,
+                n.line,
+                format!("node {id}"),
+                format!(
+                    "in coordinate system {} / {} (only the global system 0 is read)",
+                    n.def_cs, n.disp_cs
+                ),
+            ));
         }
     }
     let (positions, modes, translations_only) = uff_modes(uff);
-    let mut imported = convert(req, Model { file: &uff.file, modes, positions, hint: None, translations_only, what_grid: "node" })?;
+    let mut imported = convert(
+        req,
+        Model {
+            file: &uff.file,
+            modes,
+            positions,
+            hint: None,
+            translations_only,
+            what_grid: "node",
+        },
+    )?;
     if uff.units.is_none() {
-        imported.notes.push("no units dataset (164): SI assumed".to_owned());
+        imported
+            .notes
+            .push("no units dataset (164): SI assumed".to_owned());
     }
     Ok(imported)
 }

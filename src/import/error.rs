@@ -34,7 +34,10 @@ impl ImportError {
         if self.line == 0 {
             format!("{}: {}: {}", self.file, self.field, self.reason)
         } else {
-            format!("{}:{}: {}: {}", self.file, self.line, self.field, self.reason)
+            format!(
+                "{}:{}: {}: {}",
+                self.file, self.line, self.field, self.reason
+            )
         }
     }
 }

@@ -100,16 +100,44 @@ pub fn inventory(files: &[FileContent]) -> Result<Inventory, ImportError> {
             FileContent::Uff(x) => grids.extend(x.nodes.keys().copied()),
         }
     }
-    let f06 = files.iter().find_map(|f| if let FileContent::F06(x) = f { Some(x) } else { None });
-    let pch = files.iter().find_map(|f| if let FileContent::Punch(x) = f { Some(x) } else { None });
-    let uff = files.iter().find_map(|f| if let FileContent::Uff(x) = f { Some(x) } else { None });
-    let mut inv = Inventory { grids: grids.len(), modes: Vec::new(), roots_without_vectors: 0, mass: None, functions: Vec::new() };
+    let f06 = files.iter().find_map(|f| {
+        if let FileContent::F06(x) = f {
+            Some(x)
+        } else {
+            None
+        }
+    });
+    let pch = files.iter().find_map(|f| {
+        if let FileContent::Punch(x) = f {
+            Some(x)
+        } else {
+            None
+        }
+    });
+    let uff = files.iter().find_map(|f| {
+        if let FileContent::Uff(x) = f {
+            Some(x)
+        } else {
+            None
+        }
+    });
+    let mut inv = Inventory {
+        grids: grids.len(),
+        modes: Vec::new(),
+        roots_without_vectors: 0,
+        mass: None,
+        functions: Vec::new(),
+    };
     if let Some(f) = f06 {
         for r in &f.eigenvalues {
             if r.generalized_mass == 0.0 {
                 inv.roots_without_vectors += 1;
             } else {
-                inv.modes.push(ModeSummary { mode: r.mode, freq_hz: r.freq_hz, generalized_mass: Some(r.generalized_mass) });
+                inv.modes.push(ModeSummary {
+                    mode: r.mode,
+                    freq_hz: r.freq_hz,
+                    generalized_mass: Some(r.generalized_mass),
+                });
             }
         }
         if let Some(w) = &f.weight {
@@ -119,27 +147,55 @@ pub fn inventory(files: &[FileContent]) -> Result<Inventory, ImportError> {
                 _ => None,
             };
             if let Some(r) = reference {
-                inv.mass = Some((weight_generator_properties(&f.file, w, r)?, "grid point weight generator"));
+                inv.mass = Some((
+                    weight_generator_properties(&f.file, w, r)?,
+                    "grid point weight generator",
+                ));
             }
         }
     } else if let Some(p) = pch {
         for m in &p.modes {
             let f_hz = m.eigenvalue.abs().sqrt() / (2.0 * std::f64::consts::PI);
-            inv.modes.push(ModeSummary { mode: m.mode, freq_hz: f_hz, generalized_mass: None });
+            inv.modes.push(ModeSummary {
+                mode: m.mode,
+                freq_hz: f_hz,
+                generalized_mass: None,
+            });
         }
     }
     if let Some(u) = uff {
         if inv.modes.is_empty() {
             for m in &u.modes {
-                inv.modes.push(ModeSummary { mode: m.mode, freq_hz: m.freq_hz, generalized_mass: Some(m.modal_mass) });
+                inv.modes.push(ModeSummary {
+                    mode: m.mode,
+                    freq_hz: m.freq_hz,
+                    generalized_mass: Some(m.modal_mass),
+                });
             }
         }
-        if inv.mass.is_none() && u.modes.iter().filter(|m| m.freq_hz < RIGID_BELOW_HZ).count() == 6 {
+        if inv.mass.is_none()
+            && u.modes
+                .iter()
+                .filter(|m| m.freq_hz < RIGID_BELOW_HZ)
+                .count()
+                == 6
+        {
             if let Some((p, _)) = rigid_mass_of_uff(u)? {
                 inv.mass = Some((p, "mass-normalised rigid-body modes, (Q Qᵀ)⁻¹"));
             }
         }
-        inv.functions = u.functions.iter().map(|f| (f.id1.clone(), f.func_type, f.x.as_ref().map_or_else(|| f.y.len() / if f.is_complex() { 2 } else { 1 }, Vec::len))).collect();
+        inv.functions = u
+            .functions
+            .iter()
+            .map(|f| {
+                (
+                    f.id1.clone(),
+                    f.func_type,
+                    f.x.as_ref()
+                        .map_or_else(|| f.y.len() / if f.is_complex() { 2 } else { 1 }, Vec::len),
+                )
+            })
+            .collect();
     }
     Ok(inv)
 }

@@ -119,7 +119,9 @@ pub fn fit_rigid_modes(
         }
     }
     let rows = nn * per;
-    let g = Mat::<f64>::from_fn(rows, 6, |i, j| rigid_transform(positions[i / per], c)[i % per][j]);
+    let g = Mat::<f64>::from_fn(rows, 6, |i, j| {
+        rigid_transform(positions[i / per], c)[i % per][j]
+    });
     let phi = Mat::<f64>::from_fn(rows, 6, |i, k| {
         modes[k].get(i / per).map_or(f64::NAN, |u| u[i % per])
     });
@@ -181,7 +183,12 @@ mod tests {
     /// inertia (exact arithmetic up to round-off: 1e-10).
     #[test]
     fn rigid_mass_from_mass_normalised_modes_is_the_point_mass_sum() {
-        let pts = [[0.0, 0.0, 0.0], [2.0, 0.0, 0.5], [1.0, 1.5, -0.2], [0.5, -1.0, 0.3]];
+        let pts = [
+            [0.0, 0.0, 0.0],
+            [2.0, 0.0, 0.5],
+            [1.0, 1.5, -0.2],
+            [0.5, -1.0, 0.3],
+        ];
         let masses = [3.0, 5.0, 2.0, 4.0];
         // M_rr = Σ m_n G_nᵀ G_n (translational rows: point masses).
         let mut mrr = Mat::<f64>::zeros(6, 6);
@@ -230,7 +237,10 @@ mod tests {
         }
         let want = properties_of_rigid_mass(&m6, [0.0; 3], 1e-9).expect("props");
         assert!((want.mass_kg - 14.0).abs() < 1e-12);
-        assert!(properties_difference(&want, &got) < 1e-10, "{want:?} {got:?}");
+        assert!(
+            properties_difference(&want, &got) < 1e-10,
+            "{want:?} {got:?}"
+        );
         // translations only: the same from three values per node
         let fit3 = fit_rigid_modes(&pts, &modes, true).expect("fit");
         let got3 = properties_of_rigid_mass(&fit3.rigid_mass, fit3.reference_m, 1e-9).expect("p");

@@ -31,7 +31,9 @@ use std::collections::BTreeMap;
 
 use super::ImportError;
 use super::lines::{LineSink, columns, fortran_real};
-use crate::model::budget::{MAX_IMPORT_GRIDS, MAX_IMPORT_MODES, MAX_IMPORT_SAMPLES, MAX_IMPORT_SHAPE_VALUES};
+use crate::model::budget::{
+    MAX_IMPORT_GRIDS, MAX_IMPORT_MODES, MAX_IMPORT_SAMPLES, MAX_IMPORT_SHAPE_VALUES,
+};
 
 /// Dataset 164.
 #[derive(Clone, Debug, PartialEq)]
@@ -208,7 +210,11 @@ impl UffReader {
     fn open(&mut self, number: usize, text: &str) -> Result<(), ImportError> {
         let id = columns(text, 0, 6).trim().to_owned();
         if text.get(6..7) == Some("b") || text.trim_end().ends_with('b') && id.len() < 6 {
-            return Err(self.err(number, format!("dataset {id}"), "binary datasets are not read"));
+            return Err(self.err(
+                number,
+                format!("dataset {id}"),
+                "binary datasets are not read",
+            ));
         }
         let ds = match id.as_str() {
             "164" => Dataset::Units(Vec::new()),
@@ -223,12 +229,22 @@ impl UffReader {
         Ok(())
     }
 
-    fn close(&mut self, number: usize, id: String, start: usize, ds: Dataset) -> Result<(), ImportError> {
+    fn close(
+        &mut self,
+        number: usize,
+        id: String,
+        start: usize,
+        ds: Dataset,
+    ) -> Result<(), ImportError> {
         match ds {
             Dataset::Units(lines) => self.units(start, &lines)?,
             Dataset::Modal(m) => {
                 if m.node.is_some() {
-                    return Err(self.err(number, "dataset 55 record 10", "node without its values"));
+                    return Err(self.err(
+                        number,
+                        "dataset 55 record 10",
+                        "node without its values",
+                    ));
                 }
                 if let Some(mode) = m.mode {
                     if mode.shape.is_empty() {
@@ -242,7 +258,11 @@ impl UffReader {
                     if m.analysis == 2 || m.record < 6 {
                         return Err(self.err(number, "dataset 55", "truncated before record 8"));
                     }
-                    *self.out.skipped.entry(format!("55 (analysis type {})", m.analysis)).or_default() += 1;
+                    *self
+                        .out
+                        .skipped
+                        .entry(format!("55 (analysis type {})", m.analysis))
+                        .or_default() += 1;
                 }
             }
             Dataset::Function(f) => self.function_done(number, start, f)?,
@@ -250,7 +270,11 @@ impl UffReader {
             Dataset::Nodes15 => {}
             Dataset::Nodes2411(pending) => {
                 if let Some((node, ..)) = pending {
-                    return Err(self.err(number, format!("dataset 2411 node {node} record 2"), "missing (x, y, z)"));
+                    return Err(self.err(
+                        number,
+                        format!("dataset 2411 node {node} record 2"),
+                        "missing (x, y, z)",
+                    ));
                 }
             }
         }
@@ -262,10 +286,18 @@ impl UffReader {
             return Err(self.err(start, "dataset 164", "needs records 1 and 2"));
         };
         let code = columns(r1, 0, 10).trim().parse().map_err(|_| {
-            self.err(*l1, "dataset 164 record 1 field 1 (units code)", "not an integer")
+            self.err(
+                *l1,
+                "dataset 164 record 1 field 1 (units code)",
+                "not an integer",
+            )
         })?;
         let f = reals(r2).filter(|v| v.len() == 3).ok_or_else(|| {
-            self.err(*l2, "dataset 164 record 2 (length, force, temperature factors)", "expected 3 finite numbers")
+            self.err(
+                *l2,
+                "dataset 164 record 2 (length, force, temperature factors)",
+                "expected 3 finite numbers",
+            )
         })?;
         self.out.units = Some(Units {
             code,
@@ -276,13 +308,23 @@ impl UffReader {
         Ok(())
     }
 
-    fn add_node(&mut self, number: usize, id: u64, node: Node, ds: &str) -> Result<(), ImportError> {
+    fn add_node(
+        &mut self,
+        number: usize,
+        id: u64,
+        node: Node,
+        ds: &str,
+    ) -> Result<(), ImportError> {
         if self.out.nodes.len() >= MAX_IMPORT_GRIDS {
             return Err(self.err(number, ds, format!("more than {MAX_IMPORT_GRIDS} nodes")));
         }
         if let Some(old) = self.out.nodes.get(&id) {
             if old.position != node.position {
-                return Err(self.err(number, format!("{ds} node {id}"), format!("given twice, differently (also line {})", old.line)));
+                return Err(self.err(
+                    number,
+                    format!("{ds} node {id}"),
+                    format!("given twice, differently (also line {})", old.line),
+                ));
             }
         }
         self.out.nodes.insert(id, node);
@@ -292,28 +334,78 @@ impl UffReader {
     fn nodes15(&mut self, number: usize, text: &str) -> Result<(), ImportError> {
         let t: Vec<&str> = text.split_whitespace().collect();
         if t.len() != 7 {
-            return Err(self.err(number, "dataset 15 record", format!("expected 7 fields (label, 3 systems/colour, x, y, z), got {}", t.len())));
+            return Err(self.err(
+                number,
+                "dataset 15 record",
+                format!(
+                    "expected 7 fields (label, 3 systems/colour, x, y, z), got {}",
+                    t.len()
+                ),
+            ));
         }
-        let i = ints(&t[..4].join(" ")).ok_or_else(|| self.err(number, "dataset 15 fields 1-4", "not integers"))?;
-        let x = reals(&t[4..].join(" ")).ok_or_else(|| self.err(number, "dataset 15 fields 5-7 (x, y, z)", "not finite numbers"))?;
-        let id = u64::try_from(i[0]).map_err(|_| self.err(number, "dataset 15 field 1 (label)", "negative"))?;
-        self.add_node(number, id, Node { position: [x[0], x[1], x[2]], def_cs: i[1], disp_cs: i[2], line: number }, "dataset 15")
+        let i = ints(&t[..4].join(" "))
+            .ok_or_else(|| self.err(number, "dataset 15 fields 1-4", "not integers"))?;
+        let x = reals(&t[4..].join(" ")).ok_or_else(|| {
+            self.err(
+                number,
+                "dataset 15 fields 5-7 (x, y, z)",
+                "not finite numbers",
+            )
+        })?;
+        let id = u64::try_from(i[0])
+            .map_err(|_| self.err(number, "dataset 15 field 1 (label)", "negative"))?;
+        self.add_node(
+            number,
+            id,
+            Node {
+                position: [x[0], x[1], x[2]],
+                def_cs: i[1],
+                disp_cs: i[2],
+                line: number,
+            },
+            "dataset 15",
+        )
     }
 
-    fn nodes2411(&mut self, number: usize, text: &str, pending: &mut Option<(u64, i64, i64, usize)>) -> Result<(), ImportError> {
+    fn nodes2411(
+        &mut self,
+        number: usize,
+        text: &str,
+        pending: &mut Option<(u64, i64, i64, usize)>,
+    ) -> Result<(), ImportError> {
         match pending.take() {
             None => {
                 let i = ints(text).filter(|v| v.len() == 4).ok_or_else(|| {
-                    self.err(number, "dataset 2411 record 1", "expected 4 integers (label, export system, displacement system, colour)")
+                    self.err(
+                        number,
+                        "dataset 2411 record 1",
+                        "expected 4 integers (label, export system, displacement system, colour)",
+                    )
                 })?;
-                let id = u64::try_from(i[0]).map_err(|_| self.err(number, "dataset 2411 record 1 field 1", "negative label"))?;
+                let id = u64::try_from(i[0]).map_err(|_| {
+                    self.err(number, "dataset 2411 record 1 field 1", "negative label")
+                })?;
                 *pending = Some((id, i[1], i[2], number));
             }
             Some((id, def_cs, disp_cs, line)) => {
                 let x = reals(text).filter(|v| v.len() == 3).ok_or_else(|| {
-                    self.err(number, format!("dataset 2411 node {id} record 2"), "expected 3 finite coordinates")
+                    self.err(
+                        number,
+                        format!("dataset 2411 node {id} record 2"),
+                        "expected 3 finite coordinates",
+                    )
                 })?;
-                self.add_node(line, id, Node { position: [x[0], x[1], x[2]], def_cs, disp_cs, line }, "dataset 2411")?;
+                self.add_node(
+                    line,
+                    id,
+                    Node {
+                        position: [x[0], x[1], x[2]],
+                        def_cs,
+                        disp_cs,
+                        line,
+                    },
+                    "dataset 2411",
+                )?;
             }
         }
         Ok(())
@@ -337,10 +429,21 @@ impl UffReader {
             m.ndv = usize::try_from(v[5]).unwrap_or(0);
             if m.analysis == 2 {
                 if m.data_type != 2 && m.data_type != 4 {
-                    return Err(self.err(number, field(6, "data type"), format!("{}: complex normal-mode data is not read (2 = real)", m.data_type)));
+                    return Err(self.err(
+                        number,
+                        field(6, "data type"),
+                        format!(
+                            "{}: complex normal-mode data is not read (2 = real)",
+                            m.data_type
+                        ),
+                    ));
                 }
                 if m.ndv != 3 && m.ndv != 6 {
-                    return Err(self.err(number, field(6, "values per node"), format!("{}: expected 3 or 6", v[5])));
+                    return Err(self.err(
+                        number,
+                        field(6, "values per node"),
+                        format!("{}: expected 3 or 6", v[5]),
+                    ));
                 }
             }
             return Ok(());
@@ -350,9 +453,14 @@ impl UffReader {
         }
         if rec == 7 {
             let v = ints(text).filter(|v| v.len() >= 4).ok_or_else(|| {
-                self.err(number, field(7, "integer count, real count, load case, mode number"), "expected 4 integers")
+                self.err(
+                    number,
+                    field(7, "integer count, real count, load case, mode number"),
+                    "expected 4 integers",
+                )
             })?;
-            let mode = u32::try_from(v[3]).map_err(|_| self.err(number, field(7, "mode number"), "out of range"))?;
+            let mode = u32::try_from(v[3])
+                .map_err(|_| self.err(number, field(7, "mode number"), "out of range"))?;
             m.mode = Some(Mode {
                 mode,
                 freq_hz: 0.0,
@@ -367,7 +475,11 @@ impl UffReader {
         }
         if rec == 8 {
             let v = reals(text).filter(|v| v.len() == 4).ok_or_else(|| {
-                self.err(number, field(8, "frequency, modal mass, viscous and hysteretic damping"), "expected 4 finite numbers")
+                self.err(
+                    number,
+                    field(8, "frequency, modal mass, viscous and hysteretic damping"),
+                    "expected 4 finite numbers",
+                )
             })?;
             if let Some(mode) = m.mode.as_mut() {
                 mode.freq_hz = v[0];
@@ -380,7 +492,11 @@ impl UffReader {
         match m.node.take() {
             None => {
                 let n = text.trim().parse::<u64>().map_err(|_| {
-                    self.err(number, field(9, "node"), format!("'{}' is not a node label", text.trim()))
+                    self.err(
+                        number,
+                        field(9, "node"),
+                        format!("'{}' is not a node label", text.trim()),
+                    )
                 })?;
                 m.node = Some((n, number));
             }
@@ -388,21 +504,37 @@ impl UffReader {
                 let mode_n = m.mode.as_ref().map_or(0, |x| x.mode);
                 let t: Vec<&str> = text.split_whitespace().collect();
                 if t.len() != m.ndv {
-                    return Err(self.err(number, format!("dataset 55 mode {mode_n} node {node} record 10"), format!("expected {} values, got {}", m.ndv, t.len())));
+                    return Err(self.err(
+                        number,
+                        format!("dataset 55 mode {mode_n} node {node} record 10"),
+                        format!("expected {} values, got {}", m.ndv, t.len()),
+                    ));
                 }
                 let mut u = [0.0; 6];
                 for (k, s) in t.iter().enumerate() {
                     u[k] = fortran_real(s).ok_or_else(|| {
-                        self.err(number, format!("dataset 55 mode {mode_n} node {node} value {}", k + 1), format!("'{s}' is not a finite number"))
+                        self.err(
+                            number,
+                            format!("dataset 55 mode {mode_n} node {node} value {}", k + 1),
+                            format!("'{s}' is not a finite number"),
+                        )
                     })?;
                 }
                 if self.values + 6 > MAX_IMPORT_SHAPE_VALUES {
-                    return Err(self.err(number, "dataset 55", format!("more than {MAX_IMPORT_SHAPE_VALUES} shape values")));
+                    return Err(self.err(
+                        number,
+                        "dataset 55",
+                        format!("more than {MAX_IMPORT_SHAPE_VALUES} shape values"),
+                    ));
                 }
                 self.values += 6;
                 if let Some(mode) = m.mode.as_mut() {
                     if let Some((_, old)) = mode.shape.insert(node, (u, number)) {
-                        return Err(self.err(number, format!("dataset 55 mode {mode_n} node {node}"), format!("given twice (also line {old})")));
+                        return Err(self.err(
+                            number,
+                            format!("dataset 55 mode {mode_n} node {node}"),
+                            format!("given twice (also line {old})"),
+                        ));
                     }
                 }
             }
@@ -410,7 +542,12 @@ impl UffReader {
         Ok(())
     }
 
-    fn function(&mut self, number: usize, text: &str, s: &mut FunctionState) -> Result<(), ImportError> {
+    fn function(
+        &mut self,
+        number: usize,
+        text: &str,
+        s: &mut FunctionState,
+    ) -> Result<(), ImportError> {
         s.record += 1;
         let rec = s.record;
         let field = |r: usize, what: &str| format!("dataset 58 record {r} ({what})");
@@ -433,7 +570,13 @@ impl UffReader {
             6 => {
                 let int = |from: usize, to: usize, what: &str| -> Result<i64, ImportError> {
                     let c = columns(text, from, to).trim();
-                    c.parse().map_err(|_| self.err(number, field(6, what), format!("'{c}' is not an integer (columns {}-{to})", from + 1)))
+                    c.parse().map_err(|_| {
+                        self.err(
+                            number,
+                            field(6, what),
+                            format!("'{c}' is not an integer (columns {}-{to})", from + 1),
+                        )
+                    })
                 };
                 let ft = int(0, 5, "function type")?;
                 let rn = int(41, 51, "response node")?;
@@ -448,23 +591,44 @@ impl UffReader {
             }
             7 => {
                 let t: Vec<&str> = text.split_whitespace().collect();
-                let bad = || self.err(number, field(7, "ordinate data type, points, spacing, minimum, increment, z"), "expected 3 integers and 3 finite numbers");
+                let bad = || {
+                    self.err(
+                        number,
+                        field(
+                            7,
+                            "ordinate data type, points, spacing, minimum, increment, z",
+                        ),
+                        "expected 3 integers and 3 finite numbers",
+                    )
+                };
                 if t.len() != 6 {
                     return Err(bad());
                 }
                 let i = ints(&t[..3].join(" ")).ok_or_else(bad)?;
                 let r = reals(&t[3..].join(" ")).ok_or_else(bad)?;
                 if !matches!(i[0], 2 | 4 | 5 | 6) {
-                    return Err(self.err(number, field(7, "ordinate data type"), format!("{}: expected 2, 4 (real) or 5, 6 (complex)", i[0])));
+                    return Err(self.err(
+                        number,
+                        field(7, "ordinate data type"),
+                        format!("{}: expected 2, 4 (real) or 5, 6 (complex)", i[0]),
+                    ));
                 }
                 let n = usize::try_from(i[1]).unwrap_or(usize::MAX);
                 if n == 0 || n > MAX_IMPORT_SAMPLES {
-                    return Err(self.err(number, field(7, "number of points"), format!("{}: between 1 and {MAX_IMPORT_SAMPLES}", i[1])));
+                    return Err(self.err(
+                        number,
+                        field(7, "number of points"),
+                        format!("{}: between 1 and {MAX_IMPORT_SAMPLES}", i[1]),
+                    ));
                 }
                 s.n = n;
                 s.even = i[2] == 1;
                 if s.even && !(r[1] > 0.0) {
-                    return Err(self.err(number, field(7, "abscissa increment"), "must be > 0 for even spacing"));
+                    return Err(self.err(
+                        number,
+                        field(7, "abscissa increment"),
+                        "must be > 0 for even spacing",
+                    ));
                 }
                 if let Some(f) = s.f.as_mut() {
                     f.ordinate_type = i[0];
@@ -486,11 +650,23 @@ impl UffReader {
                     _ => 6,
                 };
                 if let Some(short) = s.last_short {
-                    return Err(self.err(short, "dataset 58 record 12 (data)", format!("a short line ({per_line} values expected on each line but the last)")));
+                    return Err(self.err(
+                        short,
+                        "dataset 58 record 12 (data)",
+                        format!(
+                            "a short line ({per_line} values expected on each line but the last)"
+                        ),
+                    ));
                 }
-                let v = reals(text).ok_or_else(|| self.err(number, "dataset 58 record 12 (data)", "not finite numbers"))?;
+                let v = reals(text).ok_or_else(|| {
+                    self.err(number, "dataset 58 record 12 (data)", "not finite numbers")
+                })?;
                 if v.len() > per_line {
-                    return Err(self.err(number, "dataset 58 record 12 (data)", format!("{} values on a line, the format has {per_line}", v.len())));
+                    return Err(self.err(
+                        number,
+                        "dataset 58 record 12 (data)",
+                        format!("{} values on a line, the format has {per_line}", v.len()),
+                    ));
                 }
                 if v.len() < per_line {
                     s.last_short = Some(number);
@@ -504,12 +680,24 @@ impl UffReader {
         Ok(())
     }
 
-    fn function_done(&mut self, number: usize, start: usize, mut s: FunctionState) -> Result<(), ImportError> {
+    fn function_done(
+        &mut self,
+        number: usize,
+        start: usize,
+        mut s: FunctionState,
+    ) -> Result<(), ImportError> {
         let Some(mut f) = s.f.take() else {
             return Err(self.err(start, "dataset 58", "empty"));
         };
         if s.record < 12 {
-            return Err(self.err(number, "dataset 58", format!("truncated: {} records, the data starts at record 12", s.record)));
+            return Err(self.err(
+                number,
+                "dataset 58",
+                format!(
+                    "truncated: {} records, the data starts at record 12",
+                    s.record
+                ),
+            ));
         }
         let per_point = if f.is_complex() { 2 } else { 1 } + usize::from(!s.even);
         let want = s.n * per_point;
@@ -517,7 +705,11 @@ impl UffReader {
             return Err(self.err(
                 number,
                 "dataset 58 record 12 (data)",
-                format!("record 7 says {} points ({want} values), the data has {} values", s.n, s.values.len()),
+                format!(
+                    "record 7 says {} points ({want} values), the data has {} values",
+                    s.n,
+                    s.values.len()
+                ),
             ));
         }
         if s.even {
@@ -545,7 +737,11 @@ impl LineSink for UffReader {
                 if delimiter {
                     self.current = Some(None);
                 } else if !text.trim().is_empty() {
-                    return Err(self.err(number, "dataset", "text outside a dataset (each starts and ends with a line '    -1')"));
+                    return Err(self.err(
+                        number,
+                        "dataset",
+                        "text outside a dataset (each starts and ends with a line '    -1')",
+                    ));
                 }
             }
             Some(None) => self.open(number, text)?,
@@ -581,42 +777,84 @@ pub fn read_uff_str(file: &str, text: &str) -> Result<Uff, ImportError> {
 /// (dataset 164, if any); an ordinate typed other than acceleration (specific data type 12) or
 /// unknown (0) is refused.
 pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord, ImportError> {
-    let e = |line: usize, field: &str, reason: String| ImportError::new(&uff.file, line, field, reason);
+    let e =
+        |line: usize, field: &str, reason: String| ImportError::new(&uff.file, line, field, reason);
     if let Some(u) = &uff.units {
         if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
-            return Err(e(u.line, "dataset 164 (units)", format!("'{}': only SI files are read", u.description)));
+            return Err(e(
+                u.line,
+                "dataset 164 (units)",
+                format!("'{}': only SI files are read", u.description),
+            ));
         }
     }
     let records: Vec<&Function> = uff.functions.iter().filter(|f| f.func_type == 1).collect();
     let Some(first) = records.first() else {
-        return Err(e(0, "dataset 58", "no time response (function type 1) in the file".to_owned()));
+        return Err(e(
+            0,
+            "dataset 58",
+            "no time response (function type 1) in the file".to_owned(),
+        ));
     };
     let mut axes: [Option<Vec<f64>>; 3] = [None, None, None];
     for f in &records {
         let field = "dataset 58";
         if f.is_complex() || f.x.is_some() {
-            return Err(e(f.line, field, "a time response must be real and evenly spaced".to_owned()));
+            return Err(e(
+                f.line,
+                field,
+                "a time response must be real and evenly spaced".to_owned(),
+            ));
         }
         if !matches!(f.ordinate_spec, 0 | 12) {
-            return Err(e(f.line, "dataset 58 record 9 (ordinate specific data type)", format!("{}: not an acceleration (12)", f.ordinate_spec)));
+            return Err(e(
+                f.line,
+                "dataset 58 record 9 (ordinate specific data type)",
+                format!("{}: not an acceleration (12)", f.ordinate_spec),
+            ));
         }
         if f.response.0 != first.response.0 {
-            return Err(e(f.line, "dataset 58 record 6 (response node)", format!("node {}, the first record is at node {}: one measurement point per file", f.response.0, first.response.0)));
+            return Err(e(
+                f.line,
+                "dataset 58 record 6 (response node)",
+                format!(
+                    "node {}, the first record is at node {}: one measurement point per file",
+                    f.response.0, first.response.0
+                ),
+            ));
         }
         if f.abscissa != first.abscissa || f.y.len() != first.y.len() {
-            return Err(e(f.line, "dataset 58 record 7", "the records' sampling differs".to_owned()));
+            return Err(e(
+                f.line,
+                "dataset 58 record 7",
+                "the records' sampling differs".to_owned(),
+            ));
         }
         let dir = f.response.1;
         let k = usize::try_from(dir.unsigned_abs()).unwrap_or(0);
         if !(1..=3).contains(&k) {
-            return Err(e(f.line, "dataset 58 record 6 (response direction)", format!("{dir}: expected ±1, ±2, ±3 (X, Y, Z translation)")));
+            return Err(e(
+                f.line,
+                "dataset 58 record 6 (response direction)",
+                format!("{dir}: expected ±1, ±2, ±3 (X, Y, Z translation)"),
+            ));
         }
         if axes[k - 1].is_some() {
-            return Err(e(f.line, "dataset 58 record 6 (response direction)", format!("direction {dir} given twice")));
+            return Err(e(
+                f.line,
+                "dataset 58 record 6 (response direction)",
+                format!("direction {dir} given twice"),
+            ));
         }
         let sign = if dir < 0 { -1.0 } else { 1.0 };
         axes[k - 1] = Some(f.y.iter().map(|v| sign * v).collect());
     }
     let (t0, dt) = first.abscissa;
-    Ok(crate::iso2631::signal_csv::AccelRecord { sample_rate_hz: 1.0 / dt, t0_s: t0, axes, resampled: false, dt_rel_std: 0.0 })
+    Ok(crate::iso2631::signal_csv::AccelRecord {
+        sample_rate_hz: 1.0 / dt,
+        t0_s: t0,
+        axes,
+        resampled: false,
+        dt_rel_std: 0.0,
+    })
 }

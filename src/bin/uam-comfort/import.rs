@@ -9,7 +9,9 @@ use serde_json::json;
 
 use crate::UserError;
 use crate::options;
-use uam_comfort::import::component::{Imported, MassSource, NodeRequest, Request, from_nastran, from_uff};
+use uam_comfort::import::component::{
+    Imported, MassSource, NodeRequest, Request, from_nastran, from_uff,
+};
 use uam_comfort::import::inspect::{FileContent, Format, inventory};
 use uam_comfort::import::lines::{LineSink, feed_reader};
 use uam_comfort::import::nastran::bdf::{BulkData, BulkReader};
@@ -100,7 +102,8 @@ fn name_of(path: &Path) -> String {
 }
 
 fn feed<S: LineSink>(sink: &mut S, path: &Path) -> Result<(), UserError> {
-    let file = std::fs::File::open(path).map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
+    let file = std::fs::File::open(path)
+        .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))?;
     feed_reader(sink, &name_of(path), std::io::BufReader::new(file)).map_err(user)
 }
 
@@ -150,7 +153,11 @@ fn read_any(path: &Path) -> Result<FileContent, UserError> {
 
 /// `uam-comfort inspect FILE... [--json]`.
 pub fn inspect_cmd(args: &InspectArgs) -> Result<String, UserError> {
-    let contents: Vec<FileContent> = args.files.iter().map(|p| read_any(p)).collect::<Result<_, _>>()?;
+    let contents: Vec<FileContent> = args
+        .files
+        .iter()
+        .map(|p| read_any(p))
+        .collect::<Result<_, _>>()?;
     let inv = inventory(&contents).map_err(user)?;
     let formats: Vec<&str> = args
         .files
@@ -161,7 +168,13 @@ pub fn inspect_cmd(args: &InspectArgs) -> Result<String, UserError> {
         let mut o = serde_json::Map::new();
         o.insert(
             "files".into(),
-            json!(args.files.iter().zip(&formats).map(|(p, f)| json!({"file": name_of(p), "format": f})).collect::<Vec<_>>()),
+            json!(
+                args.files
+                    .iter()
+                    .zip(&formats)
+                    .map(|(p, f)| json!({"file": name_of(p), "format": f}))
+                    .collect::<Vec<_>>()
+            ),
         );
         o.insert("grids".into(), json!(inv.grids));
         o.insert(
@@ -169,7 +182,10 @@ pub fn inspect_cmd(args: &InspectArgs) -> Result<String, UserError> {
             json!(inv.modes.iter().map(|m| json!({"mode": m.mode, "frequency_hz": m.freq_hz, "generalized_mass": m.generalized_mass})).collect::<Vec<_>>()),
         );
         if inv.roots_without_vectors > 0 {
-            o.insert("roots_without_vectors".into(), json!(inv.roots_without_vectors));
+            o.insert(
+                "roots_without_vectors".into(),
+                json!(inv.roots_without_vectors),
+            );
         }
         if let Some((m, source)) = &inv.mass {
             o.insert("mass_kg".into(), json!(m.mass_kg));
@@ -180,12 +196,22 @@ pub fn inspect_cmd(args: &InspectArgs) -> Result<String, UserError> {
         if !inv.functions.is_empty() {
             o.insert(
                 "functions".into(),
-                json!(inv.functions.iter().map(|(d, t, n)| json!({"description": d, "function_type": t, "points": n})).collect::<Vec<_>>()),
+                json!(
+                    inv.functions
+                        .iter()
+                        .map(|(d, t, n)| json!({"description": d, "function_type": t, "points": n}))
+                        .collect::<Vec<_>>()
+                ),
             );
         }
         return serde_json::to_string_pretty(&o).map_err(UserError::from);
     }
-    let mut out = format!("files: {}\ngrids: {}\nmodes: {}", formats.join(", "), inv.grids, inv.modes.len());
+    let mut out = format!(
+        "files: {}\ngrids: {}\nmodes: {}",
+        formats.join(", "),
+        inv.grids,
+        inv.modes.len()
+    );
     if inv.roots_without_vectors > 0 {
         out += &format!(" (+{} roots without vectors)", inv.roots_without_vectors);
     }
@@ -194,7 +220,8 @@ pub fn inspect_cmd(args: &InspectArgs) -> Result<String, UserError> {
             "\n  mode {:>4}  {:>12.6} Hz  generalized mass {}",
             m.mode,
             m.freq_hz,
-            m.generalized_mass.map_or_else(|| "-".to_owned(), |g| format!("{g:.6e}"))
+            m.generalized_mass
+                .map_or_else(|| "-".to_owned(), |g| format!("{g:.6e}"))
         );
     }
     if let Some((m, source)) = &inv.mass {
@@ -214,9 +241,18 @@ fn numbers(flag: &str, s: &str, n: usize) -> Result<Vec<f64>, UserError> {
         .split(',')
         .map(|x| x.trim().parse::<f64>())
         .collect::<Result<_, _>>()
-        .map_err(|_| UserError(format!("{flag}: expected {n} comma-separated numbers, got '{s}'")))?;
-    if v.len() != n || v.iter().any(|x| !x.is_finite() || x.abs() > options::MAX_MAGNITUDE) {
-        return Err(UserError(format!("{flag}: expected {n} finite comma-separated numbers, got '{s}'")));
+        .map_err(|_| {
+            UserError(format!(
+                "{flag}: expected {n} comma-separated numbers, got '{s}'"
+            ))
+        })?;
+    if v.len() != n
+        || v.iter()
+            .any(|x| !x.is_finite() || x.abs() > options::MAX_MAGNITUDE)
+    {
+        return Err(UserError(format!(
+            "{flag}: expected {n} finite comma-separated numbers, got '{s}'"
+        )));
     }
     Ok(v)
 }
@@ -233,7 +269,10 @@ fn request(c: &Common) -> Result<Request, UserError> {
                 .trim()
                 .parse()
                 .map_err(|_| UserError(format!("--node {s}: '{id}' is not a grid number")))?;
-            Ok(NodeRequest { name: name.trim().to_owned(), id })
+            Ok(NodeRequest {
+                name: name.trim().to_owned(),
+                id,
+            })
         })
         .collect::<Result<Vec<_>, UserError>>()?;
     let mass = match (c.mass_kg, &c.cg_m, &c.inertia_kg_m2) {
@@ -248,9 +287,17 @@ fn request(c: &Common) -> Result<Request, UserError> {
                 inertia_kg_m2: [[i[0], i[3], i[4]], [i[3], i[1], i[5]], [i[4], i[5], i[2]]],
             })
         }
-        _ => return Err(UserError("--mass-kg, --cg-m and --inertia-kg-m2 go together".into())),
+        _ => {
+            return Err(UserError(
+                "--mass-kg, --cg-m and --inertia-kg-m2 go together".into(),
+            ));
+        }
     };
-    Ok(Request { name: c.name.trim().to_owned(), nodes, mass })
+    Ok(Request {
+        name: c.name.trim().to_owned(),
+        nodes,
+        mass,
+    })
 }
 
 fn print(imported: &Imported, json: bool) -> Result<String, UserError> {

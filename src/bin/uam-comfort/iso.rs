@@ -98,10 +98,12 @@ pub fn rate_signal(args: &RateSignalArgs) -> Result<String, UserError> {
     let record = if is_uff {
         // A universal file's dataset 58 time responses, like the CSV's columns.
         let uff = crate::import::read_uff(&args.file)?;
-        let mut r = uam_comfort::import::uff::accel_record(&uff).map_err(|e| UserError(e.to_string()))?;
+        let mut r =
+            uam_comfort::import::uff::accel_record(&uff).map_err(|e| UserError(e.to_string()))?;
         if args.in_g {
             for a in r.axes.iter_mut().flatten() {
-                a.iter_mut().for_each(|x| *x *= uam_comfort::iso2631::comfort::STANDARD_GRAVITY_M_S2);
+                a.iter_mut()
+                    .for_each(|x| *x *= uam_comfort::iso2631::comfort::STANDARD_GRAVITY_M_S2);
             }
         }
         r

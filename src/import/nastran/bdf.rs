@@ -182,7 +182,11 @@ impl BulkReader {
                     }
                 }
                 if self.data.grids.len() >= MAX_IMPORT_GRIDS {
-                    return Err(self.err(line, "GRID", format!("more than {MAX_IMPORT_GRIDS} grids")));
+                    return Err(self.err(
+                        line,
+                        "GRID",
+                        format!("more than {MAX_IMPORT_GRIDS} grids"),
+                    ));
                 }
                 self.data.grids.insert(id, g);
             }
@@ -288,14 +292,26 @@ fn split_fields(text: &str, continuation: bool, open_large: bool) -> (String, Ve
         }
         let large = head.ends_with('*');
         let name = head.trim_end_matches('*').to_owned();
-        return (if continuation { String::new() } else { name }, fields, large);
+        return (
+            if continuation { String::new() } else { name },
+            fields,
+            large,
+        );
     }
     let head = columns(text, 0, 8).trim().to_owned();
-    let large = if continuation { open_large } else { head.ends_with('*') };
+    let large = if continuation {
+        open_large
+    } else {
+        head.ends_with('*')
+    };
     let width = if large { 16 } else { 8 };
     let n = if large { 4 } else { 8 };
     let fields = (0..n)
-        .map(|k| columns(text, 8 + k * width, 8 + (k + 1) * width).trim().to_owned())
+        .map(|k| {
+            columns(text, 8 + k * width, 8 + (k + 1) * width)
+                .trim()
+                .to_owned()
+        })
         .collect();
     (head.trim_end_matches('*').to_owned(), fields, large)
 }
@@ -415,7 +431,13 @@ impl BulkData {
         Ok(p)
     }
 
-    fn frame(&self, cid: u64, line: usize, field: &str, depth: usize) -> Result<Frame, ImportError> {
+    fn frame(
+        &self,
+        cid: u64,
+        line: usize,
+        field: &str,
+        depth: usize,
+    ) -> Result<Frame, ImportError> {
         let err = |reason: String| ImportError::new(&self.file, line, field, reason);
         if depth > 32 {
             return Err(err(format!(

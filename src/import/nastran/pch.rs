@@ -173,14 +173,24 @@ impl PunchReader {
         Ok(())
     }
 
-    fn values3(&self, number: usize, text: &str, grid: u64, first: usize) -> Result<[f64; 3], ImportError> {
+    fn values3(
+        &self,
+        number: usize,
+        text: &str,
+        grid: u64,
+        first: usize,
+    ) -> Result<[f64; 3], ImportError> {
         let mode = self.out.modes.last().map_or(0, |m| m.mode);
         let body = columns(text, 18, 72);
         let t: Vec<&str> = body.split_whitespace().collect();
         if t.len() != 3 {
             return Err(self.err(
                 number,
-                format!("mode {mode} grid {grid} {}-{}", NAMES[first], NAMES[first + 2]),
+                format!(
+                    "mode {mode} grid {grid} {}-{}",
+                    NAMES[first],
+                    NAMES[first + 2]
+                ),
                 format!("expected 3 values in columns 19-72, got {}", t.len()),
             ));
         }
@@ -208,7 +218,9 @@ impl PunchReader {
                 return Err(self.err(
                     number,
                     "eigenvector",
-                    format!("more than {MAX_IMPORT_SHAPE_VALUES} shape values: name the grids to keep"),
+                    format!(
+                        "more than {MAX_IMPORT_SHAPE_VALUES} shape values: name the grids to keep"
+                    ),
                 ));
             }
             let file = self.out.file.clone();

@@ -47,9 +47,9 @@ fn datasets_164_2411_55_read_to_six_digits() {
             .flat_map(|(v, _)| v.iter())
             .fold(0.0f64, |a, x| a.max(x.abs()));
         for (g, (v, _)) in &pm.grids {
-            for k in 0..6 {
+            for (a, b) in m.shape[g].0.iter().zip(v) {
                 assert!(
-                    (m.shape[g].0[k] - v[k]).abs() <= SIX_DIGITS * scale,
+                    (a - b).abs() <= SIX_DIGITS * scale,
                     "mode {} grid {g}",
                     m.mode
                 );

@@ -443,6 +443,9 @@ fn rotate(r: &[[f64; 3]; 3], u: [f64; 6]) -> [f64; 6] {
     v
 }
 
+/// A mode's shape as read: mode number, file, line, values per grid (displacement systems).
+type RawShape = (u32, String, usize, BTreeMap<u64, [f64; 6]>);
+
 /// Convert a NASTRAN normal-modes run: the print file (eigenvalue table, weight generator,
 /// printed vectors, bulk data echo), optionally the punch file (its shapes are used then, and
 /// must match the print file's modes) and the bulk data (grid positions and displacement
@@ -481,7 +484,7 @@ pub fn from_nastran(
         .map(|r| r.eigenvalue.abs())
         .fold(0.0, f64::max);
     let lam_ok = |a: f64, b: f64| (a - b).abs() <= PRINT_AGREEMENT * b.abs() + 1e-9 * lam_scale;
-    let mut raw: Vec<(u32, String, usize, BTreeMap<u64, [f64; 6]>)> = Vec::new();
+    let mut raw: Vec<RawShape> = Vec::new();
     if let Some(p) = pch {
         for m in &p.modes {
             let row = rows.get(&m.mode).ok_or_else(|| {
@@ -523,15 +526,15 @@ pub fn from_nastran(
                     "not in the REAL EIGENVALUES table",
                 )
             })?;
-            if let Some(lam) = v.eigenvalue {
-                if (lam - row.eigenvalue).abs() > 1e-5 * row.eigenvalue.abs() + 1e-9 * lam_scale {
-                    return Err(ImportError::new(
-                        &f06.file,
-                        v.line,
-                        format!("EIGENVECTOR NO. {} EIGENVALUE", v.mode),
-                        format!("{lam:e} differs from the table's {:e}", row.eigenvalue),
-                    ));
-                }
+            if let Some(lam) = v.eigenvalue
+                && (lam - row.eigenvalue).abs() > 1e-5 * row.eigenvalue.abs() + 1e-9 * lam_scale
+            {
+                return Err(ImportError::new(
+                    &f06.file,
+                    v.line,
+                    format!("EIGENVECTOR NO. {} EIGENVALUE", v.mode),
+                    format!("{lam:e} differs from the table's {:e}", row.eigenvalue),
+                ));
             }
             raw.push((
                 v.mode,
@@ -676,18 +679,18 @@ fn uff_modes(uff: &Uff) -> (BTreeMap<u64, [f64; 3]>, Vec<SourceMode>, bool) {
 
 /// Convert a universal file's normal modes (dataset 55) at its nodes (2411 or 15).
 pub fn from_uff(uff: &Uff, req: &Request) -> Result<Imported, ImportError> {
-    if let Some(u) = &uff.units {
-        if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
-            return Err(ImportError::new(
-                &uff.file,
-                u.line,
-                "dataset 164 (units)",
-                format!(
-                    "'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI",
-                    u.description, u.factors[0], u.factors[1]
-                ),
-            ));
-        }
+    if let Some(u) = &uff.units
+        && (u.factors[0] != 1.0 || u.factors[1] != 1.0)
+    {
+        return Err(ImportError::new(
+            &uff.file,
+            u.line,
+            "dataset 164 (units)",
+            format!(
+                "'{}' (length factor {}, force factor {}): only SI files are read; write the file in SI",
+                u.description, u.factors[0], u.factors[1]
+            ),
+        ));
     }
     for (id, n) in &uff.nodes {
         if (n.def_cs != 0 || n.disp_cs != 0) && req.nodes.iter().any(|r| r.id == *id) {

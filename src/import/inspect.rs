@@ -55,13 +55,13 @@ impl Format {
 #[derive(Clone, Debug, PartialEq)]
 pub enum FileContent {
     /// Print file.
-    F06(F06),
+    F06(Box<F06>),
     /// Punch file.
-    Punch(Punch),
+    Punch(Box<Punch>),
     /// Bulk data.
-    Bulk(BulkData),
+    Bulk(Box<BulkData>),
     /// Universal file.
-    Uff(Uff),
+    Uff(Box<Uff>),
 }
 
 /// What the files hold together.
@@ -179,10 +179,9 @@ pub fn inventory(files: &[FileContent]) -> Result<Inventory, ImportError> {
                 .filter(|m| m.freq_hz < RIGID_BELOW_HZ)
                 .count()
                 == 6
+            && let Some((p, _)) = rigid_mass_of_uff(u)?
         {
-            if let Some((p, _)) = rigid_mass_of_uff(u)? {
-                inv.mass = Some((p, "mass-normalised rigid-body modes, (Q Qᵀ)⁻¹"));
-            }
+            inv.mass = Some((p, "mass-normalised rigid-body modes, (Q Qᵀ)⁻¹"));
         }
         inv.functions = u
             .functions

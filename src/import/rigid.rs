@@ -175,6 +175,7 @@ pub fn properties_difference(a: &MassProperties, b: &MassProperties) -> f64 {
 }
 
 #[cfg(test)]
+#[allow(clippy::expect_used)]
 mod tests {
     use super::*;
 

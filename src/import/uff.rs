@@ -318,14 +318,14 @@ impl UffReader {
         if self.out.nodes.len() >= MAX_IMPORT_GRIDS {
             return Err(self.err(number, ds, format!("more than {MAX_IMPORT_GRIDS} nodes")));
         }
-        if let Some(old) = self.out.nodes.get(&id) {
-            if old.position != node.position {
-                return Err(self.err(
-                    number,
-                    format!("{ds} node {id}"),
-                    format!("given twice, differently (also line {})", old.line),
-                ));
-            }
+        if let Some(old) = self.out.nodes.get(&id)
+            && old.position != node.position
+        {
+            return Err(self.err(
+                number,
+                format!("{ds} node {id}"),
+                format!("given twice, differently (also line {})", old.line),
+            ));
         }
         self.out.nodes.insert(id, node);
         Ok(())
@@ -528,14 +528,14 @@ impl UffReader {
                     ));
                 }
                 self.values += 6;
-                if let Some(mode) = m.mode.as_mut() {
-                    if let Some((_, old)) = mode.shape.insert(node, (u, number)) {
-                        return Err(self.err(
-                            number,
-                            format!("dataset 55 mode {mode_n} node {node}"),
-                            format!("given twice (also line {old})"),
-                        ));
-                    }
+                if let Some(mode) = m.mode.as_mut()
+                    && let Some((_, old)) = mode.shape.insert(node, (u, number))
+                {
+                    return Err(self.err(
+                        number,
+                        format!("dataset 55 mode {mode_n} node {node}"),
+                        format!("given twice (also line {old})"),
+                    ));
                 }
             }
         }
@@ -623,7 +623,7 @@ impl UffReader {
                 }
                 s.n = n;
                 s.even = i[2] == 1;
-                if s.even && !(r[1] > 0.0) {
+                if s.even && (r[1].is_nan() || r[1] <= 0.0) {
                     return Err(self.err(
                         number,
                         field(7, "abscissa increment"),
@@ -779,14 +779,14 @@ pub fn read_uff_str(file: &str, text: &str) -> Result<Uff, ImportError> {
 pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord, ImportError> {
     let e =
         |line: usize, field: &str, reason: String| ImportError::new(&uff.file, line, field, reason);
-    if let Some(u) = &uff.units {
-        if u.factors[0] != 1.0 || u.factors[1] != 1.0 {
-            return Err(e(
-                u.line,
-                "dataset 164 (units)",
-                format!("'{}': only SI files are read", u.description),
-            ));
-        }
+    if let Some(u) = &uff.units
+        && (u.factors[0] != 1.0 || u.factors[1] != 1.0)
+    {
+        return Err(e(
+            u.line,
+            "dataset 164 (units)",
+            format!("'{}': only SI files are read", u.description),
+        ));
     }
     let records: Vec<&Function> = uff.functions.iter().filter(|f| f.func_type == 1).collect();
     let Some(first) = records.first() else {

@@ -144,10 +144,10 @@ fn read_any(path: &Path) -> Result<FileContent, UserError> {
         ))
     })?;
     Ok(match format {
-        Format::F06 => FileContent::F06(read_f06(path)?),
-        Format::Punch => FileContent::Punch(read_pch(path)?),
-        Format::Bulk => FileContent::Bulk(read_bdf(path)?),
-        Format::Uff => FileContent::Uff(read_uff(path)?),
+        Format::F06 => FileContent::F06(Box::new(read_f06(path)?)),
+        Format::Punch => FileContent::Punch(Box::new(read_pch(path)?)),
+        Format::Bulk => FileContent::Bulk(Box::new(read_bdf(path)?)),
+        Format::Uff => FileContent::Uff(Box::new(read_uff(path)?)),
     })
 }
 

@@ -172,14 +172,14 @@ impl BulkReader {
                     cd: int(5, "CD")?,
                     line,
                 };
-                if let Some(old) = self.data.grids.get(&id) {
-                    if old.x != g.x || old.cp != g.cp || old.cd != g.cd {
-                        return Err(self.err(
-                            line,
-                            format!("GRID {id}"),
-                            format!("given twice, differently (also line {})", old.line),
-                        ));
-                    }
+                if let Some(old) = self.data.grids.get(&id)
+                    && (old.x != g.x || old.cp != g.cp || old.cd != g.cd)
+                {
+                    return Err(self.err(
+                        line,
+                        format!("GRID {id}"),
+                        format!("given twice, differently (also line {})", old.line),
+                    ));
                 }
                 if self.data.grids.len() >= MAX_IMPORT_GRIDS {
                     return Err(self.err(

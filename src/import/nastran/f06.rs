@@ -170,14 +170,14 @@ impl F06Reader {
 
     fn end_weight(&mut self) -> Result<(), ImportError> {
         if let Some(w) = self.weight.take() {
-            if let State::Weight(part, _) = self.state {
-                if matches!(part, WeightPart::Mo | WeightPart::S | WeightPart::Cg) {
-                    return Err(self.err(
-                        w.line,
-                        "GRID POINT WEIGHT GENERATOR",
-                        "the output ends before the inertia matrix I(S)",
-                    ));
-                }
+            if let State::Weight(part, _) = self.state
+                && matches!(part, WeightPart::Mo | WeightPart::S | WeightPart::Cg)
+            {
+                return Err(self.err(
+                    w.line,
+                    "GRID POINT WEIGHT GENERATOR",
+                    "the output ends before the inertia matrix I(S)",
+                ));
             }
             if self.out.weight.is_none() {
                 self.out.weight = Some(w);

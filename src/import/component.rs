@@ -300,7 +300,11 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
             ));
         }
     };
-    if let (Some(m), Some((p, r))) = (&mass, &fit) {
+    if let (Some(m), Some((p, r)), false) = (
+        &mass,
+        &fit,
+        matches!(mass_source, MassSource::RigidModes(_)),
+    ) {
         let d = properties_difference(m, p);
         notes.push(format!(
             "rigid-body modes fitted over {} grids (residual {r:.1e}): their mass properties differ from the ones used by {d:.1e} (relative)",
@@ -332,7 +336,11 @@ fn convert(req: &Request, model: Model<'_>) -> Result<Imported, ImportError> {
             name: req.name.clone(),
             model: ComponentSpec::Modal(spec),
         },
-        rigid_modes: rigid.iter().map(|m| m.number).collect(),
+        rigid_modes: {
+            let mut r: Vec<u32> = rigid.iter().map(|m| m.number).collect();
+            r.sort_unstable();
+            r
+        },
         mass_source,
         notes,
     })

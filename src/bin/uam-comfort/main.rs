@@ -8,6 +8,8 @@ mod calibrate;
 #[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
+mod import;
+#[cfg(not(target_arch = "wasm32"))]
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod options;
@@ -67,6 +69,10 @@ enum Command {
     Calibrate(calibrate::CalibrateArgs),
     /// Transient response to a load record or a rotor speed schedule, rated per ISO 2631-1.
     Simulate(simulate::SimulateArgs),
+    /// What NASTRAN (.f06, .pch, .bdf) and universal (.unv) files hold: grids, modes, mass.
+    Inspect(import::InspectArgs),
+    /// A component entry from a NASTRAN run or a universal file (`import nastran`, `import uff`).
+    Import(import::ImportArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -101,6 +107,8 @@ fn main() -> std::process::ExitCode {
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
         Command::Calibrate(args) => calibrate::calibrate_cmd(&args),
         Command::Simulate(args) => simulate::simulate_cmd(&args),
+        Command::Inspect(args) => import::inspect_cmd(&args),
+        Command::Import(args) => import::import_cmd(&args),
     };
     match result {
         Ok(text) => {

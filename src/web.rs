@@ -6,7 +6,10 @@ use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
 thread_local! {
-    static STATE_JSON: RefCell<String> = const { RefCell::new(String::new()) };
+    /// The last published state, serialised only when the page asks for it.
+    static STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
+    /// The state last written to `<pre id="app-state">` (frame counter zeroed).
+    static DOM_STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
     static OPENED: RefCell<Vec<(String, String)>> = const { RefCell::new(Vec::new()) };
 }
 
@@ -53,38 +56,39 @@ pub(crate) fn download(name: &str, mime: &str, bytes: &[u8]) -> Result<(), Strin
     Ok(())
 }
 
-/// The app's latest state as JSON (`{"ready": false}` before the first frame).
+/// The app's latest state as JSON (`{"ready": false}` before the first frame), serialised on
+/// demand (the report inside is pre-serialised text, [`crate::app::hook::ReportJson`]).
 #[wasm_bindgen]
 pub fn app_state_json() -> String {
-    STATE_JSON.with(|s| {
-        let s = s.borrow();
-        if s.is_empty() {
-            r#"{"ready":false}"#.to_owned()
-        } else {
-            s.clone()
-        }
+    STATE.with(|s| {
+        s.borrow()
+            .as_ref()
+            .and_then(|r| serde_json::to_string(r).ok())
+            .unwrap_or_else(|| r#"{"ready":false}"#.to_owned())
     })
 }
 
 /// Stores the report for [`app_state_json`] and mirrors it into `<pre id="app-state">` when it
-/// changed (the frame counter is left out of the DOM copy so the DOM is not written every frame).
+/// changed (the frame counter is left out of the DOM copy so the DOM is not written every frame;
+/// the comparison is cheap: the report's JSON is shared, compared by pointer first).
 pub(crate) fn publish_state(report: &AppStateReport) {
-    let Ok(json) = serde_json::to_string(report) else {
-        return;
-    };
-    STATE_JSON.with(|s| *s.borrow_mut() = json);
+    STATE.with(|s| *s.borrow_mut() = Some(report.clone()));
     let mut dom = report.clone();
     dom.frame = 0;
+    let unchanged = DOM_STATE.with(|d| d.borrow().as_ref() == Some(&dom));
+    if unchanged {
+        return;
+    }
     let Ok(dom_json) = serde_json::to_string(&dom) else {
         return;
     };
     if let Some(el) = web_sys::window()
         .and_then(|w| w.document())
         .and_then(|d| d.get_element_by_id("app-state"))
-        && el.text_content().as_deref() != Some(dom_json.as_str())
     {
         el.set_text_content(Some(&dom_json));
     }
+    DOM_STATE.with(|d| *d.borrow_mut() = Some(dom));
 }
 
 /// `?backend=webgl` forces WebGL2; otherwise eframe tries WebGPU first, then WebGL2.

@@ -854,7 +854,8 @@ fn typed_errors_for_bad_models() {
 fn modal_fast_path_and_fallback() {
     // Non-defective A (grounded, non-proportional, massless node): modal diagonalisation agrees
     // with the direct solve to 1e-9 (max |ΔH| / max |H|); a free-free chain (Jordan block at 0)
-    // has an ill-conditioned eigenvector matrix and frf_fast falls back to Hessenberg.
+    // has a defective A, whose rigid-body block the modal path splits off and solves in closed
+    // form, to the same bound.
     use uam_comfort::dynamics::frf::{FastMethod, ModalFrf, frf_fast};
     let sys = nonprop();
     let inputs = [force(0), force(3)];
@@ -872,7 +873,13 @@ fn modal_fast_path_and_fallback() {
     eprintln!("modal vs direct: {d:e} (cond V = {:e})", modal.condition);
     assert!(d < 1e-9, "{d:e}");
     let (_, method) = frf_fast(&ss, &grid).unwrap();
-    assert_eq!(method, FastMethod::Modal);
+    assert!(matches!(
+        method,
+        FastMethod::Modal {
+            rigid_states: 0,
+            ..
+        }
+    ));
 
     let free = chain(&spec(
         &[1.0, 2.0, 0.5],
@@ -883,7 +890,18 @@ fn modal_fast_path_and_fallback() {
     let ss = build_state_space(&free, &[force(0)], &[out(2, Quantity::Acceleration)]).unwrap();
     let grid = log_grid(0.1, 30.0, 50).unwrap();
     let (h, method) = frf_fast(&ss, &grid).unwrap();
-    assert_eq!(method, FastMethod::Hessenberg);
+    // The free chain's Jordan block at 0 is split off in closed form (one rigid-body motion:
+    // a block of 2), so the modal path applies.
+    assert!(
+        matches!(
+            method,
+            FastMethod::Modal {
+                rigid_states: 2,
+                ..
+            }
+        ),
+        "{method:?}"
+    );
     let direct = frf_direct(&free, &[force(0)], &[out(2, Quantity::Acceleration)], &grid).unwrap();
     assert!(h.max_relative_difference(&direct) < 1e-9);
 }
@@ -1062,9 +1080,18 @@ fn free_vehicle_six_rigid_body_modes_and_defective_frf() {
     let grid = log_grid(0.1, 200.0, 300).unwrap();
     let direct = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
     let (fast, method) = uam_comfort::dynamics::frf::frf_fast(&ss, &grid).unwrap();
-    assert_eq!(method, uam_comfort::dynamics::frf::FastMethod::Hessenberg);
+    assert!(
+        matches!(
+            method,
+            uam_comfort::dynamics::frf::FastMethod::Modal {
+                rigid_states: 12,
+                ..
+            }
+        ),
+        "{method:?}"
+    );
     let d = fast.max_relative_difference(&direct);
-    eprintln!("free vehicle, Hessenberg vs direct: {d:e}");
+    eprintln!("free vehicle, modal (rigid block closed form) vs direct: {d:e}");
     assert!(d < 1e-9, "{d:e}");
 }
 

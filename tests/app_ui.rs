@@ -29,7 +29,7 @@ fn modes_harness() -> Harness<'static, UamComfortApp> {
 }
 
 fn pilot_a_v(h: &Harness<'static, UamComfortApp>, flight: usize) -> f64 {
-    let r = h.state().report(1.0).report.expect("a report");
+    let r = h.state().report(1.0).report.expect("a report").value();
     r["conditions"][flight]["occupants"][0]["a_v_m_s2"]
         .as_f64()
         .expect("a_v")

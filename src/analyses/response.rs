@@ -6,16 +6,15 @@
 //! absolute accelerations of its `seat_pad` and `floor` nodes along x, y, z. By linearity the
 //! response of output `o` to a load line `L` (complex 6-component load at hub `h`, frequency `f`) is
 //! `Σ_d H_{o,(h,d)}(f) L_d`, and the response to several lines at one frequency is the sum of
-//! theirs (superposition). The factorisation (Hessenberg form for a free vehicle, whose A has
-//! rigid-body Jordan blocks; modal or Hessenberg for a grounded one) is computed once, and any
-//! set of frequencies is evaluated from it.
+//! theirs (superposition). The factorisation ([`FastFrf`]: modal residues with the rigid-body
+//! block in closed form, or the balanced Hessenberg form when the modal basis is ill-conditioned,
+//! see [`RotorResponse::method`]) is computed once, and any set of frequencies is evaluated from
+//! it.
 
 use super::AnalysesError;
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::frf::{DEFAULT_MAX_EIGENVECTOR_CONDITION, Frf, HessenbergFrf, ModalFrf};
-use crate::dynamics::state_space::{
-    AnalysisError, Axis, Input, NodeRef, Output, build_state_space,
-};
+use crate::dynamics::frf::{FastFrf, FastMethod, Frf};
+use crate::dynamics::state_space::{Axis, Input, NodeRef, Output, build_state_space};
 use crate::model::operation::{LoadLine, OperationSpec};
 use crate::model::{ComponentSpec, ConnectionSpec, VehicleSpec};
 use num_complex::Complex64;
@@ -75,11 +74,6 @@ pub fn select_occupants(
     }
 }
 
-enum Solver {
-    Modal(ModalFrf),
-    Hessenberg(HessenbergFrf),
-}
-
 /// The factorised response of the occupants to the rotors' hub loads.
 pub struct RotorResponse {
     /// Occupants (seat components), in output order.
@@ -90,7 +84,7 @@ pub struct RotorResponse {
     hubs: Vec<NodeRef>,
     /// `column[h][d]`: the input column of load component `d` at hub `h`, if any rotor loads it.
     column: Vec<[Option<usize>; 6]>,
-    solver: Solver,
+    solver: FastFrf,
 }
 
 /// The transfer functions at a set of frequencies.
@@ -123,15 +117,17 @@ fn node_ref(system: &SecondOrderSystem, name: &str, path: &str) -> Result<NodeRe
     Ok(NodeRef::new(component, node))
 }
 
-impl RotorResponse {
-    /// Builds the state space from every hub load component that `op` uses in any flight
-    /// condition (and the 1P loads of every rotor, which the spectra use) to the occupants'
-    /// seat-pad and floor accelerations, and factorises it.
-    pub fn new(
-        system: &SecondOrderSystem,
-        op: &OperationSpec,
-        occupants: &[String],
-    ) -> Result<Self, AnalysesError> {
+/// The inputs of a response model: the distinct hub nodes, each rotor's hub, and one input
+/// column per hub load component some rotor loads in some flight condition.
+struct InputPlan {
+    hubs: Vec<NodeRef>,
+    rotor_hub: Vec<usize>,
+    column: Vec<[Option<usize>; 6]>,
+    inputs: Vec<Input>,
+}
+
+impl InputPlan {
+    fn new(system: &SecondOrderSystem, op: &OperationSpec) -> Result<Self, AnalysesError> {
         op.validate()
             .map_err(|e| AnalysesError::InvalidParameter(e.to_string()))?;
         if op.rotors.is_empty() {
@@ -170,6 +166,25 @@ impl RotorResponse {
             // space exists; every response is then exactly zero.
             inputs.push(Input::nodal(&hubs[0].component, &hubs[0].node, Axis::X));
         }
+        Ok(Self {
+            hubs,
+            rotor_hub,
+            column,
+            inputs,
+        })
+    }
+}
+
+impl RotorResponse {
+    /// Builds the state space from every hub load component that `op` uses in any flight
+    /// condition (and the 1P loads of every rotor, which the spectra use) to the occupants'
+    /// seat-pad and floor accelerations, and factorises it.
+    pub fn new(
+        system: &SecondOrderSystem,
+        op: &OperationSpec,
+        occupants: &[String],
+    ) -> Result<Self, AnalysesError> {
+        let plan = InputPlan::new(system, op)?;
         let mut outputs = Vec::with_capacity(occupants.len() * OUTPUTS_PER_OCCUPANT);
         for seat in occupants {
             for node in ["seat_pad", "floor"] {
@@ -179,25 +194,42 @@ impl RotorResponse {
                 }
             }
         }
-        let ss = build_state_space(system, &inputs, &outputs)?;
-        let solver = if system.base.is_none() {
-            Solver::Hessenberg(HessenbergFrf::new(&ss)?)
-        } else {
-            match ModalFrf::new(&ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
-                Ok(m) => Solver::Modal(m),
-                Err(
-                    AnalysisError::IllConditionedEigenvectors { .. } | AnalysisError::NoConvergence,
-                ) => Solver::Hessenberg(HessenbergFrf::new(&ss)?),
-                Err(e) => return Err(e.into()),
-            }
-        };
+        let ss = build_state_space(system, &plan.inputs, &outputs)?;
+        let solver = FastFrf::new(&ss)?;
         Ok(Self {
             occupants: occupants.to_vec(),
-            rotor_hub,
-            hubs,
-            column,
+            rotor_hub: plan.rotor_hub,
+            hubs: plan.hubs,
+            column: plan.column,
             solver,
         })
+    }
+
+    /// This response model, if it serves `op` for `occupants` on the same `system` it was built
+    /// from (same hubs, same loaded components, same occupants: a rotor speed, phase or load
+    /// magnitude edit, a flight condition), else a new one. The factorisation is reused as it
+    /// is: the transfer functions depend on `A`, `B`, `C` only.
+    pub fn reuse_or_new(
+        self,
+        system: &SecondOrderSystem,
+        op: &OperationSpec,
+        occupants: &[String],
+    ) -> Result<Self, AnalysesError> {
+        let plan = InputPlan::new(system, op)?;
+        if plan.hubs == self.hubs
+            && plan.rotor_hub == self.rotor_hub
+            && plan.column == self.column
+            && occupants == self.occupants.as_slice()
+        {
+            Ok(self)
+        } else {
+            Self::new(system, op, occupants)
+        }
+    }
+    /// How the transfer functions are evaluated (modal residues, or the Hessenberg fallback and
+    /// why).
+    pub fn method(&self) -> FastMethod {
+        self.solver.method()
     }
 
     /// Number of occupants.
@@ -207,11 +239,9 @@ impl RotorResponse {
 
     /// The transfer functions at `freqs_hz`.
     pub fn transfer(&self, freqs_hz: &[f64]) -> Result<Transfer, AnalysesError> {
-        let frf = match &self.solver {
-            Solver::Modal(m) => m.evaluate(freqs_hz)?,
-            Solver::Hessenberg(h) => h.evaluate(freqs_hz)?,
-        };
-        Ok(Transfer { frf })
+        Ok(Transfer {
+            frf: self.solver.evaluate(freqs_hz)?,
+        })
     }
 
     /// The six outputs of occupant `occupant` (seat pad x, y, z, floor x, y, z; complex peak

@@ -6,6 +6,39 @@
 
 use serde::Serialize;
 use std::collections::BTreeMap;
+use std::rc::Rc;
+
+/// The comfort report as JSON text, serialised once per recompute and shared (reference-counted)
+/// by every frame's state: the Modes tab repaints continuously, and rebuilding and serialising
+/// the whole report each frame cost more than drawing it.
+#[derive(Clone, Debug)]
+pub struct ReportJson(Rc<serde_json::value::RawValue>);
+
+impl ReportJson {
+    /// Serialises `report` (`None` if it cannot be: a non-finite number has no JSON form).
+    pub fn new<T: Serialize>(report: &T) -> Option<Self> {
+        let text = serde_json::to_string(report).ok()?;
+        let raw = serde_json::value::RawValue::from_string(text).ok()?;
+        Some(Self(Rc::from(raw)))
+    }
+
+    /// The report as a JSON value (tests).
+    pub fn value(&self) -> serde_json::Value {
+        serde_json::from_str(self.0.get()).unwrap_or(serde_json::Value::Null)
+    }
+}
+
+impl PartialEq for ReportJson {
+    fn eq(&self, other: &Self) -> bool {
+        Rc::ptr_eq(&self.0, &other.0) || self.0.get() == other.0.get()
+    }
+}
+
+impl Serialize for ReportJson {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        self.0.serialize(s)
+    }
+}
 
 /// A widget's rectangle in egui points (CSS pixels at zoom 1: multiply by
 /// `pixels_per_point / devicePixelRatio`), relative to the canvas' top-left corner.
@@ -61,7 +94,7 @@ pub struct AppStateReport {
     pub tab: String,
     /// The comfort report of the current (or last valid) model: the structure of
     /// `uam-comfort report --json`.
-    pub report: Option<serde_json::Value>,
+    pub report: Option<ReportJson>,
     /// Why the current model does not compute, if it does not.
     pub error: Option<String>,
     /// Warnings of the current model (validation, kept modes vs range, conditioning).

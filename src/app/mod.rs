@@ -121,6 +121,8 @@ pub struct Measured {
 
 /// The application state.
 pub struct UamComfortApp {
+    /// The published report's JSON and the recompute it belongs to ([`hook::ReportJson`]).
+    report_cache: std::cell::RefCell<Option<(u64, Option<hook::ReportJson>)>>,
     /// The model being explored.
     pub session: Session,
     /// Current tab.
@@ -202,6 +204,7 @@ impl UamComfortApp {
             freq_hz: 4.0,
             weighting: Weighting::Wk,
             frame_count: 0,
+            report_cache: std::cell::RefCell::new(None),
             backend,
             view_ready,
             widget_rects: Vec::new(),
@@ -380,6 +383,21 @@ impl UamComfortApp {
         self.widget_rects.push((name.into(), r));
     }
 
+    /// The report's JSON, serialised once per recompute (keyed by the recompute counter).
+    fn report_json(&self) -> Option<hook::ReportJson> {
+        let key = self.session.recomputes;
+        let mut cache = self.report_cache.borrow_mut();
+        if cache.as_ref().is_none_or(|(k, _)| *k != key) {
+            let json = self
+                .session
+                .results
+                .as_ref()
+                .and_then(|r| hook::ReportJson::new(&r.evaluation.report));
+            *cache = Some((key, json));
+        }
+        cache.as_ref().and_then(|(_, j)| j.clone())
+    }
+
     /// The JSON-serialisable state for tests.
     pub fn report(&self, pixels_per_point: f32) -> AppStateReport {
         let results = self.session.results.as_ref();
@@ -400,7 +418,7 @@ impl UamComfortApp {
             origin: self.session.origin.clone(),
             title: self.session.spec.title.clone(),
             tab: self.tab.name().to_owned(),
-            report: results.and_then(|r| serde_json::to_value(&r.evaluation.report).ok()),
+            report: self.report_json(),
             error: self.session.error.clone(),
             warnings: self.session.warnings.clone(),
             field_errors: self.field_errors.clone(),

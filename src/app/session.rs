@@ -6,11 +6,12 @@
 //! [`crate::analyses::report::evaluate`]. A failed recompute keeps the previous results and
 //! reports the error; the scenario being edited is never lost.
 
-use crate::analyses::report::{Evaluation, evaluate};
+use crate::analyses::report::{Evaluation, evaluate_with};
+use crate::analyses::response::{RotorResponse, select_occupants};
 use crate::analyses::seat_response::{CoupledMode, elastic_modes};
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::assembly::Assembler;
-use crate::dynamics::modes::{ModalAnalysis, ModeOptions, modal_analysis};
+use crate::dynamics::modes::ModalAnalysis;
 use crate::model::VehicleSpec;
 
 /// The scenario files shipped in `assets/scenarios/`, embedded: (file name, JSON).
@@ -52,6 +53,39 @@ pub const PRESETS: [(&str, &str); 9] = [
         include_str!("../../assets/scenarios/seat-rig.json"),
     ),
 ];
+
+/// What the assembled structure depends on: the scenario with the operation's loads, speeds,
+/// phases and flight conditions left out (rotor masses and inertias, hub nodes and the analysis
+/// settings stay: they change the assembly or its checks). Two scenarios with equal keys have
+/// the same `M`, `C`, `K`, modes and check warnings.
+fn structure_key(spec: &VehicleSpec) -> VehicleSpec {
+    let mut key = spec.clone();
+    let op = spec.operation_or_default();
+    key.operation = Some(crate::model::operation::OperationSpec {
+        rotors: op
+            .rotors
+            .iter()
+            .map(|r| {
+                let mut k = crate::model::operation::RotorSpec::paper(&r.name, &r.node);
+                k.mass_kg = r.mass_kg;
+                k.inertia_kg_m2 = r.inertia_kg_m2;
+                k
+            })
+            .collect(),
+        flights: Vec::new(),
+        analysis: op.analysis.clone(),
+    });
+    key
+}
+
+/// The assembled structure of the last scenario and what depends on it alone.
+struct Structure {
+    key: VehicleSpec,
+    system: SecondOrderSystem,
+    modal: ModalAnalysis,
+    /// Warnings of the assembly check, formatted.
+    warnings: Vec<String>,
+}
 
 /// Deepest undo history kept.
 const MAX_HISTORY: usize = 200;
@@ -104,6 +138,10 @@ pub struct Session {
     /// The last committed state (the top of the history).
     committed: VehicleSpec,
     assembler: Assembler,
+    /// The structure of the last scenario computed (assembly, checks, modes).
+    structure: Option<Structure>,
+    /// The factorised response of the last evaluation (valid for `structure`).
+    response: Option<RotorResponse>,
     /// Last valid results (kept when a later recompute fails).
     pub results: Option<Results>,
     /// Why the last recompute failed, if it did.
@@ -129,6 +167,8 @@ impl Session {
             undo: Vec::new(),
             redo: Vec::new(),
             assembler: Assembler::default(),
+            structure: None,
+            response: None,
             results: None,
             error: None,
             failed: None,
@@ -260,26 +300,25 @@ impl Session {
         let coarse = coarse && op.analysis.points > PREVIEW_POINTS;
         if coarse {
             op.analysis.points = PREVIEW_POINTS;
-            eval_spec.operation = Some(op);
+            eval_spec.operation = Some(op.clone());
         }
-        let assembly = self.assembler.assemble(&spec).map_err(|e| e.to_string())?;
-        warnings.extend(
-            crate::dynamics::diagnostics::check_assembly(&spec, &assembly)
-                .map_err(|e| e.to_string())?
-                .into_iter()
-                .map(|w| format!("{}: {}", w.path, w.message)),
-        );
-        let options = ModeOptions {
-            expected_rigid_body_modes: assembly.system.base.as_ref().map(|_| 0),
-            ..ModeOptions::default()
-        };
-        let modal = modal_analysis(&assembly.system, &options).map_err(|e| e.to_string())?;
+        let structure = self.structure(&spec)?;
+        warnings.extend(structure.warnings.iter().cloned());
+        let (system, modal) = (structure.system.clone(), structure.modal.clone());
         let modes: Vec<CoupledMode> = elastic_modes(&modal);
+        let occupants = select_occupants(&spec, None).map_err(|e| e.to_string())?;
+        // The factorised response is reused while the structure and the loaded inputs stay.
+        let response = match self.response.take() {
+            Some(r) => r.reuse_or_new(&system, &op, &occupants),
+            None => RotorResponse::new(&system, &op, &occupants),
+        }
+        .map_err(|e| e.to_string())?;
         let evaluation =
-            evaluate(&eval_spec, &assembly.system, &modes).map_err(|e| e.to_string())?;
+            evaluate_with(&eval_spec, &response, &modes, &op, true).map_err(|e| e.to_string())?;
+        self.response = Some(response);
         Ok((
             Results {
-                system: assembly.system,
+                system,
                 modal,
                 evaluation,
                 spec,
@@ -287,6 +326,33 @@ impl Session {
             },
             warnings,
         ))
+    }
+
+    /// Assembly, checks and coupled modes of `spec`, reused when only the loads changed
+    /// ([`structure_key`]); a miss drops the cached response model with it.
+    fn structure(&mut self, spec: &VehicleSpec) -> Result<&Structure, String> {
+        let key = structure_key(spec);
+        if self.structure.as_ref().is_none_or(|s| s.key != key) {
+            self.structure = None;
+            self.response = None;
+            let assembly = self.assembler.assemble(spec).map_err(|e| e.to_string())?;
+            // One undamped eigensolution serves the checks and the mode table.
+            let (check, modal) =
+                crate::dynamics::diagnostics::check_assembly_modal(spec, &assembly)
+                    .map_err(|e| e.to_string())?;
+            self.structure = Some(Structure {
+                key,
+                warnings: check
+                    .into_iter()
+                    .map(|w| format!("{}: {}", w.path, w.message))
+                    .collect(),
+                system: assembly.system,
+                modal,
+            });
+        }
+        self.structure
+            .as_ref()
+            .ok_or_else(|| "internal: no structure".to_owned())
     }
 
     /// Whether the shown results belong to an older scenario (the current one failed).

@@ -31,7 +31,7 @@
 use faer::Mat;
 
 use super::assembly::{Assembly, rigid_body_coordinates};
-use super::modes::{ModeOptions, undamped_modes};
+use super::modes::{ModalAnalysis, Mode, ModeOptions, ModeWarning, modal_analysis, undamped_modes};
 use crate::model::components::{ElementSpec, ReductionSpec};
 use crate::model::validate::{ScenarioError, Warning};
 use crate::model::{ComponentSpec, VehicleSpec};
@@ -109,22 +109,65 @@ fn check_finite(spec: &VehicleSpec, asm: &Assembly) -> Result<(), ScenarioError>
 /// Checks the assembled model of `spec`: a non-finite matrix or a mechanism is an error naming
 /// the component; the numerical-honesty findings are warnings.
 pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>, ScenarioError> {
+    if asm.system.mass.nrows() == 0 {
+        return Ok(Vec::new());
+    }
+    check_finite(spec, asm)?;
+    let (modes, zero, mode_warnings) =
+        undamped_modes(&asm.system, &check_options(spec)).map_err(cannot_analyse)?;
+    check_modes(spec, asm, &modes, zero, &mode_warnings)
+}
+
+/// [`check_assembly`] and the coupled modes with their damped poles
+/// ([`super::modes::modal_analysis`], rigid-body count as the check expects it) from one
+/// undamped eigensolution: what the app needs after every edit.
+pub fn check_assembly_modal(
+    spec: &VehicleSpec,
+    asm: &Assembly,
+) -> Result<(Vec<Warning>, ModalAnalysis), ScenarioError> {
+    check_finite(spec, asm)?;
+    let modal = modal_analysis(&asm.system, &check_options(spec)).map_err(cannot_analyse)?;
+    let w = if asm.system.mass.nrows() == 0 {
+        Vec::new()
+    } else {
+        check_modes(
+            spec,
+            asm,
+            &modal.modes,
+            modal.zero_mode_count,
+            &modal.warnings,
+        )?
+    };
+    Ok((w, modal))
+}
+
+/// The modal options of the check: six rigid-body modes when nothing grounds the vehicle.
+fn check_options(spec: &VehicleSpec) -> ModeOptions {
+    ModeOptions {
+        expected_rigid_body_modes: Some(if is_free(spec) { 6 } else { 0 }),
+        ..ModeOptions::default()
+    }
+}
+
+fn cannot_analyse(e: super::state_space::AnalysisError) -> ScenarioError {
+    ScenarioError {
+        path: String::new(),
+        reason: format!("the assembled model cannot be analysed: {e}"),
+    }
+}
+
+/// The checks that need the undamped modes (module docs).
+fn check_modes(
+    spec: &VehicleSpec,
+    asm: &Assembly,
+    modes: &[Mode],
+    zero: usize,
+    mode_warnings: &[ModeWarning],
+) -> Result<Vec<Warning>, ScenarioError> {
     let sys = &asm.system;
     let mut w = Vec::new();
     let n = sys.mass.nrows();
-    if n == 0 {
-        return Ok(w);
-    }
-    check_finite(spec, asm)?;
     let expected = if is_free(spec) { 6 } else { 0 };
-    let opts = ModeOptions {
-        expected_rigid_body_modes: Some(expected),
-        ..ModeOptions::default()
-    };
-    let (modes, zero, mode_warnings) = undamped_modes(sys, &opts).map_err(|e| ScenarioError {
-        path: String::new(),
-        reason: format!("the assembled model cannot be analysed: {e}"),
-    })?;
     let op = spec.operation_or_default();
     let (f_lo, f_hi) = (op.analysis.freq_min_hz, op.analysis.freq_max_hz);
     let lam_floor = (2.0 * std::f64::consts::PI * f_lo).powi(2);

@@ -328,13 +328,42 @@ pub fn frf_state_space(ss: &StateSpace, freqs_hz: &[f64]) -> Result<Frf, Analysi
     HessenbergFrf::new(ss)?.evaluate(freqs_hz)
 }
 
-/// Default bound on the 1-norm condition number of the eigenvector matrix for [`ModalFrf`].
+/// Default bound on the 1-norm condition number of the modal basis for [`ModalFrf`]: the
+/// evaluation by residues loses about `ε κ` relative accuracy, so 1e6 keeps it near 1e-10.
 pub const DEFAULT_MAX_EIGENVECTOR_CONDITION: f64 = 1e6;
 
-/// State-space FRF by diagonalisation `A = V Λ V⁻¹`: `H(s) = D + Σ_k (C v_k)(w_kᵀ B)/(s − λ_k)`,
-/// O(n · n_out · n_in) per frequency. Refused (typed error) when `V` is ill-conditioned, e.g. a
-/// free vehicle whose rigid-body modes make `A` defective; [`frf_fast`] then falls back to
+/// Singular values of `A_bᵏ` below this fraction of the largest count as zero (the
+/// generalised null space): round-off leaves them near `n ε`; an elastic pole `λ` gives
+/// `(|λ| / ‖A_b‖)ᵏ`, 6e-4 for the paper's 2 Hz mode at `k = 2`.
+const NULL_SPACE_TOL: f64 = 1e-10;
+/// Largest index of the zero eigenvalue searched (a rigid-body motion gives Jordan blocks of 2).
+const MAX_NILPOTENT_INDEX: usize = 4;
+/// Largest relative coupling `‖Â₁₂‖, ‖Â₂₁‖ / ‖Â‖` left between the two blocks after the split.
+const MAX_SPLIT_COUPLING: f64 = 1e-9;
+
+/// State-space FRF by residues, exact for a free vehicle whose `A` is defective.
+///
+/// **Split (Fitting decomposition).** With `k` the index of the eigenvalue 0 (the smallest `k`
+/// with `dim ker Aᵏ = dim ker Aᵏ⁺¹`), `ℝⁿ = ker Aᵏ ⊕ range Aᵏ` and both are invariant under `A`
+/// (Fitting's lemma; Horn & Johnson, *Matrix Analysis*, §3.2). Orthonormal bases `N` of
+/// `ker Aᵏ` (right singular vectors of `Aᵏ` for its zero singular values) and `R` of
+/// `range Aᵏ` (left singular vectors for the others) give `T = [N R]` and
+/// `T⁻¹ A T = diag(A_N, A_R)`, `A_N` nilpotent (`A_Nᵏ = 0`), `A_R` invertible.
+///
+/// **Rigid-body block, closed form.** `(sI − A_N)⁻¹ = Σ_{j<k} A_Nʲ / sʲ⁺¹` exactly (the Neumann
+/// series of a nilpotent matrix terminates), so its share of `H` is
+/// `Σ_{j<k} (C_N A_Nʲ B_N) / sʲ⁺¹` with `C_N = C N`, `B_N` the first rows of `T⁻¹ B`: for a free
+/// vehicle `G₀/s + G₁/s²` (the rigid-body velocity and displacement).
+///
+/// **Elastic block, residues.** `A_R = V Λ V⁻¹` and
+/// `H_R(s) = Σ_k (C_R v_k)(w_kᵀ B_R)/(s − λ_k)`, conjugate pairs combined into the real form
+/// `(a s + b)/(s² − 2 Re λ s + |λ|²)`: O(n · n_out · n_in) per frequency instead of the O(n²) of
 /// [`HessenbergFrf`].
+///
+/// **Honesty.** The reported [`ModalFrf::condition`] is `cond₁(T) · cond₁(V)`; above the caller's
+/// bound, or when the split leaves a coupling above 1e-11, construction fails with
+/// [`AnalysisError::IllConditionedEigenvectors`] and [`frf_fast`] (and the analyses) take the
+/// balanced Hessenberg path, which needs no eigenvectors.
 #[derive(Clone, Debug)]
 pub struct ModalFrf {
     /// Real poles (and any pole whose conjugate partner was not found).
@@ -346,10 +375,17 @@ pub struct ModalFrf {
     /// Per pair and (o, i): `(a, b)` of `(a s + b) / (s² − 2 Re λ s + |λ|²)`, `a = 2 Re R`,
     /// `b = −2 Re(R λ̄)` (the pair `R/(s−λ) + R̄/(s−λ̄)` of a real system).
     pair_coeffs: Vec<(f64, f64)>,
+    /// `rigid_terms[j · n_out n_in + o · n_in + i] = (C_N A_Nʲ B_N)_{oi}`, `j < nilpotent_index`.
+    rigid_terms: Vec<f64>,
     d: Mat<f64>,
-    /// 1-norm condition number estimate of the eigenvectors `V_b` of the balanced `A`
-    /// (`‖V_b‖₁ ‖V_b⁻¹‖₁`).
+    /// 1-norm condition number estimate of the modal basis: `cond₁(T) · cond₁(V)` (`T` the
+    /// rigid/elastic split, `V` the elastic eigenvectors; `T = I` without zero eigenvalues).
     pub condition: f64,
+    /// Dimension of the generalised null space of `A` (12 for a free vehicle: six rigid-body
+    /// motions, each a Jordan block of 2).
+    pub rigid_states: usize,
+    /// Index `k` of the zero eigenvalue (`A_Nᵏ = 0`; 0 without rigid-body states).
+    pub nilpotent_index: usize,
     scale: f64,
     inputs: Vec<Signal>,
     outputs: Vec<Signal>,
@@ -361,69 +397,239 @@ fn norm1(m: &Mat<Complex64>) -> f64 {
         .fold(0.0, f64::max)
 }
 
+fn norm1_real(m: &Mat<f64>) -> f64 {
+    (0..m.ncols())
+        .map(|j| (0..m.nrows()).map(|i| m[(i, j)].abs()).sum::<f64>())
+        .fold(0.0, f64::max)
+}
+
+/// The rigid/elastic split of `A` (struct docs of [`ModalFrf`]).
+struct Split {
+    /// Dimension of `ker Aᵏ`.
+    dim: usize,
+    /// Index of the zero eigenvalue.
+    index: usize,
+    /// `T = [N R]` and its inverse.
+    t: Mat<f64>,
+    t_inv: Mat<f64>,
+    /// `T⁻¹ A T` (block diagonal up to round-off).
+    a_hat: Mat<f64>,
+    condition: f64,
+}
+
+/// `dim ker Aᵏ` and the SVD of `Aᵏ` for the smallest `k` at which the kernel stops growing.
+fn generalised_null_space(
+    a: &Mat<f64>,
+) -> Result<(usize, usize, faer::linalg::solvers::Svd<f64>), AnalysisError> {
+    let mut power = a.clone();
+    let mut prev: Option<(usize, faer::linalg::solvers::Svd<f64>)> = None;
+    for k in 1..=MAX_NILPOTENT_INDEX + 1 {
+        let svd = power.svd().map_err(|_| AnalysisError::NoConvergence)?;
+        let s = svd.S().column_vector();
+        let s_max = s.iter().fold(0.0_f64, |m, &x| m.max(x));
+        let dim = s.iter().filter(|&&x| x <= NULL_SPACE_TOL * s_max).count();
+        if let Some((d_prev, svd_prev)) = prev.take() {
+            if dim == d_prev {
+                return Ok((d_prev, k - 1, svd_prev));
+            }
+        }
+        if dim == 0 {
+            return Ok((0, 0, svd));
+        }
+        prev = Some((dim, svd));
+        power = &power * a;
+    }
+    Err(AnalysisError::IllConditionedEigenvectors {
+        condition: f64::INFINITY,
+        limit: DEFAULT_MAX_EIGENVECTOR_CONDITION,
+    })
+}
+
+/// Fitting decomposition of the (balanced) `A`; `None` without zero eigenvalues.
+fn split_rigid_elastic(a: &Mat<f64>) -> Result<Option<Split>, AnalysisError> {
+    let n = a.nrows();
+    let (dim, index, svd) = generalised_null_space(a)?;
+    if dim == 0 {
+        return Ok(None);
+    }
+    // faer orders singular values non-increasingly: the last `dim` are the zero ones.
+    let (u, v) = (svd.U(), svd.V());
+    let t = Mat::<f64>::from_fn(n, n, |i, j| {
+        if j < dim {
+            v[(i, n - dim + j)]
+        } else {
+            u[(i, j - dim)]
+        }
+    });
+    let t_inv = t.partial_piv_lu().solve(Mat::<f64>::identity(n, n));
+    let condition = norm1_real(&t) * norm1_real(&t_inv);
+    let a_hat = &t_inv * (a * &t);
+    let scale = max_abs(&a_hat);
+    let coupling = (0..n)
+        .flat_map(|i| (0..n).map(move |j| (i, j)))
+        .filter(|&(i, j)| (i < dim) != (j < dim))
+        .fold(0.0_f64, |m, (i, j)| m.max(a_hat[(i, j)].abs()));
+    if !condition.is_finite() || !(coupling <= MAX_SPLIT_COUPLING * scale) {
+        return Err(AnalysisError::IllConditionedEigenvectors {
+            condition: if condition.is_finite() {
+                condition.max(coupling / (f64::EPSILON * scale))
+            } else {
+                condition
+            },
+            limit: DEFAULT_MAX_EIGENVECTOR_CONDITION,
+        });
+    }
+    Ok(Some(Split {
+        dim,
+        index,
+        t,
+        t_inv,
+        a_hat,
+        condition,
+    }))
+}
+
+/// `(C_N A_Nʲ B_N)` for `j < k`, flattened `j`-major, then output, then input.
+fn nilpotent_terms(a_n: &Mat<f64>, c_n: &Mat<f64>, b_n: &Mat<f64>, k: usize) -> Vec<f64> {
+    let (ny, nu) = (c_n.nrows(), b_n.ncols());
+    let mut out = Vec::with_capacity(k * ny * nu);
+    let mut ab = b_n.clone();
+    for _ in 0..k {
+        let g = c_n * &ab;
+        for o in 0..ny {
+            for i in 0..nu {
+                out.push(g[(o, i)]);
+            }
+        }
+        ab = a_n * &ab;
+    }
+    out
+}
+
+/// The state space in the split basis: the elastic block `A_R`, `T⁻¹ B` and `C T` of its rows
+/// and columns, and the rigid-body terms.
+struct SplitModel {
+    a_el: Mat<f64>,
+    b_el: Mat<f64>,
+    c_el: Mat<f64>,
+    rigid_terms: Vec<f64>,
+    rigid_states: usize,
+    index: usize,
+    condition: f64,
+}
+
+fn split_model(a: Mat<f64>, b: Mat<f64>, c: Mat<f64>) -> Result<SplitModel, AnalysisError> {
+    let n = a.nrows();
+    let Some(sp) = split_rigid_elastic(&a)? else {
+        return Ok(SplitModel {
+            a_el: a,
+            b_el: b,
+            c_el: c,
+            rigid_terms: Vec::new(),
+            rigid_states: 0,
+            index: 0,
+            condition: 1.0,
+        });
+    };
+    let (d, ne) = (sp.dim, n - sp.dim);
+    let b_t = &sp.t_inv * &b;
+    let c_t = &c * &sp.t;
+    let a_n = sp.a_hat.submatrix(0, 0, d, d).to_owned();
+    let b_n = b_t.submatrix(0, 0, d, b.ncols()).to_owned();
+    let c_n = c_t.submatrix(0, 0, c.nrows(), d).to_owned();
+    Ok(SplitModel {
+        a_el: sp.a_hat.submatrix(d, d, ne, ne).to_owned(),
+        b_el: b_t.submatrix(d, 0, ne, b.ncols()).to_owned(),
+        c_el: c_t.submatrix(0, d, c.nrows(), ne).to_owned(),
+        rigid_terms: nilpotent_terms(&a_n, &c_n, &b_n, sp.index),
+        rigid_states: d,
+        index: sp.index,
+        condition: sp.condition,
+    })
+}
+
 impl ModalFrf {
-    /// Eigendecomposition of `A`; errors with [`AnalysisError::IllConditionedEigenvectors`] when
-    /// `cond₁(V) > max_condition`, [`AnalysisError::NoConvergence`] if the solver fails.
+    /// Rigid/elastic split and eigendecomposition of the elastic block of `A`; errors with
+    /// [`AnalysisError::IllConditionedEigenvectors`] when the modal basis' condition exceeds
+    /// `max_condition`, [`AnalysisError::NoConvergence`] if a solver fails.
     pub fn new(ss: &StateSpace, max_condition: f64) -> Result<Self, AnalysisError> {
         let n = ss.a.nrows();
         let nu = ss.b.ncols();
         let ny = ss.c.nrows();
-        // Eigen-decompose the balanced A_b = D⁻¹ A D (exact, powers of two): the same poles, and
-        // V = D V_b, so C V = (C D) V_b and V⁻¹ B = V_b⁻¹ (D⁻¹ B). Unbalanced, faer's QR needed
-        // more than 13 min for the 917 states of `benchmark_chain(500)`; balanced 0.8 s.
+        // Work on the balanced A_b = D⁻¹ A D (exact, powers of two): the same poles, and for any
+        // basis W of the balanced problem C W = (C D) W_b, W⁻¹ B = W_b⁻¹ (D⁻¹ B). Unbalanced,
+        // faer's QR needed more than 13 min for the 917 states of `benchmark_chain(500)`;
+        // balanced 0.8 s.
         let (a_bal, dscale) = balance(&ss.a);
-        let eig = a_bal.eigen().map_err(|_| AnalysisError::NoConvergence)?;
-        let v = eig.U().to_owned();
-        let poles: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
-        let lu = v.partial_piv_lu();
-        let v_inv = lu.solve(Mat::<Complex64>::identity(n, n));
-        let condition = norm1(&v) * norm1(&v_inv);
+        let b_bal = Mat::<f64>::from_fn(n, nu, |i, j| ss.b[(i, j)] / dscale[i]);
+        let c_bal = Mat::<f64>::from_fn(ny, n, |i, j| ss.c[(i, j)] * dscale[j]);
+        let sm = split_model(a_bal, b_bal, c_bal)?;
+        let ne = sm.a_el.nrows();
+        let (poles, b_hat, c_hat, cond_v) = if ne == 0 {
+            (Vec::new(), Mat::zeros(0, nu), Mat::zeros(ny, 0), 1.0)
+        } else {
+            let eig = sm.a_el.eigen().map_err(|_| AnalysisError::NoConvergence)?;
+            let v = eig.U().to_owned();
+            let poles: Vec<Complex64> = eig.S().column_vector().iter().copied().collect();
+            let v_inv = v.partial_piv_lu().solve(Mat::<Complex64>::identity(ne, ne));
+            let cond_v = norm1(&v) * norm1(&v_inv);
+            let bc = Mat::<Complex64>::from_fn(ne, nu, |i, j| Complex64::new(sm.b_el[(i, j)], 0.0));
+            let cc = Mat::<Complex64>::from_fn(ny, ne, |i, j| Complex64::new(sm.c_el[(i, j)], 0.0));
+            (poles, &v_inv * &bc, &cc * &v, cond_v)
+        };
+        let condition = sm.condition * cond_v;
         if !condition.is_finite() || condition > max_condition {
             return Err(AnalysisError::IllConditionedEigenvectors {
                 condition,
                 limit: max_condition,
             });
         }
-        let bc =
-            Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)] / dscale[i], 0.0));
-        let cc =
-            Mat::<Complex64>::from_fn(ny, n, |i, j| Complex64::new(ss.c[(i, j)] * dscale[j], 0.0));
-        let b_hat = &v_inv * &bc;
-        let c_hat = &cc * &v;
         let scale = poles.iter().fold(0.0_f64, |m, p| m.max(p.norm()));
-        let tol_im = 1e-12 * scale;
+        let mut out = Self {
+            poles: Vec::new(),
+            residues: Vec::new(),
+            pairs: Vec::new(),
+            pair_coeffs: Vec::new(),
+            rigid_terms: sm.rigid_terms,
+            d: ss.d.clone(),
+            condition,
+            rigid_states: sm.rigid_states,
+            nilpotent_index: sm.index,
+            scale,
+            inputs: ss.inputs.clone(),
+            outputs: ss.outputs.clone(),
+        };
+        out.set_residues(&poles, &b_hat, &c_hat);
+        Ok(out)
+    }
+
+    /// Real poles with their residues, conjugate pairs in the real form (struct docs).
+    fn set_residues(
+        &mut self,
+        poles: &[Complex64],
+        b_hat: &Mat<Complex64>,
+        c_hat: &Mat<Complex64>,
+    ) {
+        let (ny, nu) = (c_hat.nrows(), b_hat.ncols());
+        let tol_im = 1e-12 * self.scale;
         let n_up = poles.iter().filter(|p| p.im > tol_im).count();
         let n_down = poles.iter().filter(|p| p.im < -tol_im).count();
         let use_pairs = n_up == n_down;
-        let mut real_poles = Vec::new();
-        let mut residues = Vec::new();
-        let mut pairs = Vec::new();
-        let mut pair_coeffs = Vec::new();
         for (k, &lam) in poles.iter().enumerate() {
             let res = (0..ny)
                 .flat_map(|o| (0..nu).map(move |i| (o, i)))
                 .map(|(o, i)| c_hat[(o, k)] * b_hat[(k, i)]);
             if use_pairs && lam.im > tol_im {
-                pairs.push((-2.0 * lam.re, lam.norm_sqr()));
-                pair_coeffs.extend(res.map(|r| (2.0 * r.re, -2.0 * (r * lam.conj()).re)));
+                self.pairs.push((-2.0 * lam.re, lam.norm_sqr()));
+                self.pair_coeffs
+                    .extend(res.map(|r| (2.0 * r.re, -2.0 * (r * lam.conj()).re)));
             } else if use_pairs && lam.im < -tol_im {
                 // Accounted for by its partner.
             } else {
-                real_poles.push(lam);
-                residues.extend(res);
+                self.poles.push(lam);
+                self.residues.extend(res);
             }
         }
-        Ok(Self {
-            poles: real_poles,
-            residues,
-            pairs,
-            pair_coeffs,
-            d: ss.d.clone(),
-            condition,
-            scale,
-            inputs: ss.inputs.clone(),
-            outputs: ss.outputs.clone(),
-        })
     }
 
     /// `H(j 2π f)` on the grid.
@@ -438,6 +644,10 @@ impl ModalFrf {
         for (kf, &f) in freqs_hz.iter().enumerate() {
             let s = Complex64::new(0.0, TWO_PI * f);
             let tol = (n.max(1) as f64) * f64::EPSILON * self.scale.max(s.norm());
+            if self.rigid_states > 0 && s.norm() <= tol {
+                // On the rigid-body poles at s = 0.
+                return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
+            }
             for (x, p) in inv.iter_mut().zip(self.poles.iter()) {
                 let dlt = s - p;
                 if dlt.norm() <= tol {
@@ -450,6 +660,7 @@ impl ModalFrf {
                     acc[o * nu + i] = Complex64::new(self.d[(o, i)], 0.0);
                 }
             }
+            self.add_rigid(s, &mut acc);
             for (k, x) in inv.iter().enumerate() {
                 let r = &self.residues[k * m..k * m + m];
                 for (a, rr) in acc.iter_mut().zip(r.iter()) {
@@ -473,26 +684,105 @@ impl ModalFrf {
         }
         Ok(frf)
     }
-}
 
-/// Which fast method [`frf_fast`] used.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum FastMethod {
-    Modal,
-    Hessenberg,
-}
-
-/// Modal diagonalisation when the eigenvector matrix is well conditioned
-/// ([`DEFAULT_MAX_EIGENVECTOR_CONDITION`]), else the Hessenberg method.
-pub fn frf_fast(ss: &StateSpace, freqs_hz: &[f64]) -> Result<(Frf, FastMethod), AnalysisError> {
-    match ModalFrf::new(ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
-        Ok(m) => Ok((m.evaluate(freqs_hz)?, FastMethod::Modal)),
-        Err(AnalysisError::IllConditionedEigenvectors { .. } | AnalysisError::NoConvergence) => {
-            Ok((
-                HessenbergFrf::new(ss)?.evaluate(freqs_hz)?,
-                FastMethod::Hessenberg,
-            ))
+    /// Adds the rigid-body block's `Σ_{j<k} G_j / sʲ⁺¹` to `acc` (`n_out × n_in`, row-major).
+    fn add_rigid(&self, s: Complex64, acc: &mut [Complex64]) {
+        let m = acc.len();
+        if m == 0 || self.rigid_terms.is_empty() {
+            return;
         }
-        Err(e) => Err(e),
+        let inv_s = Complex64::new(1.0, 0.0) / s;
+        let mut p = inv_s;
+        for g in self.rigid_terms.chunks_exact(m) {
+            for (a, &gj) in acc.iter_mut().zip(g) {
+                *a += p * gj;
+            }
+            p *= inv_s;
+        }
     }
+}
+
+/// Which fast method [`frf_fast`] used, and why.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum FastMethod {
+    /// [`ModalFrf`]: residues, rigid-body block in closed form.
+    Modal {
+        /// `cond₁` of the modal basis ([`ModalFrf::condition`]).
+        condition: f64,
+        /// States in the rigid-body (nilpotent) block.
+        rigid_states: usize,
+    },
+    /// [`HessenbergFrf`], because the modal basis was too ill-conditioned (`condition`, infinite
+    /// if the split or the eigensolver failed).
+    Hessenberg { condition: f64 },
+}
+
+impl std::fmt::Display for FastMethod {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            Self::Modal {
+                condition,
+                rigid_states,
+            } => write!(
+                f,
+                "modal residues ({rigid_states} rigid-body states in closed form, modal basis condition {condition:.1e})"
+            ),
+            Self::Hessenberg { condition } => write!(
+                f,
+                "balanced Hessenberg (the modal basis condition {condition:.1e} exceeds {DEFAULT_MAX_EIGENVECTOR_CONDITION:.0e})"
+            ),
+        }
+    }
+}
+
+/// A factorised state space: [`ModalFrf`] when its basis is well conditioned
+/// ([`DEFAULT_MAX_EIGENVECTOR_CONDITION`]), else [`HessenbergFrf`] (the reference).
+#[derive(Clone, Debug)]
+pub enum FastFrf {
+    Modal(ModalFrf),
+    Hessenberg(HessenbergFrf, f64),
+}
+
+impl FastFrf {
+    /// Tries the modal path, falls back to Hessenberg on an ill-conditioned basis or a failed
+    /// eigensolver.
+    pub fn new(ss: &StateSpace) -> Result<Self, AnalysisError> {
+        match ModalFrf::new(ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
+            Ok(m) => Ok(Self::Modal(m)),
+            Err(AnalysisError::IllConditionedEigenvectors { condition, .. }) => {
+                Ok(Self::Hessenberg(HessenbergFrf::new(ss)?, condition))
+            }
+            Err(AnalysisError::NoConvergence) => {
+                Ok(Self::Hessenberg(HessenbergFrf::new(ss)?, f64::INFINITY))
+            }
+            Err(e) => Err(e),
+        }
+    }
+
+    /// The method and why.
+    pub fn method(&self) -> FastMethod {
+        match self {
+            Self::Modal(m) => FastMethod::Modal {
+                condition: m.condition,
+                rigid_states: m.rigid_states,
+            },
+            Self::Hessenberg(_, condition) => FastMethod::Hessenberg {
+                condition: *condition,
+            },
+        }
+    }
+
+    /// `H(j 2π f)` on the grid.
+    pub fn evaluate(&self, freqs_hz: &[f64]) -> Result<Frf, AnalysisError> {
+        match self {
+            Self::Modal(m) => m.evaluate(freqs_hz),
+            Self::Hessenberg(h, _) => h.evaluate(freqs_hz),
+        }
+    }
+}
+
+/// [`FastFrf`] factorised and evaluated on `freqs_hz`, with the method it used.
+pub fn frf_fast(ss: &StateSpace, freqs_hz: &[f64]) -> Result<(Frf, FastMethod), AnalysisError> {
+    let f = FastFrf::new(ss)?;
+    Ok((f.evaluate(freqs_hz)?, f.method()))
 }

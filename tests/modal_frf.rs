@@ -1,0 +1,137 @@
+//! The exact modal frequency response (rigid-body block in closed form, elastic block by
+//! residues, `dynamics::frf::ModalFrf`) against the direct solve on every shipped preset.
+//!
+//! Fact: the direct solve (complex LU of `K − ω²M + jωC` per frequency in the assembled
+//! coordinates; `frf::frf_direct`) is an independent route to `H`: no state space, no similarity
+//! transform, no eigenvectors. The bound is the 1e-9 per input/output pair
+//! (`max_k |H − H_ref| / max_k |H_ref|` per pair); the residue sum loses about `ε κ` with `κ` the
+//! modal basis' condition, which the constructor bounds at 1e6, so 1e-9 has a margin of ~4.
+//! Where the modal basis is worse conditioned than that (the generated presets: κ ≈ 1e10), the
+//! constructor must refuse with `IllConditionedEigenvectors`, and `frf_fast` must say it took
+//! the Hessenberg path and still meet the bound.
+
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::dynamics::frf::{
+    DEFAULT_MAX_EIGENVECTOR_CONDITION, FastMethod, Frf, ModalFrf, frf_direct, frf_fast, log_grid,
+};
+use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+use uam_comfort::dynamics::state_space::{AnalysisError, build_state_space};
+use uam_comfort::model::VehicleSpec;
+
+fn worst_pair(h: &Frf, reference: &Frf) -> f64 {
+    let mut worst = 0.0_f64;
+    for o in 0..reference.outputs.len() {
+        for i in 0..reference.inputs.len() {
+            let (mut num, mut den) = (0.0_f64, 0.0_f64);
+            for k in 0..reference.frequencies_hz.len() {
+                num = num.max((h.get(k, o, i) - reference.get(k, o, i)).norm());
+                den = den.max(reference.get(k, o, i).norm());
+            }
+            if den > 0.0 {
+                worst = worst.max(num / den);
+            } else {
+                assert_eq!(num, 0.0, "pair ({o}, {i}) is zero in the direct solve");
+            }
+        }
+    }
+    worst
+}
+
+struct Preset {
+    name: String,
+    sys: uam_comfort::dynamics::SecondOrderSystem,
+    inputs: Vec<uam_comfort::dynamics::state_space::Input>,
+    outputs: Vec<uam_comfort::dynamics::state_space::Output>,
+    ss: uam_comfort::dynamics::state_space::StateSpace,
+}
+
+fn preset(name: &str) -> Preset {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("assets/scenarios")
+        .join(name);
+    let spec: VehicleSpec = serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();
+    let outputs = resolve_all(&sys, "outputs", &spec.outputs, resolve_output).unwrap();
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    Preset {
+        name: name.to_owned(),
+        sys,
+        inputs,
+        outputs,
+        ss,
+    }
+}
+
+/// The paper's vehicles (free: six rigid-body motions, 12 nilpotent states) and the grounded
+/// seat rig: the modal path is taken and meets 1e-9 per pair on 60 log-spaced frequencies
+/// 0.5–80 Hz (dense near the rigid-body end, where the closed-form block dominates).
+#[test]
+fn modal_frf_matches_the_direct_solve_on_the_paper_presets_and_the_rig() {
+    let names = [
+        "paper-uam.json",
+        "paper-uam-rigid-pilot.json",
+        "paper-uam-passengers.json",
+        "paper-uam-cushion-replace.json",
+        "paper-uam-cushion-parallel.json",
+        "seat-rig.json",
+    ];
+    let grid = log_grid(0.5, 80.0, 60).unwrap();
+    for name in names {
+        let p = preset(name);
+        let direct = frf_direct(&p.sys, &p.inputs, &p.outputs, &grid).unwrap();
+        let m = ModalFrf::new(&p.ss, DEFAULT_MAX_EIGENVECTOR_CONDITION)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let err = worst_pair(&m.evaluate(&grid).unwrap(), &direct);
+        eprintln!(
+            "{name}: {} states, {} rigid-body states (index {}), cond {:.1e}, worst pair {err:.1e}",
+            p.ss.a.nrows(),
+            m.rigid_states,
+            m.nilpotent_index,
+            m.condition
+        );
+        assert!(err <= 1e-9, "{name}: modal vs direct {err:.2e}");
+        let (_, method) = frf_fast(&p.ss, &grid).unwrap();
+        assert!(
+            matches!(method, FastMethod::Modal { .. }),
+            "{name}: {method:?}"
+        );
+        if p.sys.base.is_none() {
+            assert_eq!(m.rigid_states, 12, "{name}: six rigid-body Jordan pairs");
+            // A rigid-body motion is a Jordan block of 2; the numerical kernel of A_b² may miss a
+            // direction at the 1e-10 threshold, which A_b³ then finds (index 3, same subspace).
+            assert!((2..=3).contains(&m.nilpotent_index), "{name}");
+        } else {
+            assert_eq!(m.rigid_states, 0, "{name}: grounded");
+        }
+    }
+}
+
+/// The generated vehicles (hundreds of states, modal basis condition far above 1e6): the modal
+/// constructor refuses, and `frf_fast` says it took the Hessenberg path and why.
+#[test]
+fn generated_presets_take_the_reported_hessenberg_fallback() {
+    for name in ["multicopter.json", "lift-cruise.json", "tiltrotor.json"] {
+        let p = preset(name);
+        let grid = [2.0, 20.0];
+        match ModalFrf::new(&p.ss, DEFAULT_MAX_EIGENVECTOR_CONDITION) {
+            Err(AnalysisError::IllConditionedEigenvectors { condition, .. }) => {
+                let (_, method) = frf_fast(&p.ss, &grid).unwrap();
+                eprintln!("{name}: {} states: {method}", p.ss.a.nrows());
+                assert!(
+                    matches!(method, FastMethod::Hessenberg { condition: c } if c == condition || (c.is_nan() && condition.is_nan())),
+                    "{name}: frf_fast reports the fallback and why: {method:?}"
+                );
+            }
+            Ok(m) => {
+                // Allowed only if accurate.
+                let direct = frf_direct(&p.sys, &p.inputs, &p.outputs, &grid).unwrap();
+                let err = worst_pair(&m.evaluate(&grid).unwrap(), &direct);
+                assert!(err <= 1e-9, "{name}: modal vs direct {err:.2e}");
+            }
+            Err(e) => panic!("{name}: {e}"),
+        }
+    }
+}

@@ -19,9 +19,14 @@ use std::hint::black_box;
 use criterion::{Criterion, criterion_group, criterion_main};
 use uam_comfort::analyses::Study;
 use uam_comfort::analyses::desync::desync;
-use uam_comfort::analyses::seat_response::{CoupledMode, coupled_modes, seat_response};
+use uam_comfort::analyses::report::evaluate_with;
+use uam_comfort::analyses::response::{RotorResponse, select_occupants};
+use uam_comfort::analyses::seat_response::{
+    CoupledMode, coupled_modes, elastic_modes, seat_response,
+};
 use uam_comfort::dynamics::SecondOrderSystem;
 use uam_comfort::dynamics::assembly::{Assembler, assemble};
+use uam_comfort::dynamics::diagnostics::check_assembly_modal;
 use uam_comfort::dynamics::frf::linear_grid;
 use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis};
 use uam_comfort::model::{ComponentSpec, VehicleSpec};
@@ -105,6 +110,46 @@ fn bench(c: &mut Criterion) {
             assert_eq!(assembler.reductions_computed, before + 1, "only the seat");
             let modes = coupled_modes(&a.system).unwrap();
             default_view(&edited, &a.system, &modes, &grid)
+        })
+    });
+    // The app's recompute after a seat edit (`app::session::Session::compute` without the
+    // scenario validation): seat re-assembled, checks and coupled modes from one undamped
+    // eigensolution, the response model factorised, the report and the spectra of every flight
+    // condition on the 400-point view grid.
+    let mut assembler = Assembler::default();
+    assembler.assemble(&spec).unwrap();
+    let mut edited = spec.clone();
+    let mut flip = false;
+    group.bench_function("edit_seat_stiffness_app_recompute", |b| {
+        b.iter(|| {
+            flip = !flip;
+            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
+            let a = assembler.assemble(black_box(&edited)).unwrap();
+            let (_, modal) = check_assembly_modal(&edited, &a).unwrap();
+            let modes = elastic_modes(&modal);
+            let op = edited.operation_or_default();
+            let seats = select_occupants(&edited, None).unwrap();
+            let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
+            black_box(evaluate_with(&edited, &response, &modes, &op, true).unwrap())
+        })
+    });
+    // A rotor-speed edit: the structure, modes and the factorised response are reused
+    // (`RotorResponse::reuse_or_new`); only the report and spectra are evaluated.
+    let op0 = spec.operation_or_default();
+    let seats = select_occupants(&spec, None).unwrap();
+    let mut response = Some(RotorResponse::new(&sys, &op0, &seats).unwrap());
+    let mut op = op0.clone();
+    group.bench_function("edit_rotor_speed_app_recompute", |b| {
+        b.iter(|| {
+            flip = !flip;
+            op.rotors[0].speed_hz = op0.rotors[0].speed_hz * if flip { 1.02 } else { 1.0 };
+            let r = response
+                .take()
+                .unwrap()
+                .reuse_or_new(&sys, &op, &seats)
+                .unwrap();
+            black_box(evaluate_with(&spec, &r, &modes, &op, true).unwrap());
+            response = Some(r);
         })
     });
     group.bench_function("full_rebuild_default_view", |b| {

@@ -130,6 +130,16 @@ function diffCount(a, b, r, scale) {
 }
 
 let passed = 0, failed = 0;
+// Budgets of the timing checks (docs/performance.md): each check fails when its budget is missed.
+// Overridable for another machine; the frame-rate default is what software rendering
+// (SwiftShader, no GPU) can reach on the 2-core e2e machine, not the 60 fps of a real GPU.
+const BUDGET = {
+  edit_ms: Number(process.env.UAM_EDIT_BUDGET_MS || 8),
+  load_ms: Number(process.env.UAM_LOAD_BUDGET_MS || 1500),
+  min_fps: Number(process.env.UAM_MIN_FPS || 2),
+  wasm_gzip_bytes: Number(process.env.UAM_WASM_GZIP_BUDGET || 3e6),
+};
+
 function check(name, ok, detail) {
   if (ok) { passed++; console.log(`ok   ${name}${detail ? ' - ' + detail : ''}`); }
   else { failed++; console.log(`FAIL ${name}${detail ? ' - ' + detail : ''}`); }
@@ -228,6 +238,8 @@ async function runBackend(base, name, reference) {
     const { context, page, errors, st, loadMs } = await openApp(browser, url, cfg);
     timings.load_to_first_frame_ms = loadMs;
     check(`[${name}] app reports ready with results`, st.ready && !!st.report, `after ${loadMs} ms (first frame with the paper's UAM computed), frame ${st.frame}`);
+    check(`[${name}] first results within the load budget`, st.ready && !!st.report && loadMs <= BUDGET.load_ms,
+      `${loadMs} ms from navigation to the first frame with results, budget ${BUDGET.load_ms} ms`);
     if (!st.ready) { check(`[${name}] console clean`, false, errors.join(' | ')); return timings; }
     check(`[${name}] backend`, st.backend === cfg.expect, `${st.backend}`);
     check(`[${name}] wgpu view pipeline`, st.view_ready === true);
@@ -264,8 +276,8 @@ async function runBackend(base, name, reference) {
       recompute.push(st2.recompute_ms);
     }
     timings.edit_recompute_ms = { median: median(recompute), min: Math.min(...recompute), max: Math.max(...recompute), n: recompute.length };
-    check(`[${name}] edit recompute time measured`, recompute.every((x) => x > 0),
-      `median ${median(recompute).toFixed(1)} ms (min ${Math.min(...recompute).toFixed(1)}, max ${Math.max(...recompute).toFixed(1)}, n ${recompute.length})`);
+    check(`[${name}] edit recompute time measured`, recompute.every((x) => x > 0) && median(recompute) <= BUDGET.edit_ms,
+      `median ${median(recompute).toFixed(1)} ms (min ${Math.min(...recompute).toFixed(1)}, max ${Math.max(...recompute).toFixed(1)}, n ${recompute.length}), budget ${BUDGET.edit_ms} ms`);
     const edited = st2.report;
 
     // An impossible value typed into a field is refused inline; the model keeps the last valid one.
@@ -316,8 +328,8 @@ async function runBackend(base, name, reference) {
     const frames = await readState(page);
     const drawn = frames.mode_viewer && f0 ? (frames.mode_viewer.frames_drawn - f0.frames_drawn) / 2 : NaN;
     timings.mode_view_fps = { raf_per_s: fps, viewer_frames_per_s: drawn };
-    check(`[${name}] animation frame rate measured`, fps > 0 && drawn > 0,
-      `${fps.toFixed(1)} rAF/s, ${drawn.toFixed(1)} viewer frames/s with the 3-D view animating (software rendering)`);
+    check(`[${name}] animation frame rate measured`, fps > 0 && drawn > 0 && Math.min(fps, drawn) >= BUDGET.min_fps,
+      `${fps.toFixed(1)} rAF/s, ${drawn.toFixed(1)} viewer frames/s with the 3-D view animating (software rendering), budget ${BUDGET.min_fps} frames/s`);
     s = frames;
 
     // Reload: the autosave restores the edited model.
@@ -394,7 +406,11 @@ try {
 const wasm = fs.readdirSync(dist).filter((f) => f.endsWith('.wasm')).map((f) => {
   const b = fs.readFileSync(path.join(dist, f)); return { file: f, raw_bytes: b.length, gzip_bytes: zlib.gzipSync(b, { level: 9 }).length };
 });
-fs.writeFileSync(path.join(artifacts, 'timings.json'), JSON.stringify({ backends: allTimings, wasm }, null, 2));
+for (const w of wasm) {
+  check(`.wasm ${w.file} within the size budget`, w.gzip_bytes <= BUDGET.wasm_gzip_bytes,
+    `${w.raw_bytes} B raw, ${w.gzip_bytes} B gzip -9, budget ${BUDGET.wasm_gzip_bytes} B`);
+}
+fs.writeFileSync(path.join(artifacts, 'timings.json'), JSON.stringify({ backends: allTimings, wasm, budgets: BUDGET }, null, 2));
 console.log(`timings: ${JSON.stringify({ backends: allTimings, wasm })}`);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

@@ -154,6 +154,8 @@ pub struct Session {
     pub recompute_ms: f64,
     /// Number of recomputes.
     pub recomputes: u64,
+    /// Number of recomputes that re-assembled the structure (the others reused it: load edits).
+    pub structure_builds: u64,
 }
 
 impl Session {
@@ -175,6 +177,7 @@ impl Session {
             warnings: Vec::new(),
             recompute_ms: 0.0,
             recomputes: 0,
+            structure_builds: 0,
         };
         s.recompute(now_ms);
         s
@@ -335,6 +338,7 @@ impl Session {
         if self.structure.as_ref().is_none_or(|s| s.key != key) {
             self.structure = None;
             self.response = None;
+            self.structure_builds += 1;
             let assembly = self.assembler.assemble(spec).map_err(|e| e.to_string())?;
             // One undamped eigensolution serves the checks and the mode table.
             let (check, modal) =
@@ -471,5 +475,39 @@ mod tests {
             want.conditions[0].occupants[0].a_v_m_s2,
         );
         assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+    }
+
+    #[test]
+    fn a_rotor_speed_edit_reuses_the_structure_and_equals_a_fresh_report() {
+        // Independent route: a fresh assembly, modes and report of the edited scenario (the
+        // same code without any cache); 1e-12 relative (round-off only: the cached response
+        // model was factorised from the same A, B, C).
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        assert_eq!(s.structure_builds, 1);
+        let mut op = s.spec.operation_or_default();
+        op.rotors[0].speed_hz *= 1.05;
+        op.rotors[2].phase_deg += 30.0;
+        s.spec.operation = Some(op);
+        s.refresh(&now);
+        assert!(s.error.is_none(), "{:?}", s.error);
+        assert_eq!(
+            s.structure_builds, 1,
+            "a load edit needs no new structure or modes"
+        );
+        let got = s.results.as_ref().unwrap().evaluation.report.clone();
+        let sys = crate::dynamics::assembly::assemble(&s.spec).unwrap().system;
+        let modes = crate::analyses::seat_response::coupled_modes(&sys).unwrap();
+        let want = crate::analyses::report::report(&s.spec, &sys, &modes).unwrap();
+        for (c, w) in got.conditions.iter().zip(&want.conditions) {
+            for (a, b) in c.occupants.iter().zip(&w.occupants) {
+                let (a, b) = (a.a_v_m_s2, b.a_v_m_s2);
+                assert!((a - b).abs() <= 1e-12 * b, "{a} vs {b}");
+            }
+        }
+        // A seat edit rebuilds the structure.
+        seat_mut(&mut s.spec).seat_stiffness_n_m *= 1.1;
+        s.refresh(&now);
+        assert_eq!(s.structure_builds, 2);
     }
 }

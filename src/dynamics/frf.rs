@@ -727,9 +727,13 @@ impl std::fmt::Display for FastMethod {
                 f,
                 "modal residues ({rigid_states} rigid-body states in closed form, modal basis condition {condition:.1e})"
             ),
-            Self::Hessenberg { condition } => write!(
+            Self::Hessenberg { condition } if condition.is_finite() => write!(
                 f,
                 "balanced Hessenberg (the modal basis condition {condition:.1e} exceeds {DEFAULT_MAX_EIGENVECTOR_CONDITION:.0e})"
+            ),
+            Self::Hessenberg { .. } => write!(
+                f,
+                "balanced Hessenberg (no well-conditioned modal basis: the rigid/elastic split or the eigensolver failed)"
             ),
         }
     }

@@ -311,7 +311,7 @@ fn assert_verdict_equals(
     h: &Harness<'static, UamComfortApp>,
     want: &uam_comfort::analyses::report::Report,
 ) {
-    let got = h.state().report(1.0).report.expect("a report");
+    let got = h.state().report(1.0).report.expect("a report").value();
     assert_eq!(
         got["conditions"].as_array().map(Vec::len),
         Some(want.conditions.len())

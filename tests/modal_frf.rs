@@ -40,7 +40,6 @@ fn worst_pair(h: &Frf, reference: &Frf) -> f64 {
 }
 
 struct Preset {
-    name: String,
     sys: uam_comfort::dynamics::SecondOrderSystem,
     inputs: Vec<uam_comfort::dynamics::state_space::Input>,
     outputs: Vec<uam_comfort::dynamics::state_space::Output>,
@@ -57,7 +56,6 @@ fn preset(name: &str) -> Preset {
     let outputs = resolve_all(&sys, "outputs", &spec.outputs, resolve_output).unwrap();
     let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
     Preset {
-        name: name.to_owned(),
         sys,
         inputs,
         outputs,
@@ -124,7 +122,10 @@ fn a_generated_preset_takes_the_reported_hessenberg_fallback() {
                 "multicopter: {} states, condition {condition:.1e}",
                 p.ss.a.nrows()
             );
-            assert!(!(condition <= limit), "{condition} vs {limit}");
+            assert!(
+                condition.is_nan() || condition > limit,
+                "{condition} vs {limit}"
+            );
             let method = FastMethod::Hessenberg { condition };
             assert!(method.to_string().contains("Hessenberg"), "{method}");
         }

@@ -428,10 +428,10 @@ fn generalised_null_space(
         let s = svd.S().column_vector();
         let s_max = s.iter().fold(0.0_f64, |m, &x| m.max(x));
         let dim = s.iter().filter(|&&x| x <= NULL_SPACE_TOL * s_max).count();
-        if let Some((d_prev, svd_prev)) = prev.take() {
-            if dim == d_prev {
-                return Ok((d_prev, k - 1, svd_prev));
-            }
+        if let Some((d_prev, svd_prev)) = prev.take()
+            && dim == d_prev
+        {
+            return Ok((d_prev, k - 1, svd_prev));
         }
         if dim == 0 {
             return Ok((0, 0, svd));
@@ -469,7 +469,7 @@ fn split_rigid_elastic(a: &Mat<f64>) -> Result<Option<Split>, AnalysisError> {
         .flat_map(|i| (0..n).map(move |j| (i, j)))
         .filter(|&(i, j)| (i < dim) != (j < dim))
         .fold(0.0_f64, |m, (i, j)| m.max(a_hat[(i, j)].abs()));
-    if !condition.is_finite() || !(coupling <= MAX_SPLIT_COUPLING * scale) {
+    if !condition.is_finite() || coupling.is_nan() || coupling > MAX_SPLIT_COUPLING * scale {
         return Err(AnalysisError::IllConditionedEigenvectors {
             condition: if condition.is_finite() {
                 condition.max(coupling / (f64::EPSILON * scale))

@@ -16,7 +16,7 @@ use uam_comfort::dynamics::modes::{ModeOptions, modal_analysis, undamped_modes};
 use uam_comfort::dynamics::state_space::{Axis, Input, Output, build_state_space};
 use uam_comfort::dynamics::synthetic::benchmark_chain;
 use uam_comfort::model::components::{
-    BeamSpec, DampingSpec, PointMassSpec, ReductionSpec, SectionSpec, StationSpec,
+    BeamSpec, DampingSpec, PointMassSpec, ReductionSpec, StationSpec,
 };
 
 /// The XV-15-like half-wing of the assembly tests with 200 elements (1,206 DOF), a 6-DOF root
@@ -28,14 +28,7 @@ fn beam_200_elements() -> BeamSpec {
     };
     BeamSpec {
         stations: vec![station("root", 1.0), station("tip", 6.3)],
-        sections: vec![SectionSpec {
-            ea_n: 2.0e9,
-            ei_flap_n_m2: 10.7e6,
-            ei_chord_n_m2: 32.4e6,
-            gj_n_m2: 8.1e6,
-            mass_per_length_kg_m: 575.0 / 5.3,
-            polar_inertia_per_length_kg_m: 20.0,
-        }],
+        sections: vec![uam_comfort::presets::xv15_test_section()],
         elements_per_segment: 200,
         flap_direction: [0.0, 0.0, 1.0],
         point_masses: vec![PointMassSpec {

@@ -3,7 +3,14 @@
 //! (exit 101) or a backtrace; the files of `tests/fixtures/warn/` exit 0 with their warning.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod common;
+
+/// Exit code and stderr of the CLI under the shared memory cap.
+fn run(args: &[&str]) -> (i32, String) {
+    let r = common::cli(args);
+    (r.code, r.stderr)
+}
 
 fn fixtures(dir: &str, ext: &str) -> Vec<PathBuf> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR"))
@@ -22,18 +29,6 @@ fn expected(path: &Path) -> String {
     let e = path.with_extension("expected");
     let text = std::fs::read_to_string(&e).unwrap_or_else(|err| panic!("{}: {err}", e.display()));
     text.lines().next().unwrap_or("").to_owned()
-}
-
-fn run(args: &[&str]) -> (i32, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .env("RUST_BACKTRACE", "1")
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run uam-comfort: {e}"));
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 /// Checks one run: exit 2, `expected` in stderr, exactly one `error:` line (an echoed newline

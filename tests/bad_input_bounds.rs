@@ -3,8 +3,23 @@
 //! big, within a few seconds each; options are checked like scenario fields, naming the flag.
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
-use std::time::{Duration, Instant};
+use std::time::Duration;
+
+mod common;
+
+/// Exit code, stderr and wall time of the CLI under the shared memory cap.
+fn run(args: &[&str]) -> (i32, String, Duration) {
+    let r = common::cli(args);
+    (r.code, r.stderr, r.took)
+}
+
+/// The memory cap of the CLI runs is in force: a child started the same way reports it
+/// (`ulimit -v`, KiB).
+#[test]
+fn cli_runs_are_under_the_memory_cap() {
+    let r = common::capped("sh", &["-c", "ulimit -v"]);
+    assert_eq!(r.stdout.trim(), common::MEMORY_CAP_KIB.to_string(), "{r:?}");
+}
 
 /// Each refusal must come within this (a debug binary on a shared CI core; the hangs this guards
 /// against ran for minutes).
@@ -26,21 +41,6 @@ fn write(name: &str, v: &serde_json::Value) -> PathBuf {
     let p = tmp(name);
     std::fs::write(&p, v.to_string()).unwrap_or_else(|e| panic!("{}: {e}", p.display()));
     p
-}
-
-/// Runs the CLI; returns exit code, stderr and the wall time.
-fn run(args: &[&str]) -> (i32, String, Duration) {
-    let t = Instant::now();
-    let out = Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .env("RUST_BACKTRACE", "1")
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run uam-comfort: {e}"));
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-        t.elapsed(),
-    )
 }
 
 /// Exit 2, one `error:` line containing `expected`, within [`BOUND`].

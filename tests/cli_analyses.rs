@@ -3,11 +3,13 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use serde_json::Value;
-use std::process::Command;
 use uam_comfort::analyses::Study;
 use uam_comfort::analyses::desync::desync;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::model::VehicleSpec;
+
+mod common;
+use common::run;
 
 const PAPER: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -20,18 +22,6 @@ const PASSENGERS: &str = concat!(
 
 fn read(path: &str) -> VehicleSpec {
     uam_comfort::model::validate::parse_scenario(&std::fs::read_to_string(path).unwrap()).unwrap()
-}
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
 }
 
 #[test]

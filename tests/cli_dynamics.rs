@@ -3,32 +3,18 @@
 
 use num_complex::Complex64;
 use serde_json::Value;
-use std::process::Command;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::frf_direct;
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::model::VehicleSpec;
 
+mod common;
+use common::{json, run};
+
 const SEAT_RIG: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/assets/scenarios/seat-rig.json"
 );
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .output()
-        .unwrap_or_else(|e| panic!("cannot run the CLI: {e}"));
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(text: &str) -> Value {
-    serde_json::from_str(text).unwrap_or_else(|e| panic!("not JSON ({e}): {text}"))
-}
 
 fn seat_rig() -> (VehicleSpec, uam_comfort::dynamics::assembly::Assembly) {
     let text = std::fs::read_to_string(SEAT_RIG).unwrap_or_else(|e| panic!("{e}"));

@@ -3,11 +3,9 @@
 
 use std::f64::consts::PI;
 use std::path::PathBuf;
-use std::process::Command;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-}
+mod common;
+use common::cli;
 
 fn temp_file(name: &str, contents: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("uam-comfort-cli-{}", std::process::id()));
@@ -34,17 +32,9 @@ fn sine_csv() -> String {
 #[test]
 fn rate_signal_json_has_the_fields() {
     let path = temp_file("sine.csv", &sine_csv());
-    let out = bin()
-        .args(["rate-signal", path.to_str().unwrap(), "--json"])
-        .output()
-        .unwrap();
-    assert_eq!(
-        out.status.code(),
-        Some(0),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = cli(&["rate-signal", path.to_str().unwrap(), "--json"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
     assert!((v["sample_rate_hz"].as_f64().unwrap() - 200.0).abs() < 1e-6);
     assert!((v["duration_s"].as_f64().unwrap() - 20.0).abs() < 1e-6);
     let z = &v["axes"]["z"];
@@ -69,12 +59,9 @@ fn rate_signal_json_has_the_fields() {
 #[test]
 fn rate_signal_text_and_location() {
     let path = temp_file("sine2.csv", &sine_csv());
-    let out = bin()
-        .args(["rate-signal", path.to_str().unwrap(), "--location", "back"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0));
-    let text = String::from_utf8(out.stdout).unwrap();
+    let out = cli(&["rate-signal", path.to_str().unwrap(), "--location", "back"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let text = out.stdout;
     assert!(text.contains("location back"), "{text}");
     assert!(text.contains("Wc"), "{text}");
 }
@@ -85,39 +72,27 @@ fn malformed_file_exits_2_with_line_and_column() {
     let mut csv = sine_csv();
     csv = csv.replacen("0.015000,0,0,", "0.015000,0,oops,", 1);
     let path = temp_file("bad.csv", &csv);
-    let out = bin()
-        .args(["rate-signal", path.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let err = String::from_utf8(out.stderr).unwrap();
+    let out = cli(&["rate-signal", path.to_str().unwrap()]);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    let err = out.stderr;
     assert!(err.contains("line 5, column 3"), "{err}");
 }
 
 /// A missing file and an unknown weighting also exit with 2.
 #[test]
 fn user_errors_exit_2() {
-    let out = bin()
-        .args(["rate-signal", "/nonexistent/file.csv"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
-    let out = bin()
-        .args(["weighting", "Wx", "--freq", "1"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(2));
+    let out = cli(&["rate-signal", "/nonexistent/file.csv"]);
+    assert_eq!(out.code, 2, "{}", out.stderr);
+    let out = cli(&["weighting", "Wx", "--freq", "1"]);
+    assert_eq!(out.code, 2, "{}", out.stderr);
 }
 
 /// `weighting wk --freq 4 --json` reports |Wk(4 Hz)| = 0.967 (Table 3, ±0.0005).
 #[test]
 fn weighting_json() {
-    let out = bin()
-        .args(["weighting", "wk", "--freq", "4", "--json"])
-        .output()
-        .unwrap();
-    assert_eq!(out.status.code(), Some(0));
-    let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    let out = cli(&["weighting", "wk", "--freq", "4", "--json"]);
+    assert_eq!(out.code, 0, "{}", out.stderr);
+    let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
     let m = v["points"][0]["magnitude"].as_f64().unwrap();
     assert!((m - 0.967).abs() <= 0.0005);
 }
@@ -139,14 +114,9 @@ fn phyphox_export_in_g() {
     let run = |extra: &[&str]| -> f64 {
         let mut args = vec!["rate-signal", path.to_str().unwrap(), "--json"];
         args.extend_from_slice(extra);
-        let out = bin().args(&args).output().unwrap();
-        assert_eq!(
-            out.status.code(),
-            Some(0),
-            "{}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        let out = cli(&args);
+        assert_eq!(out.code, 0, "{}", out.stderr);
+        let v: serde_json::Value = serde_json::from_str(&out.stdout).unwrap();
         v["axes"]["z"]["a_w"].as_f64().unwrap()
     };
     let (in_g, in_m_s2) = (run(&["--in-g"]), run(&[]));

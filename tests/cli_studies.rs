@@ -2,34 +2,17 @@
 //! `vibratory-loads`) on the paper preset: JSON agrees with the library, bad input exits 2.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use serde_json::Value;
-use std::process::Command;
 use uam_comfort::analyses::Study;
 use uam_comfort::analyses::seat_vs_floor::seat_vs_floor;
 use uam_comfort::dynamics::assembly::assemble;
+
+mod common;
+use common::{json_of as json, run};
 
 const PAPER: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
     "/assets/scenarios/paper-uam.json"
 );
-
-fn run(args: &[&str]) -> (i32, String, String) {
-    let out = Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
-fn json(args: &[&str]) -> Value {
-    let (code, out, err) = run(args);
-    assert_eq!(code, 0, "{args:?}: {err}");
-    serde_json::from_str(&out).unwrap()
-}
 
 #[test]
 fn seat_vs_floor_json_matches_the_library() {

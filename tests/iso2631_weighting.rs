@@ -8,7 +8,7 @@
 //! repository not named by the index). Wk and Wd from 0.5 to 80 Hz and Wc from 0.5 to 80 Hz agree
 //! digit for digit with two further independent transcriptions (a C# comfort calculator, file id
 //! 42047033972, and a Python `overall_aw_value`, file id 18026302511), and the Wk/Wd spot values with
-//! `REFERENCE.md` §1.
+//! the spot values ISO 2631-1:1997 Annex A's filters give at the nominal band frequencies.
 //!
 //! Tolerance: the printed rounding. Factors ≥ 100 are printed as integers (±0.5), factors below 100
 //! to three significant digits (±0.5 in the third digit), the smallest Wf factors (< 1) to two
@@ -319,8 +319,8 @@ fn wk_1_25_and_16_hz_within_one_printed_unit() {
 }
 
 /// ISO 8041 values at the reference frequency 15.915 Hz (ω = 100 rad/s), to the 4 printed digits
-/// (Wb 0.8126, Wc 0.5145, Wd 0.1261, We 0.06287, Wj 1.019; REFERENCE.md §1 and the ISO 8041 table
-/// reproduced by ZETLAB). Tolerance ±0.5 in the 4th significant digit.
+/// (Wb 0.8126, Wc 0.5145, Wd 0.1261, We 0.06287, Wj 1.019; ISO 8041:2005 Table of weighting
+/// factors at the reference frequency, as reproduced by ZETLAB). Tolerance ±0.5 in the 4th significant digit.
 #[test]
 fn iso_8041_reference_values_at_15_915_hz() {
     let f_ref_hz = 100.0 / (2.0 * std::f64::consts::PI);

@@ -18,7 +18,7 @@ use uam_comfort::presets::{self, PaperOptions, Side, bo105};
 #[test]
 fn stick_model_has_the_target_mass_cg_and_inertia() {
     // Fact: the public/unverified BO105 figures (2200 kg; Ixx 1433, Iyy 4973, Izz 4099, Ixz 660
-    // kg m², REFERENCE.md §4) and the assumed CG, recomputed from the FE model's rigid-body modes
+    // kg m², Padfield, Helicopter Flight Dynamics, 2nd ed., BO105 data) and the assumed CG, recomputed from the FE model's rigid-body modes
     // (an independent route from the generator's bookkeeping). The construction is exact, so
     // round-off: 1e-9 relative (m), 1e-9 m (CG), 1e-9 × Iyy (inertia).
     let af = bo105::airframe(bo105::DEFAULT_FIRST_BENDING_HZ).unwrap();
@@ -86,7 +86,8 @@ fn exported_modal_component_reproduces_the_stick_model() {
 }
 
 /// Closed-form first clamped-beam root λ with tip mass ratio μ and tip rotary ratio j
-/// (REFERENCE.md §4), by bisection below the bare-beam root.
+/// (the Euler-Bernoulli boundary conditions EI w'' = ω² J w', EI w''' = −ω² M w at the tip; e.g.
+/// Rao, Vibration of Continuous Systems, ch. 11), by bisection below the bare-beam root.
 fn cantilever_tip_lambda(mu: f64, j: f64) -> f64 {
     let g = |l: f64| {
         let (s, c, sh, ch) = (l.sin(), l.cos(), l.sinh(), l.cosh());
@@ -253,7 +254,7 @@ fn paper_uam_state_space_frf_matches_the_direct_solve_per_pair() {
     // Fact: the direct solve (complex LU of K − ω²M + jωC per frequency in the assembled
     // coordinates, no similarity transform) is an independent route to H. Both fast paths
     // (Hessenberg, and `frf_fast`'s choice) must agree with it for every input/output pair of
-    // the committed paper UAM to 1e-10 of that pair's peak, 0.5–80 Hz (issue 8 asks for 1e-9
+    // the committed paper UAM to 1e-10 of that pair's peak, 0.5–80 Hz (the project asks for 1e-9
     // against python-control; round-off is about 1e-12. Without balancing A, whose 2-norm is
     // 2.8e5 from the mix of position, velocity and massless states, the Hessenberg path was
     // 1.4e-9 off at the lowest frequencies).

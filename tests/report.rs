@@ -206,9 +206,13 @@ fn a_rotor_at_a_missing_node_is_refused_with_its_place() {
 }
 
 #[test]
-fn an_editable_four_mass_occupant_with_table3_values_is_the_wan_schimmels_model() {
-    // Same topology, same numbers: the same report (1e-12: two assemblies of one model); a
-    // heavier pelvis lowers the seat (pelvis bounce) mode, as m k⁻¹ says.
+fn consistency_four_mass_occupant_with_table3_values_gives_the_built_in_report() {
+    // Consistency, not validation: the built-in Wan-Schimmels occupant is built from the same
+    // Table 3 numbers, so this only shows the editable path reaches the same report (1e-12: two
+    // assemblies of one model). The independent check of those numbers is
+    // `built_in_and_table3_occupants_equal_the_hand_assembled_wan_schimmels_model` in
+    // tests/dynamics_assembly.rs (hand-assembled M, C, K). Physics: a heavier pelvis lowers the
+    // seat (pelvis bounce) mode, as ω² ∝ k/m says (2× mass → below 0.9× the frequency).
     use uam_comfort::model::ComponentSpec;
     use uam_comfort::model::components::{FourMassSpec, OccupantSpec};
     let (mut spec, sys, modes) = load("paper-uam.json");

@@ -69,6 +69,18 @@ pub enum AnalysesError {
     InvalidParameter(String),
 }
 
+impl AnalysesError {
+    /// True for a failure of the program rather than of the input (see
+    /// [`AnalysisError::is_internal`], [`AssemblyError::is_internal`]).
+    pub fn is_internal(&self) -> bool {
+        match self {
+            AnalysesError::Assembly(e) => e.is_internal(),
+            AnalysesError::Analysis(e) => e.is_internal(),
+            _ => false,
+        }
+    }
+}
+
 /// A study's setting: the scenario, the operation it evaluates (the scenario's, or a variation of
 /// it) and the response of the occupants it rates, factorised once.
 pub struct Study<'a> {

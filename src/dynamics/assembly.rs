@@ -34,7 +34,7 @@ use super::lumped::build_lumped;
 use super::modal::build_modal;
 use super::occupant::seat_network;
 use super::system::{BaseExcitation, CoordLabel, NodeRecovery, PartMass, SecondOrderSystem};
-use crate::model::components::{BeamSpec, DampingSpec, OccupantSpec, ReductionSpec, SeatSpec};
+use crate::model::components::{BeamSpec, DampingSpec, ReductionSpec, SeatSpec};
 use crate::model::{ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec};
 
 /// Assembly failures, naming what is wrong.
@@ -47,6 +47,15 @@ pub enum AssemblyError {
         component: String,
         /// Why.
         reason: String,
+    },
+    /// A numerical step that must succeed on a validated model failed (an eigensolver that did
+    /// not converge, inconsistent dimensions): a fault of the program, not of the input.
+    #[error("component '{component}': {source}")]
+    Numerical {
+        /// Component name.
+        component: String,
+        /// The failed step.
+        source: linalg::LinalgError,
     },
     /// A node reference does not resolve.
     #[error("{context}: no node '{reference}' (use \"<component>/<node>\")")]
@@ -80,10 +89,49 @@ pub enum AssemblyError {
     },
 }
 
+impl AssemblyError {
+    /// True for a failure of the program rather than of the input ([`Self::Numerical`]).
+    pub fn is_internal(&self) -> bool {
+        matches!(self, AssemblyError::Numerical { .. })
+    }
+}
+
 fn comp_err(component: &str, e: impl std::fmt::Display) -> AssemblyError {
     AssemblyError::Component {
         component: component.to_string(),
         reason: e.to_string(),
+    }
+}
+
+/// A linear-algebra failure of `component`: [`AssemblyError::Numerical`] when the program is at
+/// fault ([`linalg::LinalgError::is_internal`]), else a component error naming the input's fault.
+fn linalg_err(component: &str, e: linalg::LinalgError) -> AssemblyError {
+    if e.is_internal() {
+        AssemblyError::Numerical {
+            component: component.to_string(),
+            source: e,
+        }
+    } else {
+        comp_err(component, e)
+    }
+}
+
+/// A Craig-Bampton failure of `component`, typed as [`linalg_err`] does.
+fn cb_err(component: &str, e: super::craig_bampton::CbError) -> AssemblyError {
+    use super::craig_bampton::CbError;
+    match e {
+        CbError::SingularInterior { .. } => comp_err(
+            component,
+            "interior stiffness K_ii is singular: the Craig-Bampton boundary does not restrain \
+             all rigid-body motion (add boundary nodes)",
+        ),
+        CbError::Linalg { source, .. } => linalg_err(component, source),
+        CbError::MasslessInterior { .. } => comp_err(
+            component,
+            "interior mass M_ii is not positive definite (massless interior DOF; make it a \
+             boundary DOF)",
+        ),
+        CbError::Invalid { reason, .. } => comp_err(component, reason),
     }
 }
 
@@ -106,8 +154,8 @@ fn rotor_masses(spec: &VehicleSpec) -> Vec<(usize, &crate::model::operation::Rot
 }
 
 /// Reduce a beam: FE model, damping, Craig-Bampton (or none).
-pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, String> {
-    let fe = build_beam(spec).map_err(|e| e.to_string())?;
+pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, AssemblyError> {
+    let fe = build_beam(spec).map_err(|e| comp_err(name, e))?;
     let n = fe.n_dofs();
     let mut labels = vec![String::new(); n];
     for nd in &fe.nodes {
@@ -137,9 +185,9 @@ pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, Stri
         } => {
             let mut bd = Vec::new();
             for (i, b) in boundary.iter().enumerate() {
-                let nd = fe
-                    .node(b)
-                    .ok_or_else(|| format!("reduction.boundary[{i}]: no node '{b}'"))?;
+                let nd = fe.node(b).ok_or_else(|| {
+                    comp_err(name, format!("reduction.boundary[{i}]: no node '{b}'"))
+                })?;
                 bd.extend(nd.dofs.iter().flatten().copied());
             }
             let sel = ModeSelection {
@@ -147,10 +195,7 @@ pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, Stri
                 cutoff_hz: *cutoff_hz,
             };
             let r = craig_bampton(name, fe.mass.as_ref(), fe.stiffness.as_ref(), &bd, &sel)
-                .map_err(|e| match e {
-                    super::craig_bampton::CbError::SingularInterior { .. } => "interior stiffness K_ii is singular: the Craig-Bampton boundary does not restrain all rigid-body motion (add boundary nodes)".to_string(),
-                    other => other.to_string(),
-                })?;
+                .map_err(|e| cb_err(name, e))?;
             let mut direct_of = vec![None; n];
             let mut coords: Vec<String> = Vec::new();
             for (j, &b) in r.boundary.iter().enumerate() {
@@ -172,51 +217,7 @@ pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, Stri
         }
     };
     let nr = mass.nrows();
-    let damping = match &spec.damping {
-        DampingSpec::None => Mat::zeros(nr, nr),
-        DampingSpec::Rayleigh {
-            alpha_per_s,
-            beta_s,
-        } => {
-            if !(alpha_per_s.is_finite()
-                && *alpha_per_s >= 0.0
-                && beta_s.is_finite()
-                && *beta_s >= 0.0)
-            {
-                return Err("damping: Rayleigh α and β must be finite and ≥ 0".into());
-            }
-            &mass * *alpha_per_s + &stiffness * *beta_s
-        }
-        DampingSpec::Modal { ratio } => {
-            if !(ratio.is_finite() && *ratio >= 0.0) {
-                return Err(format!("damping.ratio must be finite and ≥ 0, got {ratio}"));
-            }
-            match &q_hz {
-                Some((nb, hz)) => {
-                    // 2 ζ ω on the fixed-interface modal coordinates (mass-normalised)
-                    let mut c = Mat::zeros(nr, nr);
-                    for (k, f) in hz.iter().enumerate() {
-                        c[(nb + k, nb + k)] = 2.0 * ratio * 2.0 * std::f64::consts::PI * f;
-                    }
-                    c
-                }
-                None => {
-                    // exact modal damping of the unreduced model: C = M Φ diag(2ζω) Φᵀ M
-                    let (lam, phi) = linalg::sym_generalized_eig(stiffness.as_ref(), mass.as_ref())
-                        .map_err(|e| e.to_string())?;
-                    let mp = &mass * &phi;
-                    let d = Mat::from_fn(n, n, |i, j| {
-                        if i == j {
-                            2.0 * ratio * lam[i].max(0.0).sqrt()
-                        } else {
-                            0.0
-                        }
-                    });
-                    linalg::symmetrize((&mp * d * mp.transpose()).as_ref())
-                }
-            }
-        }
-    };
+    let damping = beam_damping(name, &spec.damping, &mass, &stiffness, q_hz.as_ref())?;
     let mass_parts = fe
         .mass_parts
         .iter()
@@ -265,35 +266,75 @@ pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, Stri
     })
 }
 
-fn check_seat(spec: &SeatSpec) -> Result<(), String> {
-    let mut fields = vec![
-        ("seat_mass_kg", spec.seat_mass_kg),
-        ("seat_stiffness_n_m", spec.seat_stiffness_n_m),
-        ("seat_damping_n_s_m", spec.seat_damping_n_s_m),
-        ("cushion_stiffness_n_m", spec.cushion_stiffness_n_m),
-        ("cushion_damping_n_s_m", spec.cushion_damping_n_s_m),
-    ];
-    if let OccupantSpec::Rigid { mass_kg } = spec.occupant {
-        fields.push(("occupant.mass_kg", mass_kg));
-    }
-    for (f, v) in fields {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(format!("field `{f}` must be finite and ≥ 0, got {v}"));
-        }
-    }
-    if let OccupantSpec::FourMass(fm) = &spec.occupant {
-        for (f, v) in fm.fields() {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(format!(
-                    "field `occupant.{f}` must be finite and ≥ 0, got {v}"
+/// The beam's damping in its (reduced) coordinates: none; Rayleigh `αM + βK`; or modal `ζ` —
+/// `2ζω` on the fixed-interface modal coordinates of a Craig-Bampton reduction (`q_hz`: the
+/// boundary count and the modes' frequencies), else `C = M Φ diag(2ζω) Φᵀ M` of the unreduced
+/// model (Φ mass-normalised).
+fn beam_damping(
+    name: &str,
+    damping: &DampingSpec,
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+    q_hz: Option<&(usize, Vec<f64>)>,
+) -> Result<Mat<f64>, AssemblyError> {
+    let nr = mass.nrows();
+    Ok(match damping {
+        DampingSpec::None => Mat::zeros(nr, nr),
+        DampingSpec::Rayleigh {
+            alpha_per_s,
+            beta_s,
+        } => {
+            if !(alpha_per_s.is_finite()
+                && *alpha_per_s >= 0.0
+                && beta_s.is_finite()
+                && *beta_s >= 0.0)
+            {
+                return Err(comp_err(
+                    name,
+                    "damping: Rayleigh α and β must be finite and ≥ 0",
                 ));
             }
+            mass * *alpha_per_s + stiffness * *beta_s
         }
-    }
-    if spec.floor_position_m.iter().any(|x| !x.is_finite()) {
-        return Err("field `floor_position_m` not finite".into());
-    }
-    Ok(())
+        DampingSpec::Modal { ratio } => {
+            if !(ratio.is_finite() && *ratio >= 0.0) {
+                return Err(comp_err(
+                    name,
+                    format!("damping.ratio must be finite and ≥ 0, got {ratio}"),
+                ));
+            }
+            match q_hz {
+                Some((nb, hz)) => {
+                    // 2 ζ ω on the fixed-interface modal coordinates (mass-normalised)
+                    let mut c = Mat::zeros(nr, nr);
+                    for (k, f) in hz.iter().enumerate() {
+                        c[(nb + k, nb + k)] = 2.0 * ratio * 2.0 * std::f64::consts::PI * f;
+                    }
+                    c
+                }
+                None => {
+                    // exact modal damping of the unreduced model: C = M Φ diag(2ζω) Φᵀ M
+                    let (lam, phi) = linalg::sym_generalized_eig(stiffness.as_ref(), mass.as_ref())
+                        .map_err(|e| linalg_err(name, e))?;
+                    let mp = mass * &phi;
+                    let d = Mat::from_fn(nr, nr, |i, j| {
+                        if i == j {
+                            2.0 * ratio * lam[i].max(0.0).sqrt()
+                        } else {
+                            0.0
+                        }
+                    });
+                    linalg::symmetrize((&mp * d * mp.transpose()).as_ref())
+                }
+            }
+        }
+    })
+}
+
+/// The validator's seat rules ([`crate::model::validate::validate_seat`]), for a spec that
+/// reaches the assembler without going through a scenario file.
+fn check_seat(spec: &SeatSpec) -> Result<(), String> {
+    crate::model::validate::validate_seat(spec, "seat").map_err(|e| e.to_string())
 }
 
 /// Build and reduce one component.
@@ -302,7 +343,7 @@ pub fn reduce_component(
     spec: &ComponentSpec,
 ) -> Result<ReducedComponent, AssemblyError> {
     match spec {
-        ComponentSpec::Beam(b) => reduce_beam(name, b).map_err(|e| comp_err(name, e)),
+        ComponentSpec::Beam(b) => reduce_beam(name, b),
         ComponentSpec::Modal(m) => build_modal(m).map_err(|e| comp_err(name, e)),
         ComponentSpec::Lumped(l) => build_lumped(l).map_err(|e| comp_err(name, e)),
         ComponentSpec::Seat(s) => {
@@ -358,50 +399,7 @@ impl Assembler {
 
     /// Assemble `spec` into a second-order system.
     pub fn assemble(&mut self, spec: &VehicleSpec) -> Result<Assembly, AssemblyError> {
-        if spec.version != SCENARIO_VERSION {
-            return Err(AssemblyError::Invalid {
-                field: "version".into(),
-                reason: format!(
-                    "unsupported version {} (this build reads {SCENARIO_VERSION})",
-                    spec.version
-                ),
-            });
-        }
-        // Sizes before anything is allocated (the app and library callers get the CLI's limits).
-        crate::model::budget::check_model_size(spec).map_err(|e| AssemblyError::Invalid {
-            field: e.path,
-            reason: e.reason,
-        })?;
-        for (i, c) in spec.components.iter().enumerate() {
-            if c.name.is_empty() || c.name.contains('/') {
-                return Err(AssemblyError::Invalid {
-                    field: format!("components[{i}].name"),
-                    reason: "must be non-empty without '/'".into(),
-                });
-            }
-            if spec.components[..i].iter().any(|o| o.name == c.name)
-                || spec.bases.iter().any(|b| b.name == c.name)
-            {
-                return Err(AssemblyError::Invalid {
-                    field: format!("components[{i}].name"),
-                    reason: format!("duplicate name '{}'", c.name),
-                });
-            }
-        }
-        for (i, b) in spec.bases.iter().enumerate() {
-            if spec.bases[..i].iter().any(|o| o.name == b.name) {
-                return Err(AssemblyError::Invalid {
-                    field: format!("bases[{i}].name"),
-                    reason: format!("duplicate name '{}'", b.name),
-                });
-            }
-            if b.position_m.iter().any(|x| !x.is_finite()) {
-                return Err(AssemblyError::Invalid {
-                    field: format!("bases[{i}].position_m"),
-                    reason: "not finite".into(),
-                });
-            }
-        }
+        check_spec(spec)?;
         let comps: Vec<Arc<ReducedComponent>> = spec
             .components
             .iter()
@@ -421,139 +419,10 @@ impl Assembler {
 
         // full recovery of every node in z (carried DOFs from the carrier)
         let rec = node_recoveries(&comps, &names, &offsets)?;
-        let rec_z = |r: &NodeRef| -> Rec6 {
-            rec.get(r.comp)
-                .and_then(|v| v.get(r.node))
-                .cloned()
-                .unwrap_or_default()
-        };
-        let find = |reference: &str, context: &str| -> Result<NodeRef, AssemblyError> {
-            let dangling = || AssemblyError::DanglingNode {
-                context: context.to_string(),
-                reference: reference.to_string(),
-            };
-            let (c, n) = reference.split_once('/').ok_or_else(dangling)?;
-            let comp = names.iter().position(|x| *x == c).ok_or_else(dangling)?;
-            let node = comps[comp]
-                .nodes
-                .iter()
-                .position(|x| x.name == n)
-                .ok_or_else(dangling)?;
-            Ok(NodeRef { comp, node })
-        };
-
-        // constraints: (master recovery in z, master position, slave)
-        let mut constraints: Vec<(Rec6, [f64; 3], NodeRef)> = Vec::new();
-        let mut connected = vec![false; comps.len()];
-        for (ci, c) in comps.iter().enumerate() {
-            for (m, s) in &c.rigid_links {
-                let ctx = format!("component '{}' rigid link", names[ci]);
-                let mr = find(&format!("{}/{m}", names[ci]), &ctx)?;
-                let sr = find(&format!("{}/{s}", names[ci]), &ctx)?;
-                constraints.push((rec_z(&mr), c.nodes[mr.node].position_m, sr));
-            }
-        }
-        let mut springs: Vec<(NodeRef, NodeRef, [f64; 6], [f64; 6])> = Vec::new();
-        for (i, conn) in spec.connections.iter().enumerate() {
-            let ctx = format!("connections[{i}]");
-            match conn {
-                ConnectionSpec::Rigid { master, slave } => {
-                    let mut mr = find(master, &ctx)?;
-                    let mut sr = find(slave, &ctx)?;
-                    if mr.comp == sr.comp {
-                        return Err(AssemblyError::Invalid {
-                            field: ctx,
-                            reason: "connects a component to itself".into(),
-                        });
-                    }
-                    let slavable = |r: &NodeRef| {
-                        let n = &comps[r.comp].nodes[r.node];
-                        (0..6).all(|k| !n.active[k] || n.direct[k].is_some())
-                    };
-                    if !slavable(&sr) && slavable(&mr) {
-                        std::mem::swap(&mut mr, &mut sr);
-                    }
-                    connected[mr.comp] = true;
-                    connected[sr.comp] = true;
-                    constraints.push((rec_z(&mr), comps[mr.comp].nodes[mr.node].position_m, sr));
-                }
-                ConnectionSpec::Spring {
-                    a,
-                    b,
-                    stiffness,
-                    damping,
-                } => {
-                    let ar = find(a, &ctx)?;
-                    let br = find(b, &ctx)?;
-                    for (k, v) in stiffness.iter().chain(damping.iter()).enumerate() {
-                        if !(v.is_finite() && *v >= 0.0) {
-                            return Err(AssemblyError::Invalid {
-                                field: format!(
-                                    "{ctx}.{}[{}]",
-                                    if k < 6 { "stiffness" } else { "damping" },
-                                    k % 6
-                                ),
-                                reason: format!("must be finite and ≥ 0, got {v}"),
-                            });
-                        }
-                    }
-                    connected[ar.comp] = true;
-                    connected[br.comp] = true;
-                    springs.push((ar, br, *stiffness, *damping));
-                }
-                ConnectionSpec::Base { base, node } => {
-                    let bi = spec
-                        .bases
-                        .iter()
-                        .position(|b| b.name == *base)
-                        .ok_or_else(|| AssemblyError::DanglingNode {
-                            context: ctx.clone(),
-                            reference: base.clone(),
-                        })?;
-                    let sr = find(node, &ctx)?;
-                    connected[sr.comp] = true;
-                    let m: Rec6 = std::array::from_fn(|k| vec![(nc + 6 * bi + k, 1.0)]);
-                    constraints.push((m, spec.bases[bi].position_m, sr));
-                }
-            }
-        }
-        if comps.len() > 1
-            && let Some(ci) = connected.iter().position(|c| !c)
-        {
-            return Err(AssemblyError::NotConnected(names[ci].to_string()));
-        }
+        let (constraints, springs) = links(spec, &comps, &names, &rec, nc)?;
 
         // slave coordinates as sparse rows over z
-        let mut slave_expr: HashMap<usize, SRow> = HashMap::new();
-        let mut slave_owner: HashMap<usize, String> = HashMap::new();
-        for (mrec, mpos, sr) in &constraints {
-            let sn = &comps[sr.comp].nodes[sr.node];
-            let sname = format!("{}/{}", names[sr.comp], sn.name);
-            let g = rigid_transform(sn.position_m, *mpos);
-            for k in 0..6 {
-                if !sn.active[k] {
-                    continue;
-                }
-                let Some(d) = sn.direct[k] else {
-                    return Err(AssemblyError::Constraint {
-                        node: sname,
-                        reason: "a rigid slave must be a physical node (beam boundary or lumped node), not a modal one".into(),
-                    });
-                };
-                let s = offsets[sr.comp] + d;
-                if slave_expr.contains_key(&s) {
-                    return Err(AssemblyError::Constraint {
-                        node: sname,
-                        reason: format!("DOF {} constrained twice", DOF_NAMES[k]),
-                    });
-                }
-                let gk = g[k];
-                let row =
-                    combine((0..6).flat_map(|l| mrec[l].iter().map(move |&(z, a)| (z, gk[l] * a))));
-                slave_expr.insert(s, row);
-                slave_owner.insert(s, sname.clone());
-            }
-        }
+        let (slave_expr, slave_owner) = slave_rows(&constraints, &comps, &names, &offsets)?;
         // substitute until no slave refers to a slave
         let resolved = resolve_slaves(&slave_expr, &slave_owner)?;
         let free: Vec<usize> = (0..nc).filter(|z| !slave_expr.contains_key(z)).collect();
@@ -587,97 +456,18 @@ impl Assembler {
         let mut ky = Mat::<f64>::zeros(ny, ny);
         let mut cy = Mat::<f64>::zeros(ny, ny);
         let mut parts = PartList::default();
-        for (ci, c) in comps.iter().enumerate() {
-            let nci = c.n_coords();
-            if nci == 0 {
-                continue;
-            }
-            let pc = &p[offsets[ci]..offsets[ci] + nci];
-            add_congruence(&mut ky, &c.stiffness, pc);
-            add_congruence(&mut cy, &c.damping, pc);
-            for (label, m) in &c.mass_parts {
-                let mp = congruence_part(m, pc);
-                add_block(&mut my, &mp);
-                let pname = if label.is_empty() {
-                    names[ci].to_string()
-                } else {
-                    format!("{}/{label}", names[ci])
-                };
-                parts.push(pname, mp);
-            }
-            for pm in &c.point_masses {
-                let ni = c
-                    .nodes
-                    .iter()
-                    .position(|x| x.name == pm.node)
-                    .ok_or_else(|| AssemblyError::DanglingNode {
-                        context: format!("component '{}' point mass", names[ci]),
-                        reference: pm.node.clone(),
-                    })?;
-                let mp = point_mass_part(pm, &ry[ci][ni]);
-                add_block(&mut my, &mp);
-                parts.push(format!("{}/{}", names[ci], pm.part), mp);
-            }
-            for el in &c.elements {
-                let idx = |nm: &str| c.nodes.iter().position(|x| x.name == nm);
-                let ctx = || AssemblyError::DanglingNode {
-                    context: format!("component '{}' element", names[ci]),
-                    reference: el.a.clone(),
-                };
-                let a = idx(&el.a).ok_or_else(ctx)?;
-                let b = match &el.b {
-                    Some(bn) => Some(idx(bn).ok_or_else(ctx)?),
-                    None => None,
-                };
-                let d = relative(
-                    &ry[ci][a],
-                    c.nodes[a].position_m,
-                    b.map(|b| (&ry[ci][b], c.nodes[b].position_m)),
-                );
-                let rows: [usize; 3] = match el.kind {
-                    ElementKind::Translational => [0, 1, 2],
-                    ElementKind::Rotational => [3, 4, 5],
-                };
-                let dd: Vec<SRow> = match el.axis {
-                    Some(e) => {
-                        vec![combine((0..3).flat_map(|k| {
-                            d[rows[k]].iter().map(move |&(j, v)| (j, e[k] * v))
-                        }))]
-                    }
-                    None => rows.iter().map(|&r| d[r].clone()).collect(),
-                };
-                for row in &dd {
-                    add_outer(&mut ky, row, el.stiffness);
-                    add_outer(&mut cy, row, el.damping);
-                }
-            }
-        }
-        for (i, rotor) in rotor_masses(spec) {
-            let r = find(&rotor.node, &format!("operation.rotors[{i}].node"))?;
-            let [ixx, iyy, izz] = rotor.inertia_kg_m2;
-            let pm = PointMass {
-                node: rotor.node.clone(),
-                part: rotor.name.clone(),
-                mass_kg: rotor.mass_kg,
-                inertia_kg_m2: [[ixx, 0.0, 0.0], [0.0, iyy, 0.0], [0.0, 0.0, izz]],
+        {
+            let mut y = YMatrices {
+                mass: &mut my,
+                stiffness: &mut ky,
+                damping: &mut cy,
+                parts: &mut parts,
             };
-            let mp = point_mass_part(&pm, &ry[r.comp][r.node]);
-            add_block(&mut my, &mp);
-            parts.push(format!("rotor {}", rotor.name), mp);
-        }
-        for (ar, br, k, c) in &springs {
-            let d = relative(
-                &ry[ar.comp][ar.node],
-                comps[ar.comp].nodes[ar.node].position_m,
-                Some((
-                    &ry[br.comp][br.node],
-                    comps[br.comp].nodes[br.node].position_m,
-                )),
-            );
-            for dof in 0..6 {
-                add_outer(&mut ky, &d[dof], k[dof]);
-                add_outer(&mut cy, &d[dof], c[dof]);
+            for (ci, c) in comps.iter().enumerate() {
+                let pc = &p[offsets[ci]..offsets[ci] + c.n_coords()];
+                add_component(&mut y, c, names[ci], pc, &ry[ci])?;
             }
+            add_rotors_and_springs(&mut y, spec, &comps, &names, &ry, &springs)?;
         }
         let right = |a: &Mat<f64>| Mat::from_fn(n, nbase, |i, j| a[(i, n + j)]);
         let (mass_coupling, damping_coupling, stiffness_coupling) = if nbase > 0 {
@@ -696,61 +486,8 @@ impl Assembler {
         let mass = top(my);
         let stiffness = top(ky);
         let damping = top(cy);
-        let mut coords = Vec::with_capacity(n);
-        for &z in &free {
-            let ci = offsets.iter().rposition(|&o| o <= z).unwrap_or(0);
-            coords.push(CoordLabel {
-                component: names[ci].to_string(),
-                description: comps[ci].coords[z - offsets[ci]].clone(),
-            });
-        }
-        for i in 0..n {
-            if mass[(i, i)] == 0.0 && stiffness[(i, i)] == 0.0 {
-                return Err(AssemblyError::Unrestrained(format!(
-                    "{}/{}",
-                    coords[i].component, coords[i].description
-                )));
-            }
-        }
-        let mut nodes = Vec::new();
-        let mut node_from_base = Vec::new();
-        for (ci, c) in comps.iter().enumerate() {
-            for (ni, nd) in c.nodes.iter().enumerate() {
-                let r = &ry[ci][ni];
-                let carried = nd.carrier.is_some();
-                let mut from_coords = Mat::<f64>::zeros(6, n);
-                let mut from_base = Mat::<f64>::zeros(6, nbase);
-                for (k, row) in r.iter().enumerate() {
-                    for &(y, v) in row {
-                        if y < n {
-                            from_coords[(k, y)] = v;
-                        } else {
-                            from_base[(k, y - n)] = v;
-                        }
-                    }
-                }
-                nodes.push(NodeRecovery {
-                    component: names[ci].to_string(),
-                    node: nd.name.clone(),
-                    position_m: nd.position_m,
-                    from_coords,
-                    active: std::array::from_fn(|k| nd.active[k] || carried),
-                });
-                node_from_base.push(from_base);
-            }
-        }
-        for (bi, b) in spec.bases.iter().enumerate() {
-            nodes.push(NodeRecovery {
-                component: b.name.clone(),
-                node: b.name.clone(),
-                position_m: b.position_m,
-                from_coords: Mat::zeros(6, n),
-                active: [true; 6],
-            });
-            node_from_base.push(Mat::from_fn(6, nbase, |i, j| {
-                if j == 6 * bi + i { 1.0 } else { 0.0 }
-            }));
-        }
+        let coords = coord_labels(&free, &offsets, &comps, &names, &mass, &stiffness)?;
+        let (nodes, node_from_base) = recovered_nodes(spec, &comps, &names, &ry, n, nbase);
         let base = if nbase > 0 {
             Some(BaseExcitation {
                 names: spec
@@ -785,6 +522,434 @@ impl Assembler {
             reports,
         })
     }
+}
+
+/// What the assembler needs of a spec that did not come through the validator: the version,
+/// the model-size budget (before anything is allocated: the app and library callers get the
+/// CLI's limits), unique component and base names, finite base positions.
+fn check_spec(spec: &VehicleSpec) -> Result<(), AssemblyError> {
+    if spec.version != SCENARIO_VERSION {
+        return Err(AssemblyError::Invalid {
+            field: "version".into(),
+            reason: format!(
+                "unsupported version {} (this build reads {SCENARIO_VERSION})",
+                spec.version
+            ),
+        });
+    }
+    // Sizes before anything is allocated (the app and library callers get the CLI's limits).
+    crate::model::budget::check_model_size(spec).map_err(|e| AssemblyError::Invalid {
+        field: e.path,
+        reason: e.reason,
+    })?;
+    for (i, c) in spec.components.iter().enumerate() {
+        if c.name.is_empty() || c.name.contains('/') {
+            return Err(AssemblyError::Invalid {
+                field: format!("components[{i}].name"),
+                reason: "must be non-empty without '/'".into(),
+            });
+        }
+        if spec.components[..i].iter().any(|o| o.name == c.name)
+            || spec.bases.iter().any(|b| b.name == c.name)
+        {
+            return Err(AssemblyError::Invalid {
+                field: format!("components[{i}].name"),
+                reason: format!("duplicate name '{}'", c.name),
+            });
+        }
+    }
+    for (i, b) in spec.bases.iter().enumerate() {
+        if spec.bases[..i].iter().any(|o| o.name == b.name) {
+            return Err(AssemblyError::Invalid {
+                field: format!("bases[{i}].name"),
+                reason: format!("duplicate name '{}'", b.name),
+            });
+        }
+        if b.position_m.iter().any(|x| !x.is_finite()) {
+            return Err(AssemblyError::Invalid {
+                field: format!("bases[{i}].position_m"),
+                reason: "not finite".into(),
+            });
+        }
+    }
+    Ok(())
+}
+
+/// Each slave DOF of the rigid constraints as a sparse row over z: the master's motion carried
+/// rigidly to the slave's position (`rigid_transform`). Returns the rows and, per slave DOF, the
+/// name of its node; a modal slave or a DOF constrained twice is refused.
+#[allow(clippy::type_complexity)]
+fn slave_rows(
+    constraints: &[(Rec6, [f64; 3], NodeRef)],
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    offsets: &[usize],
+) -> Result<(HashMap<usize, SRow>, HashMap<usize, String>), AssemblyError> {
+    let mut slave_expr: HashMap<usize, SRow> = HashMap::new();
+    let mut slave_owner: HashMap<usize, String> = HashMap::new();
+    for (mrec, mpos, sr) in constraints {
+        let sn = &comps[sr.comp].nodes[sr.node];
+        let sname = format!("{}/{}", names[sr.comp], sn.name);
+        let g = rigid_transform(sn.position_m, *mpos);
+        for k in 0..6 {
+            if !sn.active[k] {
+                continue;
+            }
+            let Some(d) = sn.direct[k] else {
+                return Err(AssemblyError::Constraint {
+                    node: sname,
+                    reason: "a rigid slave must be a physical node (beam boundary or lumped node), not a modal one".into(),
+                });
+            };
+            let s = offsets[sr.comp] + d;
+            if slave_expr.contains_key(&s) {
+                return Err(AssemblyError::Constraint {
+                    node: sname,
+                    reason: format!("DOF {} constrained twice", DOF_NAMES[k]),
+                });
+            }
+            let gk = g[k];
+            let row =
+                combine((0..6).flat_map(|l| mrec[l].iter().map(move |&(z, a)| (z, gk[l] * a))));
+            slave_expr.insert(s, row);
+            slave_owner.insert(s, sname.clone());
+        }
+    }
+    Ok((slave_expr, slave_owner))
+}
+
+/// The assembled matrices in the independent coordinates y, being filled.
+struct YMatrices<'a> {
+    mass: &'a mut Mat<f64>,
+    stiffness: &'a mut Mat<f64>,
+    damping: &'a mut Mat<f64>,
+    parts: &'a mut PartList,
+}
+
+/// Adds component `c` (named `name`; its coordinates `z = pc y`, its nodes' motion `ry`) to the
+/// matrices in y: `pcᵀ K pc`, `pcᵀ C pc`, its mass parts, point masses and lumped elements.
+fn add_component(
+    y: &mut YMatrices<'_>,
+    c: &ReducedComponent,
+    name: &str,
+    pc: &[SRow],
+    ry: &[Rec6],
+) -> Result<(), AssemblyError> {
+    if pc.is_empty() {
+        return Ok(());
+    }
+    add_congruence(&mut *y.stiffness, &c.stiffness, pc);
+    add_congruence(&mut *y.damping, &c.damping, pc);
+    for (label, m) in &c.mass_parts {
+        let mp = congruence_part(m, pc);
+        add_block(&mut *y.mass, &mp);
+        let pname = if label.is_empty() {
+            name.to_string()
+        } else {
+            format!("{}/{label}", name)
+        };
+        y.parts.push(pname, mp);
+    }
+    for pm in &c.point_masses {
+        let ni = c
+            .nodes
+            .iter()
+            .position(|x| x.name == pm.node)
+            .ok_or_else(|| AssemblyError::DanglingNode {
+                context: format!("component '{}' point mass", name),
+                reference: pm.node.clone(),
+            })?;
+        let mp = point_mass_part(pm, &ry[ni]);
+        add_block(&mut *y.mass, &mp);
+        y.parts.push(format!("{}/{}", name, pm.part), mp);
+    }
+    for el in &c.elements {
+        let idx = |nm: &str| c.nodes.iter().position(|x| x.name == nm);
+        let ctx = || AssemblyError::DanglingNode {
+            context: format!("component '{}' element", name),
+            reference: el.a.clone(),
+        };
+        let a = idx(&el.a).ok_or_else(ctx)?;
+        let b = match &el.b {
+            Some(bn) => Some(idx(bn).ok_or_else(ctx)?),
+            None => None,
+        };
+        let d = relative(
+            &ry[a],
+            c.nodes[a].position_m,
+            b.map(|b| (&ry[b], c.nodes[b].position_m)),
+        );
+        let rows: [usize; 3] = match el.kind {
+            ElementKind::Translational => [0, 1, 2],
+            ElementKind::Rotational => [3, 4, 5],
+        };
+        let dd: Vec<SRow> = match el.axis {
+            Some(e) => {
+                vec![combine((0..3).flat_map(|k| {
+                    d[rows[k]].iter().map(move |&(j, v)| (j, e[k] * v))
+                }))]
+            }
+            None => rows.iter().map(|&r| d[r].clone()).collect(),
+        };
+        for row in &dd {
+            add_outer(&mut *y.stiffness, row, el.stiffness);
+            add_outer(&mut *y.damping, row, el.damping);
+        }
+    }
+    Ok(())
+}
+
+/// Recovery of every node (and of every base as a node of its own) in the free coordinates and
+/// the base DOFs: `x_node = from_coords y + from_base x_b`, from the sparse rows `ry`.
+fn recovered_nodes(
+    spec: &VehicleSpec,
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    ry: &[Vec<Rec6>],
+    n: usize,
+    nbase: usize,
+) -> (Vec<NodeRecovery>, Vec<Mat<f64>>) {
+    let mut nodes = Vec::new();
+    let mut node_from_base = Vec::new();
+    for (ci, c) in comps.iter().enumerate() {
+        for (ni, nd) in c.nodes.iter().enumerate() {
+            let r = &ry[ci][ni];
+            let carried = nd.carrier.is_some();
+            let mut from_coords = Mat::<f64>::zeros(6, n);
+            let mut from_base = Mat::<f64>::zeros(6, nbase);
+            for (k, row) in r.iter().enumerate() {
+                for &(y, v) in row {
+                    if y < n {
+                        from_coords[(k, y)] = v;
+                    } else {
+                        from_base[(k, y - n)] = v;
+                    }
+                }
+            }
+            nodes.push(NodeRecovery {
+                component: names[ci].to_string(),
+                node: nd.name.clone(),
+                position_m: nd.position_m,
+                from_coords,
+                active: std::array::from_fn(|k| nd.active[k] || carried),
+            });
+            node_from_base.push(from_base);
+        }
+    }
+    for (bi, b) in spec.bases.iter().enumerate() {
+        nodes.push(NodeRecovery {
+            component: b.name.clone(),
+            node: b.name.clone(),
+            position_m: b.position_m,
+            from_coords: Mat::zeros(6, n),
+            active: [true; 6],
+        });
+        node_from_base.push(Mat::from_fn(6, nbase, |i, j| {
+            if j == 6 * bi + i { 1.0 } else { 0.0 }
+        }));
+    }
+    (nodes, node_from_base)
+}
+
+/// A `"<component>/<node>"` reference resolved, or [`AssemblyError::DanglingNode`] naming
+/// `context`.
+fn find_node(
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    reference: &str,
+    context: &str,
+) -> Result<NodeRef, AssemblyError> {
+    let dangling = || AssemblyError::DanglingNode {
+        context: context.to_string(),
+        reference: reference.to_string(),
+    };
+    let (c, n) = reference.split_once('/').ok_or_else(dangling)?;
+    let comp = names.iter().position(|x| *x == c).ok_or_else(dangling)?;
+    let node = comps[comp]
+        .nodes
+        .iter()
+        .position(|x| x.name == n)
+        .ok_or_else(dangling)?;
+    Ok(NodeRef { comp, node })
+}
+
+/// A rigid constraint: the master's recovery in z, the master's position, the slave.
+type Constraint = (Rec6, [f64; 3], NodeRef);
+/// A spring between two nodes: stiffness and damping per DOF.
+type Spring = (NodeRef, NodeRef, [f64; 6], [f64; 6]);
+
+/// The rigid constraints (components' rigid links, rigid connections with the master chosen so
+/// that the slave is physical, base connections) and the springs of `spec`; every component
+/// must take part in one when there are several.
+fn links(
+    spec: &VehicleSpec,
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    rec: &[Vec<Rec6>],
+    nc: usize,
+) -> Result<(Vec<Constraint>, Vec<Spring>), AssemblyError> {
+    let find = |reference: &str, context: &str| find_node(comps, names, reference, context);
+    let rec_z = |r: &NodeRef| -> Rec6 {
+        rec.get(r.comp)
+            .and_then(|v| v.get(r.node))
+            .cloned()
+            .unwrap_or_default()
+    };
+    // constraints: (master recovery in z, master position, slave)
+    let mut constraints: Vec<Constraint> = Vec::new();
+    let mut connected = vec![false; comps.len()];
+    for (ci, c) in comps.iter().enumerate() {
+        for (m, s) in &c.rigid_links {
+            let ctx = format!("component '{}' rigid link", names[ci]);
+            let mr = find(&format!("{}/{m}", names[ci]), &ctx)?;
+            let sr = find(&format!("{}/{s}", names[ci]), &ctx)?;
+            constraints.push((rec_z(&mr), c.nodes[mr.node].position_m, sr));
+        }
+    }
+    let mut springs: Vec<Spring> = Vec::new();
+    for (i, conn) in spec.connections.iter().enumerate() {
+        let ctx = format!("connections[{i}]");
+        match conn {
+            ConnectionSpec::Rigid { master, slave } => {
+                let mut mr = find(master, &ctx)?;
+                let mut sr = find(slave, &ctx)?;
+                if mr.comp == sr.comp {
+                    return Err(AssemblyError::Invalid {
+                        field: ctx,
+                        reason: "connects a component to itself".into(),
+                    });
+                }
+                let slavable = |r: &NodeRef| {
+                    let n = &comps[r.comp].nodes[r.node];
+                    (0..6).all(|k| !n.active[k] || n.direct[k].is_some())
+                };
+                if !slavable(&sr) && slavable(&mr) {
+                    std::mem::swap(&mut mr, &mut sr);
+                }
+                connected[mr.comp] = true;
+                connected[sr.comp] = true;
+                constraints.push((rec_z(&mr), comps[mr.comp].nodes[mr.node].position_m, sr));
+            }
+            ConnectionSpec::Spring {
+                a,
+                b,
+                stiffness,
+                damping,
+            } => {
+                let ar = find(a, &ctx)?;
+                let br = find(b, &ctx)?;
+                for (k, v) in stiffness.iter().chain(damping.iter()).enumerate() {
+                    if !(v.is_finite() && *v >= 0.0) {
+                        return Err(AssemblyError::Invalid {
+                            field: format!(
+                                "{ctx}.{}[{}]",
+                                if k < 6 { "stiffness" } else { "damping" },
+                                k % 6
+                            ),
+                            reason: format!("must be finite and ≥ 0, got {v}"),
+                        });
+                    }
+                }
+                connected[ar.comp] = true;
+                connected[br.comp] = true;
+                springs.push((ar, br, *stiffness, *damping));
+            }
+            ConnectionSpec::Base { base, node } => {
+                let bi = spec
+                    .bases
+                    .iter()
+                    .position(|b| b.name == *base)
+                    .ok_or_else(|| AssemblyError::DanglingNode {
+                        context: ctx.clone(),
+                        reference: base.clone(),
+                    })?;
+                let sr = find(node, &ctx)?;
+                connected[sr.comp] = true;
+                let m: Rec6 = std::array::from_fn(|k| vec![(nc + 6 * bi + k, 1.0)]);
+                constraints.push((m, spec.bases[bi].position_m, sr));
+            }
+        }
+    }
+    if comps.len() > 1
+        && let Some(ci) = connected.iter().position(|c| !c)
+    {
+        return Err(AssemblyError::NotConnected(names[ci].to_string()));
+    }
+    Ok((constraints, springs))
+}
+
+/// Adds the rotors' hub masses and inertias (operation) and the springs between nodes to the
+/// matrices in y.
+fn add_rotors_and_springs(
+    y: &mut YMatrices<'_>,
+    spec: &VehicleSpec,
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    ry: &[Vec<Rec6>],
+    springs: &[Spring],
+) -> Result<(), AssemblyError> {
+    for (i, rotor) in rotor_masses(spec) {
+        let r = find_node(
+            comps,
+            names,
+            &rotor.node,
+            &format!("operation.rotors[{i}].node"),
+        )?;
+        let [ixx, iyy, izz] = rotor.inertia_kg_m2;
+        let pm = PointMass {
+            node: rotor.node.clone(),
+            part: rotor.name.clone(),
+            mass_kg: rotor.mass_kg,
+            inertia_kg_m2: [[ixx, 0.0, 0.0], [0.0, iyy, 0.0], [0.0, 0.0, izz]],
+        };
+        let mp = point_mass_part(&pm, &ry[r.comp][r.node]);
+        add_block(y.mass, &mp);
+        y.parts.push(format!("rotor {}", rotor.name), mp);
+    }
+    for (ar, br, k, c) in springs {
+        let d = relative(
+            &ry[ar.comp][ar.node],
+            comps[ar.comp].nodes[ar.node].position_m,
+            Some((
+                &ry[br.comp][br.node],
+                comps[br.comp].nodes[br.node].position_m,
+            )),
+        );
+        for dof in 0..6 {
+            add_outer(y.stiffness, &d[dof], k[dof]);
+            add_outer(y.damping, &d[dof], c[dof]);
+        }
+    }
+    Ok(())
+}
+
+/// Labels of the free coordinates (component and description); a coordinate with neither mass
+/// nor stiffness on its diagonal is refused as unrestrained.
+fn coord_labels(
+    free: &[usize],
+    offsets: &[usize],
+    comps: &[Arc<ReducedComponent>],
+    names: &[&str],
+    mass: &Mat<f64>,
+    stiffness: &Mat<f64>,
+) -> Result<Vec<CoordLabel>, AssemblyError> {
+    let mut coords = Vec::with_capacity(free.len());
+    for &z in free {
+        let ci = offsets.iter().rposition(|&o| o <= z).unwrap_or(0);
+        coords.push(CoordLabel {
+            component: names[ci].to_string(),
+            description: comps[ci].coords[z - offsets[ci]].clone(),
+        });
+    }
+    for (i, c) in coords.iter().enumerate() {
+        if mass[(i, i)] == 0.0 && stiffness[(i, i)] == 0.0 {
+            return Err(AssemblyError::Unrestrained(format!(
+                "{}/{}",
+                c.component, c.description
+            )));
+        }
+    }
+    Ok(coords)
 }
 
 /// A sparse row `[(column, value)]`, columns ascending and distinct, no explicit zeros.

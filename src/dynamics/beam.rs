@@ -139,10 +139,8 @@ fn element_local(
     (k, m)
 }
 
-/// Build the beam's FE model: nodes (stations and interior nodes `"<station>.<k>"`), consistent
-/// mass, stiffness and mass parts (structure "" and one per point mass label), clamped DOFs removed
-/// (the mass on a clamped DOF goes to ground and drops out of the model).
-pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
+/// The counts, names and section values a beam needs before anything is built.
+fn check_beam_spec(spec: &BeamSpec) -> Result<(), BeamError> {
     let ns = spec.stations.len();
     if ns < 2 {
         return Err(invalid("stations", "at least two stations are needed"));
@@ -185,8 +183,13 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
             format!("sections[{i}].polar_inertia_per_length_kg_m"),
         )?;
     }
-    let ne = spec.elements_per_segment;
-    // nodes
+    Ok(())
+}
+
+/// The FE nodes: each station, then `elements_per_segment − 1` evenly spaced interior nodes
+/// `"<station>.<k>"` up to the next station (name, position m).
+fn beam_nodes(spec: &BeamSpec) -> Result<Vec<(String, [f64; 3])>, BeamError> {
+    let (ns, ne) = (spec.stations.len(), spec.elements_per_segment);
     let mut nodes: Vec<(String, [f64; 3])> = Vec::new();
     for (i, st) in spec.stations.iter().enumerate() {
         nodes.push((st.name.clone(), st.position_m));
@@ -212,31 +215,46 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
             }
         }
     }
-    let nn = nodes.len();
-    let nfull = 6 * nn;
-    let mut kf = Mat::<f64>::zeros(nfull, nfull);
-    let mut mf = Mat::<f64>::zeros(nfull, nfull);
-    let flap = spec.flap_direction;
-    for e in 0..nn - 1 {
+    Ok(nodes)
+}
+
+/// Length and rotation Λ (rows e1 along the axis, e2 = e3 × e1, e3 the flap direction made
+/// orthogonal to e1) of the element from `xa` to `xb` in segment `seg`.
+fn element_frame(
+    xa: [f64; 3],
+    xb: [f64; 3],
+    flap: [f64; 3],
+    seg: usize,
+) -> Result<(f64, [[f64; 3]; 3]), BeamError> {
+    let axis = sub(xb, xa);
+    let l = norm(axis);
+    let e1 = scale(axis, 1.0 / l);
+    let f = sub(flap, scale(e1, dot(flap, e1)));
+    let fnorm = norm(f);
+    if fnorm.is_nan() || fnorm <= 1e-9 * norm(flap).max(1e-300) || !fnorm.is_finite() {
+        return Err(invalid(
+            "flap_direction",
+            format!("parallel to the beam axis in segment {seg} (or zero)"),
+        ));
+    }
+    let e3 = scale(f, 1.0 / fnorm);
+    let e2 = cross(e3, e1);
+    Ok((l, [e1, e2, e3]))
+}
+
+/// Adds `Tᵀ A T` of every element (T block-diagonal of Λ, A its local stiffness and mass) to
+/// the full stiffness `kf` and mass `mf`.
+fn add_elements(
+    spec: &BeamSpec,
+    nodes: &[(String, [f64; 3])],
+    kf: &mut Mat<f64>,
+    mf: &mut Mat<f64>,
+) -> Result<(), BeamError> {
+    let ne = spec.elements_per_segment;
+    for e in 0..nodes.len() - 1 {
         let seg = e / ne;
-        let sec = &spec.sections[seg];
-        let (xa, xb) = (nodes[e].1, nodes[e + 1].1);
-        let axis = sub(xb, xa);
-        let l = norm(axis);
-        let e1 = scale(axis, 1.0 / l);
-        let f = sub(flap, scale(e1, dot(flap, e1)));
-        let fnorm = norm(f);
-        if fnorm.is_nan() || fnorm <= 1e-9 * norm(flap).max(1e-300) || !fnorm.is_finite() {
-            return Err(invalid(
-                "flap_direction",
-                format!("parallel to the beam axis in segment {seg} (or zero)"),
-            ));
-        }
-        let e3 = scale(f, 1.0 / fnorm);
-        let e2 = cross(e3, e1);
-        let lam = [e1, e2, e3];
-        let (kl, ml) = element_local(sec, l);
-        // T (12 × 12) block diagonal of Λ; global = Tᵀ A T
+        let (l, lam) = element_frame(nodes[e].1, nodes[e + 1].1, spec.flap_direction, seg)?;
+        let (kl, ml) = element_local(&spec.sections[seg], l);
         let mut t = [[0.0; 12]; 12];
         for blk in 0..4 {
             for i in 0..3 {
@@ -245,8 +263,7 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
                 }
             }
         }
-        let dofs: Vec<usize> = (0..12).map(|i| 6 * e + i).collect();
-        for (src, dst) in [(&kl, &mut kf), (&ml, &mut mf)] {
+        for (src, dst) in [(&kl, &mut *kf), (&ml, &mut *mf)] {
             // A T
             let mut at = [[0.0; 12]; 12];
             for i in 0..12 {
@@ -257,67 +274,94 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
             for i in 0..12 {
                 for j in 0..12 {
                     let v: f64 = (0..12).map(|k| t[k][i] * at[k][j]).sum();
-                    dst[(dofs[i], dofs[j])] += v;
+                    dst[(6 * e + i, 6 * e + j)] += v;
                 }
             }
         }
     }
-    // point masses
-    let mut parts_full: Vec<(String, Mat<f64>)> = Vec::new();
-    for (p, pm) in spec.point_masses.iter().enumerate() {
-        check_nonneg(pm.mass_kg, format!("point_masses[{p}].mass_kg"))?;
-        if pm
-            .inertia_kg_m2
-            .iter()
-            .flatten()
-            .chain(pm.offset_m.iter())
-            .any(|x| !x.is_finite())
-        {
-            return Err(invalid(
-                format!("point_masses[{p}]"),
-                "inertia or offset not finite",
-            ));
-        }
-        let Some(ni) = nodes.iter().position(|(n, _)| *n == pm.node) else {
-            return Err(invalid(
-                format!("point_masses[{p}].node"),
-                format!("no node '{}'", pm.node),
-            ));
-        };
-        let mut mp = Mat::<f64>::zeros(nfull, nfull);
-        let s = skew(pm.offset_m);
-        // G = [I, −[d]×] (3×6)
-        let mut g = [[0.0; 6]; 3];
-        for i in 0..3 {
-            g[i][i] = 1.0;
-            for j in 0..3 {
-                g[i][3 + j] = -s[i][j];
-            }
-        }
-        for i in 0..6 {
-            for j in 0..6 {
-                let mut v: f64 = (0..3).map(|k| pm.mass_kg * g[k][i] * g[k][j]).sum();
-                if i >= 3 && j >= 3 {
-                    v += pm.inertia_kg_m2[i - 3][j - 3];
-                }
-                mp[(6 * ni + i, 6 * ni + j)] += v;
-            }
-        }
-        mf += &mp;
-        match parts_full.iter_mut().find(|(l, _)| *l == pm.label) {
-            Some((_, m)) => *m += &mp,
-            None => parts_full.push((pm.label.clone(), mp)),
+    Ok(())
+}
+
+/// The full-size mass matrix of point mass `p` at its node: `Gᵀ m G` with `G = [I, −[d]×]` for
+/// the offset d, plus the rotary inertia on the node's rotations.
+fn point_mass_matrix(
+    pm: &crate::model::components::PointMassSpec,
+    p: usize,
+    nodes: &[(String, [f64; 3])],
+    nfull: usize,
+) -> Result<Mat<f64>, BeamError> {
+    check_nonneg(pm.mass_kg, format!("point_masses[{p}].mass_kg"))?;
+    if pm
+        .inertia_kg_m2
+        .iter()
+        .flatten()
+        .chain(pm.offset_m.iter())
+        .any(|x| !x.is_finite())
+    {
+        return Err(invalid(
+            format!("point_masses[{p}]"),
+            "inertia or offset not finite",
+        ));
+    }
+    let Some(ni) = nodes.iter().position(|(n, _)| *n == pm.node) else {
+        return Err(invalid(
+            format!("point_masses[{p}].node"),
+            format!("no node '{}'", pm.node),
+        ));
+    };
+    let mut mp = Mat::<f64>::zeros(nfull, nfull);
+    let s = skew(pm.offset_m);
+    let mut g = [[0.0; 6]; 3];
+    for i in 0..3 {
+        g[i][i] = 1.0;
+        for j in 0..3 {
+            g[i][3 + j] = -s[i][j];
         }
     }
-    // clamps
-    let mut clamped = vec![false; nn];
+    for i in 0..6 {
+        for j in 0..6 {
+            let mut v: f64 = (0..3).map(|k| pm.mass_kg * g[k][i] * g[k][j]).sum();
+            if i >= 3 && j >= 3 {
+                v += pm.inertia_kg_m2[i - 3][j - 3];
+            }
+            mp[(6 * ni + i, 6 * ni + j)] += v;
+        }
+    }
+    Ok(mp)
+}
+
+/// The DOFs left after the clamps (each clamped node loses all six), in order.
+fn free_dofs(spec: &BeamSpec, nodes: &[(String, [f64; 3])]) -> Result<Vec<usize>, BeamError> {
+    let mut clamped = vec![false; nodes.len()];
     for (c, name) in spec.clamps.iter().enumerate() {
         let Some(ni) = nodes.iter().position(|(n, _)| n == name) else {
             return Err(invalid(format!("clamps[{c}]"), format!("no node '{name}'")));
         };
         clamped[ni] = true;
     }
-    let free: Vec<usize> = (0..nfull).filter(|d| !clamped[d / 6]).collect();
+    Ok((0..6 * nodes.len()).filter(|d| !clamped[d / 6]).collect())
+}
+
+/// Build the beam's FE model: nodes (stations and interior nodes `"<station>.<k>"`), consistent
+/// mass, stiffness and mass parts (structure "" and one per point mass label), clamped DOFs removed
+/// (the mass on a clamped DOF goes to ground and drops out of the model).
+pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
+    check_beam_spec(spec)?;
+    let nodes = beam_nodes(spec)?;
+    let nfull = 6 * nodes.len();
+    let mut kf = Mat::<f64>::zeros(nfull, nfull);
+    let mut mf = Mat::<f64>::zeros(nfull, nfull);
+    add_elements(spec, &nodes, &mut kf, &mut mf)?;
+    let mut parts_full: Vec<(String, Mat<f64>)> = Vec::new();
+    for (p, pm) in spec.point_masses.iter().enumerate() {
+        let mp = point_mass_matrix(pm, p, &nodes, nfull)?;
+        mf += &mp;
+        match parts_full.iter_mut().find(|(l, _)| *l == pm.label) {
+            Some((_, m)) => *m += &mp,
+            None => parts_full.push((pm.label.clone(), mp)),
+        }
+    }
+    let free = free_dofs(spec, &nodes)?;
     let mut index = vec![None; nfull];
     for (i, &d) in free.iter().enumerate() {
         index[d] = Some(i);
@@ -490,7 +534,9 @@ mod tests {
         }
     }
 
-    /// Frequency equation of a cantilever with tip mass μ and tip rotary inertia j (REFERENCE §4).
+    /// Frequency equation of a cantilever with tip mass μ and tip rotary inertia j (the Euler-Bernoulli
+    /// boundary conditions EI w'' = ω² J w', EI w''' = −ω² M w at the tip; Rao, Vibration of Continuous
+    /// Systems, ch. 11).
     fn tip_eq(l: f64, mu: f64, j: f64) -> f64 {
         let (s, c, sh, ch) = (l.sin(), l.cos(), l.sinh(), l.cosh());
         1.0 + c * ch - mu * l * (s * ch - c * sh) - j * l.powi(3) * (s * ch + c * sh)

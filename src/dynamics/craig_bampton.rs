@@ -212,7 +212,7 @@ mod tests {
     use crate::dynamics::beam::build_beam;
     use crate::dynamics::fe::{FeModel, mass_properties};
     use crate::dynamics::linalg::{sym_generalized_eig, undamped_frequencies_hz};
-    use crate::model::components::{BeamSpec, SectionSpec, StationSpec};
+    use crate::model::components::{BeamSpec, StationSpec};
 
     fn mat(rows: &[&[f64]]) -> Mat<f64> {
         Mat::from_fn(rows.len(), rows[0].len(), |i, j| rows[i][j])
@@ -270,14 +270,7 @@ mod tests {
     }
 
     fn wing(stations: &[(&str, f64)], clamp: bool, n: usize) -> BeamSpec {
-        let sec = SectionSpec {
-            ea_n: 2.0e9,
-            ei_flap_n_m2: 10.7e6,
-            ei_chord_n_m2: 32.4e6,
-            gj_n_m2: 8.1e6,
-            mass_per_length_kg_m: 575.0 / 5.3,
-            polar_inertia_per_length_kg_m: 20.0,
-        };
+        let sec = crate::presets::xv15_test_section();
         BeamSpec {
             stations: stations
                 .iter()

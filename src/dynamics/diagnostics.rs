@@ -30,11 +30,146 @@
 
 use faer::Mat;
 
-use super::assembly::{Assembly, rigid_body_coordinates};
+use super::assembly::{Assembly, AssemblyError, rigid_body_coordinates};
 use super::modes::{ModeOptions, undamped_modes};
+use super::state_space::AnalysisError;
 use crate::model::components::{ElementSpec, ReductionSpec};
 use crate::model::validate::{ScenarioError, Warning};
 use crate::model::{ComponentSpec, VehicleSpec};
+
+/// Why a scenario could not be loaded, assembled and checked.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum LoadError {
+    /// The file, or the model it describes, is at fault (names the field or the component).
+    #[error(transparent)]
+    Scenario(#[from] ScenarioError),
+    /// Assembly failed ([`AssemblyError::is_internal`] tells whose fault it is).
+    #[error(transparent)]
+    Assembly(#[from] AssemblyError),
+    /// A numerical step of the checks that must succeed on a validated model failed
+    /// ([`AnalysisError::is_internal`]): the program's fault, not the input's.
+    #[error("the assembled model cannot be analysed: {0}")]
+    Analysis(AnalysisError),
+}
+
+impl LoadError {
+    /// True for a failure of the program rather than of the input.
+    pub fn is_internal(&self) -> bool {
+        match self {
+            LoadError::Scenario(_) => false,
+            LoadError::Assembly(e) => e.is_internal(),
+            LoadError::Analysis(_) => true,
+        }
+    }
+}
+
+/// Round-off allowance of the rigid-body orthogonality check, in units of `ε λ_max / λ_k`.
+pub const RIGID_COUPLING_ROUNDOFF_FACTOR: f64 = 1e3;
+/// Floor of the rigid-body orthogonality limit.
+pub const MIN_RIGID_COUPLING: f64 = 1e-9;
+
+/// The six unit rigid-body motions about the origin that the model represents exactly, made
+/// orthonormal in the mass inner product (Gram-Schmidt). A motion is kept when the least-squares
+/// coordinates of [`rigid_body_coordinates`] reproduce the rigid field `u = t + θ × x`, `θ` at
+/// every active node DOF to 1e-9 of the motion (a vertical-only chain cannot rotate, so its
+/// rotations are left out rather than tested against a motion the model does not have).
+pub fn exact_rigid_basis(sys: &crate::dynamics::SecondOrderSystem) -> Vec<Vec<f64>> {
+    let n = sys.mass.nrows();
+    let Ok(phi) = rigid_body_coordinates(sys, [0.0; 3]) else {
+        return Vec::new();
+    };
+    let mut basis: Vec<Vec<f64>> = Vec::new();
+    for c in 0..phi.ncols() {
+        let mut v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
+        let (mut t, mut th) = ([0.0; 3], [0.0; 3]);
+        if c < 3 {
+            t[c] = 1.0;
+        } else {
+            th[c - 3] = 1.0;
+        }
+        let exact = sys.nodes.iter().all(|nd| {
+            let x = nd.position_m;
+            let rot = [
+                th[1] * x[2] - th[2] * x[1],
+                th[2] * x[0] - th[0] * x[2],
+                th[0] * x[1] - th[1] * x[0],
+            ];
+            let want = [
+                t[0] + rot[0],
+                t[1] + rot[1],
+                t[2] + rot[2],
+                th[0],
+                th[1],
+                th[2],
+            ];
+            let scale = 1.0 + x.iter().map(|a| a.abs()).fold(0.0, f64::max);
+            (0..6).filter(|&k| nd.active[k]).all(|k| {
+                let got: f64 = (0..n).map(|j| nd.from_coords[(k, j)] * v[j]).sum();
+                (got - want[k]).abs() <= 1e-9 * scale
+            })
+        });
+        if !exact {
+            continue;
+        }
+        for b in &basis {
+            let a = quad(&sys.mass, b, &v);
+            v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
+        }
+        let nn = quad(&sys.mass, &v, &v);
+        if nn > 1e-12 {
+            let s = nn.sqrt();
+            v.iter_mut().for_each(|x| *x /= s);
+            basis.push(v);
+        }
+    }
+    basis
+}
+
+/// Elastic modes of a free vehicle are mass-orthogonal to its rigid-body motions:
+/// `Φ̂_rᵀ M φ̂_k = 0` (`Φ̂_r` from [`exact_rigid_basis`], `φ̂_k` mass-normalised), since
+/// `K Φ_r = 0` and `λ_k ≠ 0` give `Φ_rᵀ M φ_k = Φ_rᵀ K φ_k / λ_k = 0` (Géradin & Rixen,
+/// *Mechanical Vibrations*, 3rd ed., §2.6). A backward-stable eigensolver leaves at most about
+/// `ε λ_max / λ_k`; beyond [`RIGID_COUPLING_ROUNDOFF_FACTOR`] times that (and
+/// [`MIN_RIGID_COUPLING`]) the mode is part rigid motion, its frequency and shape are not to be
+/// trusted, and the model is refused naming the mode. Returns the largest coupling and its mode.
+pub fn rigid_orthogonality(
+    sys: &crate::dynamics::SecondOrderSystem,
+    modes: &[super::modes::Mode],
+    lam_max: f64,
+) -> Result<Option<(usize, f64)>, ScenarioError> {
+    let basis = exact_rigid_basis(sys);
+    let mut worst: Option<(usize, f64)> = None;
+    for m in modes.iter().filter(|m| !m.rigid_body) {
+        let norm = quad(&sys.mass, &m.shape, &m.shape).sqrt();
+        if !(norm > 0.0) {
+            continue;
+        }
+        let c = basis
+            .iter()
+            .map(|b| (quad(&sys.mass, b, &m.shape) / norm).abs())
+            .fold(0.0f64, f64::max);
+        let limit = (RIGID_COUPLING_ROUNDOFF_FACTOR * f64::EPSILON * lam_max
+            / m.eigenvalue_rad2_s2.abs().max(f64::MIN_POSITIVE))
+        .max(MIN_RIGID_COUPLING);
+        if c > limit {
+            return Err(ScenarioError {
+                path: String::new(),
+                reason: format!(
+                    "mode {} ({}) at {:.4} Hz is not mass-orthogonal to the rigid-body motions of the free vehicle: \
+                     |Φ_rᵀ M φ| = {c:.2e} of its modal mass, round-off explains at most {limit:.1e}; it is part \
+                     rigid motion and its frequency and shape cannot be trusted (an extreme stiffness spread?)",
+                    m.index + 1,
+                    m.label,
+                    m.frequency_hz
+                ),
+            });
+        }
+        if worst.is_none_or(|(_, w)| c > w) {
+            worst = Some((m.index, c));
+        }
+    }
+    Ok(worst)
+}
 
 /// Kept modes should reach this multiple of the highest analysis frequency.
 pub const COVERAGE_FACTOR: f64 = 1.5;
@@ -108,7 +243,7 @@ fn check_finite(spec: &VehicleSpec, asm: &Assembly) -> Result<(), ScenarioError>
 
 /// Checks the assembled model of `spec`: a non-finite matrix or a mechanism is an error naming
 /// the component; the numerical-honesty findings are warnings.
-pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>, ScenarioError> {
+pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>, LoadError> {
     let sys = &asm.system;
     let mut w = Vec::new();
     let n = sys.mass.nrows();
@@ -121,9 +256,15 @@ pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>
         expected_rigid_body_modes: Some(expected),
         ..ModeOptions::default()
     };
-    let (modes, zero, mode_warnings) = undamped_modes(sys, &opts).map_err(|e| ScenarioError {
-        path: String::new(),
-        reason: format!("the assembled model cannot be analysed: {e}"),
+    let (modes, zero, mode_warnings) = undamped_modes(sys, &opts).map_err(|e| {
+        if e.is_internal() {
+            LoadError::Analysis(e)
+        } else {
+            LoadError::Scenario(ScenarioError {
+                path: String::new(),
+                reason: format!("the assembled model cannot be analysed: {e}"),
+            })
+        }
     })?;
     let op = spec.operation_or_default();
     let (f_lo, f_hi) = (op.analysis.freq_min_hz, op.analysis.freq_max_hz);
@@ -224,7 +365,7 @@ pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>
                     .map(|i| (i, name.clone()))
             })
             .unwrap_or((0, spec.components[0].name.clone()));
-        return Err(ScenarioError {
+        return Err(LoadError::Scenario(ScenarioError {
             path: format!("components[{ci}]"),
             reason: format!(
                 "mechanism: the assembled model has {zero} zero-frequency modes, {expected} expected ({}); \
@@ -236,7 +377,11 @@ pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>
                     "the model is grounded"
                 }
             ),
-        });
+        }));
+    }
+
+    if expected == 6 && zero == expected {
+        rigid_orthogonality(sys, &modes, lam_max)?;
     }
 
     for (ci, c) in spec.components.iter().enumerate() {
@@ -287,14 +432,9 @@ pub fn check_assembly(spec: &VehicleSpec, asm: &Assembly) -> Result<Vec<Warning>
 
 /// Everything a loader does: parse, validate, assemble, check the assembly. Returns the spec, the
 /// assembled model and every warning (validation first).
-pub fn load_and_assemble(
-    text: &str,
-) -> Result<(VehicleSpec, Assembly, Vec<Warning>), ScenarioError> {
+pub fn load_and_assemble(text: &str) -> Result<(VehicleSpec, Assembly, Vec<Warning>), LoadError> {
     let (spec, mut warnings) = crate::model::validate::load_scenario(text)?;
-    let asm = super::assembly::assemble(&spec).map_err(|e| ScenarioError {
-        path: String::new(),
-        reason: e.to_string(),
-    })?;
+    let asm = super::assembly::assemble(&spec)?;
     crate::model::budget::check_assembled_size(asm.system.mass.nrows())?;
     warnings.extend(check_assembly(&spec, &asm)?);
     Ok((spec, asm, warnings))

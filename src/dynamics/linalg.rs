@@ -33,6 +33,15 @@ pub enum LinalgError {
     NotFinite(&'static str),
 }
 
+impl LinalgError {
+    /// True for a failure of the program rather than of the input: a solver that did not
+    /// converge or inconsistent dimensions. A matrix that is not positive definite or not finite
+    /// comes from the model's numbers.
+    pub fn is_internal(&self) -> bool {
+        matches!(self, LinalgError::NoConvergence | LinalgError::Dimension(_))
+    }
+}
+
 fn check_finite(a: MatRef<'_, f64>, what: &'static str) -> Result<(), LinalgError> {
     for j in 0..a.ncols() {
         for i in 0..a.nrows() {

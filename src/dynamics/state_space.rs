@@ -106,6 +106,22 @@ pub enum AnalysisError {
     InvalidArgument(String),
 }
 
+impl AnalysisError {
+    /// True for a failure of the program rather than of the input: inconsistent dimensions or
+    /// base indices (built by the program), an eigensolver that did not converge, an eigenvector
+    /// basis too ill-conditioned to use. Everything else names a property of the model or of
+    /// the request (a mechanism, a singular frequency, an unknown node).
+    pub fn is_internal(&self) -> bool {
+        matches!(
+            self,
+            AnalysisError::Dimension { .. }
+                | AnalysisError::UnknownBase { .. }
+                | AnalysisError::NoConvergence
+                | AnalysisError::IllConditionedEigenvectors { .. }
+        )
+    }
+}
+
 /// Axis of a nodal DOF: translations x, y, z and rotations about x, y, z.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Axis {
@@ -469,26 +485,13 @@ pub struct StateModel {
     pub inputs: Vec<Signal>,
 }
 
-/// Builds `A`, `B` and the coordinate recovery for the given inputs.
-pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateModel, AnalysisError> {
-    let part = partition(sys)?;
+/// The forcing matrix `E` (n × (2 n_b + n_u)) of `g = E w`, `w = [x_b, v_b, u]`: base
+/// stiffness and damping couplings (negated), then per input its load vector or the negated
+/// mass coupling of its base acceleration.
+fn forcing(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<Mat<f64>, AnalysisError> {
     let n = sys.mass.nrows();
     let nb = sys.base.as_ref().map_or(0, |b| b.names.len());
-    let nu = inputs.len();
-    let (m_idx, d_idx, s_idx) = (&part.massive, &part.damped_massless, &part.static_massless);
-    let (nm, nd, ns) = (m_idx.len(), d_idx.len(), s_idx.len());
-    let layout = StateLayout {
-        n_massive: nm,
-        n_damped_massless: nd,
-        n_base: nb,
-    };
-    let nz = layout.n_states();
-    // Offsets of the state blocks.
-    let (o_xm, o_vm, o_xd, o_xb, o_vb) = (0, nm, 2 * nm, 2 * nm + nd, 2 * nm + nd + nb);
-
-    // Forcing g = E w with w = [x_b (nb), v_b (nb), u (nu)].
-    let nw = 2 * nb + nu;
-    let mut e = Mat::<f64>::zeros(n, nw);
+    let mut e = Mat::<f64>::zeros(n, 2 * nb + inputs.len());
     if let Some(b) = &sys.base {
         for j in 0..nb {
             for i in 0..n {
@@ -517,6 +520,221 @@ pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateMod
             }
         }
     }
+    Ok(e)
+}
+
+/// Static condensation of the massless, undamped coordinates `s` (Guyan):
+/// `K̃ = K_rr − K_srᵀ K_ss⁻¹ K_sr`, `Ẽ = E_r − K_srᵀ K_ss⁻¹ E_s`. Returns `K̃`, `Ẽ`,
+/// `K_ss⁻¹ K_sr` and `K_ss⁻¹ E_s` (the last two recover `x_s`); a singular `K_ss` is a mechanism.
+fn condense_static(
+    sys: &SecondOrderSystem,
+    s_idx: &[usize],
+    r_idx: &[usize],
+    k_rr: Mat<f64>,
+    e: Mat<f64>,
+    e_r: Mat<f64>,
+) -> Result<(Mat<f64>, Mat<f64>, Mat<f64>, Mat<f64>), AnalysisError> {
+    let (nr, nw) = (r_idx.len(), e.ncols());
+    if s_idx.is_empty() {
+        return Ok((k_rr, e_r, Mat::zeros(0, nr), Mat::zeros(0, nw)));
+    }
+    let mechanism = || AnalysisError::MasslessMechanism {
+        coords: s_idx.iter().map(|&i| coord_name(sys, i)).collect(),
+    };
+    let all_w: Vec<usize> = (0..nw).collect();
+    let k_ss = select(&sys.stiffness, s_idx, s_idx);
+    let llt = k_ss.llt(Side::Lower).map_err(|_| mechanism())?;
+    let k_sr = select(&sys.stiffness, s_idx, r_idx);
+    let e_s = select(&e, s_idx, &all_w);
+    let s_mat = llt.solve(&k_sr); // K_ss⁻¹ K_sr
+    let kss_inv_es = llt.solve(&e_s); // K_ss⁻¹ E_s
+    if !all_finite(&s_mat) || !all_finite(&kss_inv_es) {
+        return Err(mechanism());
+    }
+    let k_tilde = &k_rr - k_sr.transpose() * &s_mat;
+    let e_tilde = &e_r - k_sr.transpose() * &kss_inv_es;
+    Ok((k_tilde, e_tilde, s_mat, kss_inv_es))
+}
+
+/// Coordinate recovery `x = P₀ z + Q₀ u`: massive and damped massless coordinates are states;
+/// a static massless one is `x_s = −K_ss⁻¹ K_sr x_r + K_ss⁻¹ E_s w`.
+fn recovery(
+    n: usize,
+    layout: &StateLayout,
+    part: &Partition,
+    s_mat: &Mat<f64>,
+    kss_inv_es: &Mat<f64>,
+    nu: usize,
+) -> (Mat<f64>, Mat<f64>) {
+    let (nm, nd, nb) = (layout.n_massive, layout.n_damped_massless, layout.n_base);
+    let (o_xm, o_xd, o_xb, o_vb) = (0, 2 * nm, 2 * nm + nd, 2 * nm + nd + nb);
+    let mut p0 = Mat::<f64>::zeros(n, layout.n_states());
+    let mut q0 = Mat::<f64>::zeros(n, nu);
+    for (i, &c) in part.massive.iter().enumerate() {
+        p0[(c, o_xm + i)] = 1.0;
+    }
+    for (i, &c) in part.damped_massless.iter().enumerate() {
+        p0[(c, o_xd + i)] = 1.0;
+    }
+    for (i, &c) in part.static_massless.iter().enumerate() {
+        for j in 0..nm {
+            p0[(c, o_xm + j)] = -s_mat[(i, j)];
+        }
+        for j in 0..nd {
+            p0[(c, o_xd + j)] = -s_mat[(i, nm + j)];
+        }
+        for j in 0..nb {
+            p0[(c, o_xb + j)] = kss_inv_es[(i, j)];
+            p0[(c, o_vb + j)] = kss_inv_es[(i, nb + j)];
+        }
+        for k in 0..nu {
+            q0[(c, k)] = kss_inv_es[(i, 2 * nb + k)];
+        }
+    }
+    (p0, q0)
+}
+
+/// One name per state: `x:`/`v:` of the massive coordinates, `x:` of the damped massless ones,
+/// `xb:`/`vb:` of the base DOFs.
+fn state_names(sys: &SecondOrderSystem, part: &Partition) -> Vec<String> {
+    let mut states = Vec::new();
+    states.extend(
+        part.massive
+            .iter()
+            .map(|&i| format!("x:{}", coord_name(sys, i))),
+    );
+    states.extend(
+        part.massive
+            .iter()
+            .map(|&i| format!("v:{}", coord_name(sys, i))),
+    );
+    states.extend(
+        part.damped_massless
+            .iter()
+            .map(|&i| format!("x:{}", coord_name(sys, i))),
+    );
+    if let Some(bs) = &sys.base {
+        states.extend(bs.names.iter().map(|nm| format!("xb:{nm}")));
+        states.extend(bs.names.iter().map(|nm| format!("vb:{nm}")));
+    }
+    states
+}
+
+/// Rows of the damped massless coordinates, `C_dd ẋ_d = −K_dm x_m − C_dm v_m − K_dd x_d + E_d w`
+/// solved for `ẋ_d`: returns `(Pd_xm, Pd_vm, Pd_xd, Pd_w)`; a singular `C_dd` is refused.
+fn massless_damped_rows(
+    sys: &SecondOrderSystem,
+    d_idx: &[usize],
+    [k_dm, c_dm, k_dd, e_d]: [&Mat<f64>; 4],
+    nm: usize,
+) -> Result<(Mat<f64>, Mat<f64>, Mat<f64>, Mat<f64>), AnalysisError> {
+    if d_idx.is_empty() {
+        return Ok((
+            Mat::zeros(0, nm),
+            Mat::zeros(0, nm),
+            Mat::zeros(0, 0),
+            Mat::zeros(0, e_d.ncols()),
+        ));
+    }
+    let singular = || AnalysisError::SingularMasslessDamping {
+        coords: d_idx.iter().map(|&i| coord_name(sys, i)).collect(),
+    };
+    let c_dd = select(&sys.damping, d_idx, d_idx);
+    let llt = c_dd.llt(Side::Lower).map_err(|_| singular())?;
+    let out = (
+        -llt.solve(k_dm),
+        -llt.solve(c_dm),
+        -llt.solve(k_dd),
+        llt.solve(e_d),
+    );
+    if !all_finite(&out.0) || !all_finite(&out.2) || !all_finite(&out.3) {
+        return Err(singular());
+    }
+    Ok(out)
+}
+
+/// `A` and `B` from the rows of the massive velocities (`v̇_m = Vm_xm x_m + Vm_vm v_m +
+/// Vm_xd x_d + Vm_w w`) and of the damped massless coordinates (`ẋ_d = Pd_… `), with
+/// `ẋ_m = v_m`, `ẋ_b = v_b` and `v̇_b` the base-acceleration inputs; `w = [x_b, v_b, u]`
+/// spreads over the base columns of `A` and over `B`.
+fn fill_ab(
+    layout: &StateLayout,
+    inputs: &[Input],
+    [vm_xm, vm_vm, vm_xd, vm_w]: [&Mat<f64>; 4],
+    [pd_xm, pd_vm, pd_xd, pd_w]: [&Mat<f64>; 4],
+) -> (Mat<f64>, Mat<f64>) {
+    let (nm, nd, nb, nu) = (
+        layout.n_massive,
+        layout.n_damped_massless,
+        layout.n_base,
+        inputs.len(),
+    );
+    let nz = layout.n_states();
+    let (o_xm, o_vm, o_xd, o_xb, o_vb) = (0, nm, 2 * nm, 2 * nm + nd, 2 * nm + nd + nb);
+    let mut a = Mat::<f64>::zeros(nz, nz);
+    let mut b = Mat::<f64>::zeros(nz, nu);
+    // Rows helper: write a block of rows `row0..` with "w" columns distributed to A (x_b, v_b)
+    // and B (u).
+    let put_w = |a: &mut Mat<f64>, b: &mut Mat<f64>, row0: usize, w: &Mat<f64>| {
+        for i in 0..w.nrows() {
+            for j in 0..nb {
+                a[(row0 + i, o_xb + j)] += w[(i, j)];
+                a[(row0 + i, o_vb + j)] += w[(i, nb + j)];
+            }
+            for k in 0..nu {
+                b[(row0 + i, k)] += w[(i, 2 * nb + k)];
+            }
+        }
+    };
+    for i in 0..nm {
+        a[(o_xm + i, o_vm + i)] = 1.0;
+        for j in 0..nm {
+            a[(o_vm + i, o_xm + j)] = vm_xm[(i, j)];
+            a[(o_vm + i, o_vm + j)] = vm_vm[(i, j)];
+        }
+        for j in 0..nd {
+            a[(o_vm + i, o_xd + j)] = vm_xd[(i, j)];
+        }
+    }
+    put_w(&mut a, &mut b, o_vm, vm_w);
+    for i in 0..nd {
+        for j in 0..nm {
+            a[(o_xd + i, o_xm + j)] = pd_xm[(i, j)];
+            a[(o_xd + i, o_vm + j)] = pd_vm[(i, j)];
+        }
+        for j in 0..nd {
+            a[(o_xd + i, o_xd + j)] = pd_xd[(i, j)];
+        }
+    }
+    put_w(&mut a, &mut b, o_xd, pd_w);
+    for j in 0..nb {
+        a[(o_xb + j, o_vb + j)] = 1.0;
+    }
+    for (k, inp) in inputs.iter().enumerate() {
+        if let InputKind::BaseAcceleration(j) = inp.kind {
+            b[(o_vb + j, k)] = 1.0;
+        }
+    }
+
+    (a, b)
+}
+
+/// Builds `A`, `B` and the coordinate recovery for the given inputs.
+pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateModel, AnalysisError> {
+    let part = partition(sys)?;
+    let n = sys.mass.nrows();
+    let nb = sys.base.as_ref().map_or(0, |b| b.names.len());
+    let nu = inputs.len();
+    let (m_idx, d_idx, s_idx) = (&part.massive, &part.damped_massless, &part.static_massless);
+    let (nm, nd) = (m_idx.len(), d_idx.len());
+    let layout = StateLayout {
+        n_massive: nm,
+        n_damped_massless: nd,
+        n_base: nb,
+    };
+    // Forcing g = E w with w = [x_b (nb), v_b (nb), u (nu)].
+    let nw = 2 * nb + nu;
+    let e = forcing(sys, inputs)?;
 
     // r = m ∪ d.
     let r_idx: Vec<usize> = m_idx.iter().chain(d_idx.iter()).copied().collect();
@@ -525,28 +743,7 @@ pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateMod
     let k_rr = select(&sys.stiffness, &r_idx, &r_idx);
     let e_r = select(&e, &r_idx, &all_w);
     // Static condensation of s.
-    let (k_tilde, e_tilde, s_mat, kss_inv_es) = if ns > 0 {
-        let k_ss = select(&sys.stiffness, s_idx, s_idx);
-        let llt = k_ss
-            .llt(Side::Lower)
-            .map_err(|_| AnalysisError::MasslessMechanism {
-                coords: s_idx.iter().map(|&i| coord_name(sys, i)).collect(),
-            })?;
-        let k_sr = select(&sys.stiffness, s_idx, &r_idx);
-        let e_s = select(&e, s_idx, &all_w);
-        let s_mat = llt.solve(&k_sr); // K_ss⁻¹ K_sr
-        let kss_inv_es = llt.solve(&e_s); // K_ss⁻¹ E_s
-        if !all_finite(&s_mat) || !all_finite(&kss_inv_es) {
-            return Err(AnalysisError::MasslessMechanism {
-                coords: s_idx.iter().map(|&i| coord_name(sys, i)).collect(),
-            });
-        }
-        let k_tilde = &k_rr - k_sr.transpose() * &s_mat;
-        let e_tilde = &e_r - k_sr.transpose() * &kss_inv_es;
-        (k_tilde, e_tilde, s_mat, kss_inv_es)
-    } else {
-        (k_rr, e_r, Mat::zeros(0, nr), Mat::zeros(0, nw))
-    };
+    let (k_tilde, e_tilde, s_mat, kss_inv_es) = condense_static(sys, s_idx, &r_idx, k_rr, e, e_r)?;
     // Local index ranges inside r.
     let lm: Vec<usize> = (0..nm).collect();
     let ld: Vec<usize> = (nm..nr).collect();
@@ -561,33 +758,8 @@ pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateMod
     let e_d = select(&e_tilde, &ld, &all_w);
 
     // ẋ_d = Pd_xm x_m + Pd_vm v_m + Pd_xd x_d + Pd_w w.
-    let (pd_xm, pd_vm, pd_xd, pd_w) = if nd > 0 {
-        let c_dd = select(&sys.damping, d_idx, d_idx);
-        let llt = c_dd
-            .llt(Side::Lower)
-            .map_err(|_| AnalysisError::SingularMasslessDamping {
-                coords: d_idx.iter().map(|&i| coord_name(sys, i)).collect(),
-            })?;
-        let out = (
-            -llt.solve(&k_dm),
-            -llt.solve(&c_dm),
-            -llt.solve(&k_dd),
-            llt.solve(&e_d),
-        );
-        if !all_finite(&out.0) || !all_finite(&out.2) || !all_finite(&out.3) {
-            return Err(AnalysisError::SingularMasslessDamping {
-                coords: d_idx.iter().map(|&i| coord_name(sys, i)).collect(),
-            });
-        }
-        out
-    } else {
-        (
-            Mat::zeros(0, nm),
-            Mat::zeros(0, nm),
-            Mat::zeros(0, 0),
-            Mat::zeros(0, nw),
-        )
-    };
+    let (pd_xm, pd_vm, pd_xd, pd_w) =
+        massless_damped_rows(sys, d_idx, [&k_dm, &c_dm, &k_dd, &e_d], nm)?;
 
     // v̇_m = M⁻¹ [ (−K_mm − C_md Pd_xm) x_m + (−C_mm − C_md Pd_vm) v_m
     //            + (−K_md − C_md Pd_xd) x_d + (E_m − C_md Pd_w) w ].
@@ -618,84 +790,14 @@ pub fn state_model(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<StateMod
         return Err(AnalysisError::MassNotPositiveDefinite);
     }
 
-    let mut a = Mat::<f64>::zeros(nz, nz);
-    let mut b = Mat::<f64>::zeros(nz, nu);
-    // Rows helper: write a block of rows `row0..` with "w" columns distributed to A (x_b, v_b)
-    // and B (u).
-    let put_w = |a: &mut Mat<f64>, b: &mut Mat<f64>, row0: usize, w: &Mat<f64>| {
-        for i in 0..w.nrows() {
-            for j in 0..nb {
-                a[(row0 + i, o_xb + j)] += w[(i, j)];
-                a[(row0 + i, o_vb + j)] += w[(i, nb + j)];
-            }
-            for k in 0..nu {
-                b[(row0 + i, k)] += w[(i, 2 * nb + k)];
-            }
-        }
-    };
-    for i in 0..nm {
-        a[(o_xm + i, o_vm + i)] = 1.0;
-        for j in 0..nm {
-            a[(o_vm + i, o_xm + j)] = vm_xm[(i, j)];
-            a[(o_vm + i, o_vm + j)] = vm_vm[(i, j)];
-        }
-        for j in 0..nd {
-            a[(o_vm + i, o_xd + j)] = vm_xd[(i, j)];
-        }
-    }
-    put_w(&mut a, &mut b, o_vm, &vm_w);
-    for i in 0..nd {
-        for j in 0..nm {
-            a[(o_xd + i, o_xm + j)] = pd_xm[(i, j)];
-            a[(o_xd + i, o_vm + j)] = pd_vm[(i, j)];
-        }
-        for j in 0..nd {
-            a[(o_xd + i, o_xd + j)] = pd_xd[(i, j)];
-        }
-    }
-    put_w(&mut a, &mut b, o_xd, &pd_w);
-    for j in 0..nb {
-        a[(o_xb + j, o_vb + j)] = 1.0;
-    }
-    for (k, inp) in inputs.iter().enumerate() {
-        if let InputKind::BaseAcceleration(j) = inp.kind {
-            b[(o_vb + j, k)] = 1.0;
-        }
-    }
-
-    // Coordinate recovery x = P0 z + Q0 u.
-    let mut p0 = Mat::<f64>::zeros(n, nz);
-    let mut q0 = Mat::<f64>::zeros(n, nu);
-    for (i, &c) in m_idx.iter().enumerate() {
-        p0[(c, o_xm + i)] = 1.0;
-    }
-    for (i, &c) in d_idx.iter().enumerate() {
-        p0[(c, o_xd + i)] = 1.0;
-    }
-    for (i, &c) in s_idx.iter().enumerate() {
-        for j in 0..nm {
-            p0[(c, o_xm + j)] = -s_mat[(i, j)];
-        }
-        for j in 0..nd {
-            p0[(c, o_xd + j)] = -s_mat[(i, nm + j)];
-        }
-        for j in 0..nb {
-            p0[(c, o_xb + j)] = kss_inv_es[(i, j)];
-            p0[(c, o_vb + j)] = kss_inv_es[(i, nb + j)];
-        }
-        for k in 0..nu {
-            q0[(c, k)] = kss_inv_es[(i, 2 * nb + k)];
-        }
-    }
-
-    let mut states = Vec::with_capacity(nz);
-    states.extend(m_idx.iter().map(|&i| format!("x:{}", coord_name(sys, i))));
-    states.extend(m_idx.iter().map(|&i| format!("v:{}", coord_name(sys, i))));
-    states.extend(d_idx.iter().map(|&i| format!("x:{}", coord_name(sys, i))));
-    if let Some(bs) = &sys.base {
-        states.extend(bs.names.iter().map(|nm| format!("xb:{nm}")));
-        states.extend(bs.names.iter().map(|nm| format!("vb:{nm}")));
-    }
+    let (a, b) = fill_ab(
+        &layout,
+        inputs,
+        [&vm_xm, &vm_vm, &vm_xd, &vm_w],
+        [&pd_xm, &pd_vm, &pd_xd, &pd_w],
+    );
+    let (p0, q0) = recovery(n, &layout, &part, &s_mat, &kss_inv_es, nu);
+    let states = state_names(sys, &part);
     Ok(StateModel {
         a,
         b,

@@ -327,42 +327,65 @@ pub fn read_accel_csv_str(text: &str, options: &CsvOptions) -> Result<AccelRecor
     read_accel_csv(text.as_bytes(), options)
 }
 
-/// Reads a record line by line from `reader`, checks it and returns it uniformly sampled.
-pub fn read_accel_csv<R: BufRead>(
-    mut reader: R,
-    options: &CsvOptions,
-) -> Result<AccelRecord, CsvError> {
-    let mut buf = String::new();
-    let mut line_no = 0usize;
-    let mut next_line = |buf: &mut String, line_no: &mut usize| -> Result<bool, CsvError> {
-        buf.clear();
-        *line_no += 1;
+/// Lines of a CSV text, each at most [`MAX_LINE_BYTES`], numbered from 1.
+struct Lines<R> {
+    reader: R,
+    buf: String,
+    line_no: usize,
+}
+
+impl<R: BufRead> Lines<R> {
+    /// Reads the next line into `self.buf`; false at the end of the text.
+    fn next_line(&mut self) -> Result<bool, CsvError> {
+        self.buf.clear();
+        self.line_no += 1;
         let limit = (MAX_LINE_BYTES + 1) as u64;
-        match BufRead::read_line(&mut std::io::Read::take(&mut reader, limit), buf) {
+        match BufRead::read_line(
+            &mut std::io::Read::take(&mut self.reader, limit),
+            &mut self.buf,
+        ) {
             Ok(0) => Ok(false),
             Ok(n) if n > MAX_LINE_BYTES => Err(CsvError::LineTooLong {
-                line: *line_no,
+                line: self.line_no,
                 max: MAX_LINE_BYTES,
             }),
             Ok(_) => Ok(true),
             Err(e) => Err(CsvError::Io {
-                line: *line_no,
+                line: self.line_no,
                 message: e.to_string(),
             }),
         }
-    };
+    }
 
-    // Header: first line that is neither blank nor a comment.
-    let header_line = loop {
-        if !next_line(&mut buf, &mut line_no)? {
-            return Err(CsvError::Empty);
+    /// The next line that is neither blank nor a comment (`#`), trimmed, with its number;
+    /// `None` at the end.
+    fn next_content(&mut self) -> Result<Option<(usize, &str)>, CsvError> {
+        loop {
+            if !self.next_line()? {
+                return Ok(None);
+            }
+            let s = self.buf.trim();
+            if !(s.is_empty() || s.starts_with('#')) {
+                return Ok(Some((self.line_no, self.buf.trim())));
+            }
         }
-        let s = buf.trim();
-        if !(s.is_empty() || s.starts_with('#')) {
-            break line_no;
-        }
-    };
-    let header = buf.trim_start_matches('\u{feff}').trim_end().to_string();
+    }
+}
+
+/// The header: delimiter, column names and kinds, and where time and the axes are.
+struct Header {
+    delim: char,
+    names: Vec<String>,
+    cols: Vec<Col>,
+    time_col: usize,
+}
+
+/// Reads the header (the first line that is neither blank nor a comment; a byte-order mark is
+/// dropped) and classifies its columns: one time column, at least one acceleration, no
+/// duplicates, no unknown names.
+fn read_header<R: BufRead>(lines: &mut Lines<R>) -> Result<Header, CsvError> {
+    let (line, text) = lines.next_content()?.ok_or(CsvError::Empty)?;
+    let header = text.trim_start_matches('\u{feff}').trim_end().to_string();
     let delim = delimiter(&header);
     let names: Vec<String> = header
         .split(delim)
@@ -373,7 +396,7 @@ pub fn read_accel_csv<R: BufRead>(
     let mut axis_col: [Option<usize>; 3] = [None; 3];
     for (i, name) in names.iter().enumerate() {
         let col = classify(name).ok_or_else(|| CsvError::UnknownColumn {
-            line: header_line,
+            line,
             column: i + 1,
             name: name.clone(),
         })?;
@@ -385,7 +408,7 @@ pub fn read_accel_csv<R: BufRead>(
         if let Some(slot) = slot {
             if slot.is_some() {
                 return Err(CsvError::DuplicateColumn {
-                    line: header_line,
+                    line,
                     column: i + 1,
                     name: name.clone(),
                 });
@@ -394,96 +417,128 @@ pub fn read_accel_csv<R: BufRead>(
         }
         cols.push(col);
     }
-    let time_col = time_col.ok_or(CsvError::MissingTime { line: header_line })?;
+    let time_col = time_col.ok_or(CsvError::MissingTime { line })?;
     if axis_col.iter().all(Option::is_none) {
-        return Err(CsvError::NoAccelerationColumn { line: header_line });
+        return Err(CsvError::NoAccelerationColumn { line });
     }
-    let scale = if options.in_g {
-        STANDARD_GRAVITY_M_S2
-    } else {
-        1.0
-    };
+    Ok(Header {
+        delim,
+        names,
+        cols,
+        time_col,
+    })
+}
 
-    let mut times: Vec<f64> = Vec::new();
-    let mut lines: Vec<usize> = Vec::new();
-    let mut data: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-    while next_line(&mut buf, &mut line_no)? {
-        let s = buf.trim();
-        if s.is_empty() || s.starts_with('#') {
-            continue;
-        }
-        let fields: Vec<&str> = s.split(delim).collect();
-        if fields.len() != cols.len() {
+/// The samples as read: times (s), the line of each, accelerations per axis (m/s²).
+struct Rows {
+    times: Vec<f64>,
+    lines: Vec<usize>,
+    data: [Vec<f64>; 3],
+}
+
+/// One field's number: finite, or an error naming line, column and text.
+fn parse_field(text: &str, line: usize, column: usize, name: &str) -> Result<f64, CsvError> {
+    let text = text.trim().trim_matches('"').trim();
+    let value: f64 = text.parse().map_err(|_| CsvError::BadNumber {
+        line,
+        column: column + 1,
+        name: name.to_owned(),
+        text: text.to_string(),
+    })?;
+    if !value.is_finite() {
+        return Err(CsvError::NonFinite {
+            line,
+            column: column + 1,
+            name: name.to_owned(),
+            text: text.to_string(),
+        });
+    }
+    Ok(value)
+}
+
+/// Reads the data rows: the header's field count, numbers, at most [`MAX_ROWS`] strictly
+/// increasing times, accelerations (× `scale` to m/s²) within [`MAX_ACCEL_M_S2`].
+fn read_rows<R: BufRead>(
+    lines: &mut Lines<R>,
+    header: &Header,
+    scale: f64,
+) -> Result<Rows, CsvError> {
+    let mut rows = Rows {
+        times: Vec::new(),
+        lines: Vec::new(),
+        data: [Vec::new(), Vec::new(), Vec::new()],
+    };
+    while let Some((line, s)) = lines.next_content()? {
+        let fields: Vec<&str> = s.split(header.delim).collect();
+        if fields.len() != header.cols.len() {
             return Err(CsvError::FieldCount {
-                line: line_no,
-                expected: cols.len(),
+                line,
+                expected: header.cols.len(),
                 found: fields.len(),
             });
         }
-        for (i, (field, col)) in fields.iter().zip(&cols).enumerate() {
+        for (i, (field, col)) in fields.iter().zip(&header.cols).enumerate() {
             if *col == Col::Ignored {
                 continue;
             }
-            let text = field.trim().trim_matches('"').trim();
-            let value: f64 = text.parse().map_err(|_| CsvError::BadNumber {
-                line: line_no,
-                column: i + 1,
-                name: names[i].clone(),
-                text: text.to_string(),
-            })?;
-            if !value.is_finite() {
-                return Err(CsvError::NonFinite {
-                    line: line_no,
-                    column: i + 1,
-                    name: names[i].clone(),
-                    text: text.to_string(),
-                });
-            }
+            let value = parse_field(field, line, i, &header.names[i])?;
             match col {
                 Col::Time => {
-                    if times.len() >= MAX_ROWS {
+                    if rows.times.len() >= MAX_ROWS {
                         return Err(CsvError::TooManyRows {
-                            line: line_no,
+                            line,
                             max: MAX_ROWS,
                         });
                     }
-                    if let Some(&prev) = times.last()
+                    if let Some(&prev) = rows.times.last()
                         && value <= prev
                     {
                         return Err(CsvError::NonMonotonicTime {
-                            line: line_no,
-                            column: time_col + 1,
+                            line,
+                            column: header.time_col + 1,
                             t_s: value,
                             previous_t_s: prev,
                         });
                     }
-                    times.push(value);
-                    lines.push(line_no);
+                    rows.times.push(value);
+                    rows.lines.push(line);
                 }
                 Col::Accel(a) => {
                     let v = value * scale;
                     if v.abs() > MAX_ACCEL_M_S2 {
                         return Err(CsvError::Implausible {
-                            line: line_no,
+                            line,
                             column: i + 1,
-                            name: names[i].clone(),
+                            name: header.names[i].clone(),
                             value: v,
                         });
                     }
-                    data[a.index()].push(v);
+                    rows.data[a.index()].push(v);
                 }
                 Col::Ignored => {}
             }
         }
     }
-    let rows = times.len();
-    if rows < MIN_ROWS {
+    if rows.times.len() < MIN_ROWS {
         return Err(CsvError::TooFewRows {
-            rows,
+            rows: rows.times.len(),
             min: MIN_ROWS,
         });
     }
+    Ok(rows)
+}
 
+/// The sampling of `times`: no interval above `gap_factor` × the median, relative standard
+/// deviation of the intervals at most `max_jitter_rel`, a rate of at least
+/// [`MIN_SAMPLE_RATE_HZ`] (a time column that looks like milliseconds is named). Returns the
+/// mean interval (s) and the relative jitter.
+fn check_sampling(
+    rows: &Rows,
+    time_col: usize,
+    options: &CsvOptions,
+) -> Result<(f64, f64), CsvError> {
+    let times = &rows.times;
+    let n = times.len();
     // Intervals: gaps first, then jitter.
     let dts: Vec<f64> = times.windows(2).map(|w| w[1] - w[0]).collect();
     let mut sorted = dts.clone();
@@ -492,19 +547,16 @@ pub fn read_accel_csv<R: BufRead>(
     drop(sorted);
     if let Some(i) = dts.iter().position(|&dt| dt > options.gap_factor * median) {
         return Err(CsvError::Gap {
-            line: lines[i + 1],
+            line: rows.lines[i + 1],
             column: time_col + 1,
             dt_s: dts[i],
             median_dt_s: median,
             factor: options.gap_factor,
         });
     }
-    let t0 = times[0];
-    let t_end = times[rows - 1];
-    let mean_dt = (t_end - t0) / (rows - 1) as f64;
+    let mean_dt = (times[n - 1] - times[0]) / (n - 1) as f64;
     let var = dts.iter().map(|dt| (dt - mean_dt).powi(2)).sum::<f64>() / dts.len() as f64;
     let rel_std = var.sqrt() / mean_dt;
-    drop(dts);
     if rel_std > options.max_jitter_rel {
         return Err(CsvError::Jitter {
             column: time_col + 1,
@@ -529,12 +581,36 @@ pub fn read_accel_csv<R: BufRead>(
             },
         });
     }
+    Ok((mean_dt, rel_std))
+}
+
+/// Reads a record line by line from `reader`, checks it and returns it uniformly sampled.
+pub fn read_accel_csv<R: BufRead>(
+    reader: R,
+    options: &CsvOptions,
+) -> Result<AccelRecord, CsvError> {
+    let mut lines = Lines {
+        reader,
+        buf: String::new(),
+        line_no: 0,
+    };
+    let header = read_header(&mut lines)?;
+    let scale = if options.in_g {
+        STANDARD_GRAVITY_M_S2
+    } else {
+        1.0
+    };
+    let rows = read_rows(&mut lines, &header, scale)?;
+    let (mean_dt, rel_std) = check_sampling(&rows, header.time_col, options)?;
+    let sample_rate_hz = 1.0 / mean_dt;
+    let (t0, n) = (rows.times[0], rows.times.len());
     let resampled = rel_std > 1e-9;
-    let axes_out = data.map(|series| {
+    let times = rows.times;
+    let axes_out = rows.data.map(|series| {
         if series.is_empty() {
             None
         } else if resampled {
-            Some(resample_linear(&times, &series, t0, mean_dt, rows))
+            Some(resample_linear(&times, &series, t0, mean_dt, n))
         } else {
             Some(series)
         }

@@ -290,26 +290,57 @@ fn plausible(v: f64, path: &str) -> Result<(), ScenarioError> {
     }
     Ok(())
 }
-fn finite(v: f64, path: &str) -> Result<(), ScenarioError> {
-    if v.is_finite() {
-        plausible(v, path)
-    } else {
-        err(path, format!("must be finite, got {}", fmt_num(v)))
+/// What a numeric field accepts: the one set of value rules of the validator, the assembler's
+/// seat check and the app's editors.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rule {
+    /// Finite.
+    Finite,
+    /// Finite and > 0.
+    Positive,
+    /// Finite and ≥ 0.
+    NonNegative,
+    /// Finite, within the closed range.
+    Within(f64, f64),
+}
+
+impl Rule {
+    /// Ok, or why `v` is refused (the value formatted by [`fmt_num`]).
+    pub fn check(self, v: f64) -> Result<(), String> {
+        let ok = v.is_finite()
+            && match self {
+                Rule::Finite => true,
+                Rule::Positive => v > 0.0,
+                Rule::NonNegative => v >= 0.0,
+                Rule::Within(lo, hi) => (lo..=hi).contains(&v),
+            };
+        if ok {
+            return Ok(());
+        }
+        let v = fmt_num(v);
+        Err(match self {
+            Rule::Finite => format!("must be finite, got {v}"),
+            Rule::Positive => format!("must be finite and > 0, got {v}"),
+            Rule::NonNegative => format!("must be finite and >= 0, got {v}"),
+            Rule::Within(lo, hi) => format!("must be between {lo} and {hi}, got {v}"),
+        })
     }
+
+    /// [`Rule::check`], then the plausible magnitude of the unit `path` ends in.
+    fn at(self, v: f64, path: &str) -> Result<(), ScenarioError> {
+        self.check(v).or_else(|reason| err(path, reason))?;
+        plausible(v, path)
+    }
+}
+
+fn finite(v: f64, path: &str) -> Result<(), ScenarioError> {
+    Rule::Finite.at(v, path)
 }
 fn positive(v: f64, path: &str) -> Result<(), ScenarioError> {
-    if v.is_finite() && v > 0.0 {
-        plausible(v, path)
-    } else {
-        err(path, format!("must be finite and > 0, got {}", fmt_num(v)))
-    }
+    Rule::Positive.at(v, path)
 }
 fn nonneg(v: f64, path: &str) -> Result<(), ScenarioError> {
-    if v.is_finite() && v >= 0.0 {
-        plausible(v, path)
-    } else {
-        err(path, format!("must be finite and >= 0, got {}", fmt_num(v)))
-    }
+    Rule::NonNegative.at(v, path)
 }
 fn finite_vec(v: &[f64], path: &str) -> Result<(), ScenarioError> {
     for (k, x) in v.iter().enumerate() {
@@ -689,32 +720,52 @@ fn lumped(l: &LumpedSpec, p: &str) -> Result<(), ScenarioError> {
     Ok(())
 }
 
-fn seat(s: &SeatSpec, p: &str) -> Result<(), ScenarioError> {
-    finite_vec(&s.floor_position_m, &format!("{p}.floor_position_m"))?;
-    nonneg(s.seat_mass_kg, &format!("{p}.seat_mass_kg"))?;
-    positive(s.seat_stiffness_n_m, &format!("{p}.seat_stiffness_n_m"))?;
-    nonneg(s.seat_damping_n_s_m, &format!("{p}.seat_damping_n_s_m"))?;
-    positive(
-        s.cushion_stiffness_n_m,
-        &format!("{p}.cushion_stiffness_n_m"),
-    )?;
-    nonneg(
-        s.cushion_damping_n_s_m,
-        &format!("{p}.cushion_damping_n_s_m"),
-    )?;
-    if let OccupantSpec::Rigid { mass_kg } = s.occupant {
-        positive(mass_kg, &format!("{p}.occupant.mass_kg"))?;
+/// The rule of a seat field, `field` relative to the seat (`seat_mass_kg`,
+/// `occupant.k1_n_m`, `occupant.links_c_n_s_m[2]`), read from its unit: every stiffness (N/m)
+/// > 0 (a zero spring leaves a mechanism), every damping (N s/m) ≥ 0, occupant masses > 0, the
+/// seat's mass ≥ 0 (a massless seat node is allowed), positions finite.
+pub fn seat_rule(field: &str) -> Rule {
+    let name = field.split('[').next().unwrap_or(field);
+    if name == "floor_position_m" {
+        Rule::Finite
+    } else if name.ends_with("_n_m") {
+        Rule::Positive
+    } else if name.ends_with("_n_s_m") || name == "seat_mass_kg" {
+        Rule::NonNegative
+    } else {
+        // occupant.mass_kg, occupant.masses_kg[i]
+        Rule::Positive
     }
-    if let OccupantSpec::FourMass(fm) = &s.occupant {
-        for (field, v) in fm.fields() {
-            let path = format!("{p}.occupant.{field}");
-            if field.starts_with("masses") || field.starts_with("k") || field.starts_with("links_k")
-            {
-                positive(v, &path)?;
-            } else {
-                nonneg(v, &path)?;
-            }
-        }
+}
+
+/// Every numeric field of a seat with its path relative to the seat and its value.
+fn seat_fields(s: &SeatSpec) -> Vec<(String, f64)> {
+    let mut v: Vec<(String, f64)> = (0..3)
+        .map(|k| (format!("floor_position_m[{k}]"), s.floor_position_m[k]))
+        .collect();
+    v.extend([
+        ("seat_mass_kg".to_owned(), s.seat_mass_kg),
+        ("seat_stiffness_n_m".to_owned(), s.seat_stiffness_n_m),
+        ("seat_damping_n_s_m".to_owned(), s.seat_damping_n_s_m),
+        ("cushion_stiffness_n_m".to_owned(), s.cushion_stiffness_n_m),
+        ("cushion_damping_n_s_m".to_owned(), s.cushion_damping_n_s_m),
+    ]);
+    match &s.occupant {
+        OccupantSpec::Rigid { mass_kg } => v.push(("occupant.mass_kg".to_owned(), *mass_kg)),
+        OccupantSpec::FourMass(fm) => v.extend(
+            fm.fields()
+                .into_iter()
+                .map(|(f, x)| (format!("occupant.{f}"), x)),
+        ),
+        _ => {}
+    }
+    v
+}
+
+/// Checks a seat's fields by [`seat_rule`]; `p` is the seat's path (e.g. `components[3].seat`).
+pub fn validate_seat(s: &SeatSpec, p: &str) -> Result<(), ScenarioError> {
+    for (field, v) in seat_fields(s) {
+        seat_rule(&field).at(v, &format!("{p}.{field}"))?;
     }
     Ok(())
 }
@@ -793,6 +844,16 @@ fn operation(
 const LOADS: [&str; 6] = ["fx", "fy", "fz", "mx", "my", "mz"];
 const DOFS: [&str; 6] = ["ux", "uy", "uz", "rx", "ry", "rz"];
 
+/// Names a scenario's references resolve against.
+struct Names<'a> {
+    /// Component names, in file order.
+    components: Vec<&'a str>,
+    /// Base names, in file order.
+    bases: Vec<&'a str>,
+    /// Node names per component.
+    nodes: Vec<BTreeSet<String>>,
+}
+
 /// Checks a parsed scenario (see the module docs). Returns the warnings, or the first error.
 pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
     let mut w = Vec::new();
@@ -808,11 +869,51 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
     if spec.components.is_empty() {
         return err("components", "a scenario needs at least one component");
     }
-    let comp_names: Vec<&str> = spec.components.iter().map(|c| c.name.as_str()).collect();
-    let base_names: Vec<&str> = spec.bases.iter().map(|b| b.name.as_str()).collect();
+    let names = Names {
+        components: spec.components.iter().map(|c| c.name.as_str()).collect(),
+        bases: spec.bases.iter().map(|b| b.name.as_str()).collect(),
+        nodes: spec
+            .components
+            .iter()
+            .map(|c| component_node_names(&c.model))
+            .collect(),
+    };
+    components(spec, &names, &mut w)?;
+    for (i, b) in spec.bases.iter().enumerate() {
+        unique_name(&names.bases, i, &format!("bases[{i}].name"))?;
+        finite_vec(&b.position_m, &format!("bases[{i}].position_m"))?;
+    }
+    let adjacency = connections(spec, &names, &mut w)?;
+    connected(spec, &names, &adjacency, &mut w)?;
+    for (i, name) in spec.inputs.iter().enumerate() {
+        input(name, &format!("inputs[{i}]"), &names)?;
+    }
+    for (i, name) in spec.outputs.iter().enumerate() {
+        output(name, &format!("outputs[{i}]"), &names)?;
+    }
+    if let Some(from) = spec.migrated_from {
+        w.push(Warning {
+            path: "version".into(),
+            message: format!(
+                "a version-{from} file, read and migrated to version {SCENARIO_VERSION} (operation.engines became operation.rotors, named after their nodes); saving writes version {SCENARIO_VERSION}"
+            ),
+        });
+    }
+    if let Some(op) = &spec.operation {
+        operation(spec, op, &names.components, &names.nodes, &mut w)?;
+    }
+    Ok(w)
+}
+
+/// Each component: a unique name that is not a base's, and its own fields.
+fn components(
+    spec: &VehicleSpec,
+    names: &Names<'_>,
+    w: &mut Vec<Warning>,
+) -> Result<(), ScenarioError> {
     for (i, c) in spec.components.iter().enumerate() {
-        unique_name(&comp_names, i, &format!("components[{i}].name"))?;
-        if base_names.contains(&c.name.as_str()) {
+        unique_name(&names.components, i, &format!("components[{i}].name"))?;
+        if names.bases.contains(&c.name.as_str()) {
             return err(
                 format!("components[{i}].name"),
                 format!("'{}' is also the name of a base", c.name),
@@ -820,94 +921,29 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
         }
         let p = format!("components[{i}].{}", kind(&c.model));
         match &c.model {
-            ComponentSpec::Beam(b) => beam(b, &p, &mut w)?,
-            ComponentSpec::Modal(m) => modal(m, &p, &mut w)?,
+            ComponentSpec::Beam(b) => beam(b, &p, w)?,
+            ComponentSpec::Modal(m) => modal(m, &p, w)?,
             ComponentSpec::Lumped(l) => lumped(l, &p)?,
-            ComponentSpec::Seat(s) => seat(s, &p)?,
+            ComponentSpec::Seat(s) => validate_seat(s, &p)?,
         }
     }
-    for (i, b) in spec.bases.iter().enumerate() {
-        unique_name(&base_names, i, &format!("bases[{i}].name"))?;
-        finite_vec(&b.position_m, &format!("bases[{i}].position_m"))?;
-    }
-    let nodes: Vec<BTreeSet<String>> = spec
-        .components
-        .iter()
-        .map(|c| component_node_names(&c.model))
-        .collect();
+    Ok(())
+}
 
-    // Connections; the graph has one vertex per component then one per base.
+/// The connections, each checked by [`connection`]; a pair of nodes connected twice is a
+/// warning. Returns the adjacency of the graph with one vertex per component, then one per base.
+fn connections(
+    spec: &VehicleSpec,
+    names: &Names<'_>,
+    w: &mut Vec<Warning>,
+) -> Result<Vec<Vec<usize>>, ScenarioError> {
     let nc = spec.components.len();
     let mut adjacency: Vec<Vec<usize>> = vec![Vec::new(); nc + spec.bases.len()];
     let mut slaves: BTreeMap<String, usize> = BTreeMap::new();
     let mut pairs: BTreeMap<(String, String), usize> = BTreeMap::new();
     for (i, conn) in spec.connections.iter().enumerate() {
         let p = format!("connections[{i}]");
-        let (ia, ib, key) = match conn {
-            ConnectionSpec::Rigid { master, slave } => {
-                let a = node_ref(master, &format!("{p}.master"), &comp_names, &nodes)?;
-                let b = node_ref(slave, &format!("{p}.slave"), &comp_names, &nodes)?;
-                if a == b {
-                    return err(
-                        &p,
-                        format!("connects component '{}' to itself", comp_names[a]),
-                    );
-                }
-                if let Some(j) = slaves.insert(slave.clone(), i) {
-                    return err(
-                        format!("{p}.slave"),
-                        format!(
-                            "node '{slave}' is already the slave of connections[{j}] (a node can follow only one master)"
-                        ),
-                    );
-                }
-                (a, b, (master.clone(), slave.clone()))
-            }
-            ConnectionSpec::Spring {
-                a,
-                b,
-                stiffness,
-                damping,
-            } => {
-                let ia = node_ref(a, &format!("{p}.a"), &comp_names, &nodes)?;
-                let ib = node_ref(b, &format!("{p}.b"), &comp_names, &nodes)?;
-                for (k, v) in stiffness.iter().enumerate() {
-                    nonneg(*v, &format!("{p}.stiffness[{k}]"))?;
-                }
-                for (k, v) in damping.iter().enumerate() {
-                    nonneg(*v, &format!("{p}.damping[{k}]"))?;
-                }
-                if a == b {
-                    return err(&p, format!("connects node '{a}' to itself"));
-                }
-                if stiffness.iter().all(|k| *k == 0.0) {
-                    w.push(Warning {
-                        path: format!("{p}.stiffness"),
-                        message: "all zero: this spring does not hold anything together".into(),
-                    });
-                }
-                (ia, ib, (a.clone(), b.clone()))
-            }
-            ConnectionSpec::Base { base, node } => {
-                let Some(bi) = base_names.iter().position(|b| b == base) else {
-                    let hint = closest(base, &base_names)
-                        .map(|x| format!(" (did you mean '{x}'?)"))
-                        .unwrap_or_default();
-                    return err(
-                        format!("{p}.base"),
-                        format!("no base '{base}' in `bases`{hint}"),
-                    );
-                };
-                let ic = node_ref(node, &format!("{p}.node"), &comp_names, &nodes)?;
-                if let Some(j) = slaves.insert(node.clone(), i) {
-                    return err(
-                        format!("{p}.node"),
-                        format!("node '{node}' is already the slave of connections[{j}]"),
-                    );
-                }
-                (nc + bi, ic, (base.clone(), node.clone()))
-            }
-        };
+        let (ia, ib, key) = connection(conn, i, &p, names, &mut slaves, w)?;
         let (x, y) = if key.0 <= key.1 {
             (key.0.clone(), key.1.clone())
         } else {
@@ -925,7 +961,96 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
         adjacency[ia].push(ib);
         adjacency[ib].push(ia);
     }
-    // Every component must be reachable from the first one (the vehicle).
+    Ok(adjacency)
+}
+
+/// One connection `conn` (number `i`, path `p`): its references, values and the rule that a
+/// node follows at most one master. Returns the graph vertices it joins and its two node names.
+fn connection(
+    conn: &ConnectionSpec,
+    i: usize,
+    p: &str,
+    names: &Names<'_>,
+    slaves: &mut BTreeMap<String, usize>,
+    w: &mut Vec<Warning>,
+) -> Result<(usize, usize, (String, String)), ScenarioError> {
+    let node = |r: &str, at: String| node_ref(r, &at, &names.components, &names.nodes);
+    match conn {
+        ConnectionSpec::Rigid { master, slave } => {
+            let a = node(master, format!("{p}.master"))?;
+            let b = node(slave, format!("{p}.slave"))?;
+            if a == b {
+                return err(
+                    p,
+                    format!("connects component '{}' to itself", names.components[a]),
+                );
+            }
+            if let Some(j) = slaves.insert(slave.clone(), i) {
+                return err(
+                    format!("{p}.slave"),
+                    format!(
+                        "node '{slave}' is already the slave of connections[{j}] (a node can follow only one master)"
+                    ),
+                );
+            }
+            Ok((a, b, (master.clone(), slave.clone())))
+        }
+        ConnectionSpec::Spring {
+            a,
+            b,
+            stiffness,
+            damping,
+        } => {
+            let ia = node(a, format!("{p}.a"))?;
+            let ib = node(b, format!("{p}.b"))?;
+            for (k, v) in stiffness.iter().enumerate() {
+                nonneg(*v, &format!("{p}.stiffness[{k}]"))?;
+            }
+            for (k, v) in damping.iter().enumerate() {
+                nonneg(*v, &format!("{p}.damping[{k}]"))?;
+            }
+            if a == b {
+                return err(p, format!("connects node '{a}' to itself"));
+            }
+            if stiffness.iter().all(|k| *k == 0.0) {
+                w.push(Warning {
+                    path: format!("{p}.stiffness"),
+                    message: "all zero: this spring does not hold anything together".into(),
+                });
+            }
+            Ok((ia, ib, (a.clone(), b.clone())))
+        }
+        ConnectionSpec::Base { base, node: n } => {
+            let Some(bi) = names.bases.iter().position(|b| b == base) else {
+                let hint = closest(base, &names.bases)
+                    .map(|x| format!(" (did you mean '{x}'?)"))
+                    .unwrap_or_default();
+                return err(
+                    format!("{p}.base"),
+                    format!("no base '{base}' in `bases`{hint}"),
+                );
+            };
+            let ic = node(n, format!("{p}.node"))?;
+            if let Some(j) = slaves.insert(n.clone(), i) {
+                return err(
+                    format!("{p}.node"),
+                    format!("node '{n}' is already the slave of connections[{j}]"),
+                );
+            }
+            Ok((names.components.len() + bi, ic, (base.clone(), n.clone())))
+        }
+    }
+}
+
+/// Every component must be reachable from the first one (the vehicle); an unconnected base is
+/// a warning.
+fn connected(
+    spec: &VehicleSpec,
+    names: &Names<'_>,
+    adjacency: &[Vec<usize>],
+    w: &mut Vec<Warning>,
+) -> Result<(), ScenarioError> {
+    let nc = spec.components.len();
     let mut seen = vec![false; adjacency.len()];
     let mut stack = vec![0usize];
     seen[0] = true;
@@ -942,7 +1067,7 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
             format!("components[{ci}]"),
             format!(
                 "component '{}' is not connected to '{}' (the vehicle) by any chain of connections or bases",
-                comp_names[ci], comp_names[0]
+                names.components[ci], names.components[0]
             ),
         );
     }
@@ -954,84 +1079,75 @@ pub fn validate(spec: &VehicleSpec) -> Result<Vec<Warning>, ScenarioError> {
             });
         }
     }
+    Ok(())
+}
 
-    // Inputs and outputs.
-    for (i, name) in spec.inputs.iter().enumerate() {
-        let p = format!("inputs[{i}]");
-        let parts: Vec<&str> = name.split('/').collect();
-        match parts[..] {
-            [base, dof] => {
-                if !base_names.contains(&base) {
-                    return err(
-                        &p,
-                        format!("no base '{base}' in '{name}' (a 2-part input is '<base>/<dof>')"),
-                    );
-                }
-                if !DOFS.contains(&dof) {
-                    return err(
-                        &p,
-                        format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
-                    );
-                }
-            }
-            [c, n, load] => {
-                node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
-                if !LOADS.contains(&load) {
-                    return err(
-                        &p,
-                        format!("'{load}' in '{name}' is not one of {}", LOADS.join(", ")),
-                    );
-                }
-            }
-            _ => {
+/// An input name at path `p`: `<base>/<dof>` or `<component>/<node>/<load>`.
+fn input(name: &str, p: &str, names: &Names<'_>) -> Result<(), ScenarioError> {
+    let parts: Vec<&str> = name.split('/').collect();
+    match parts[..] {
+        [base, dof] => {
+            if !names.bases.contains(&base) {
                 return err(
-                    &p,
-                    format!(
-                        "'{name}' is neither '<base>/<dof>' nor '<component>/<node>/<fx|fy|fz|mx|my|mz>'"
-                    ),
+                    p,
+                    format!("no base '{base}' in '{name}' (a 2-part input is '<base>/<dof>')"),
+                );
+            }
+            if !DOFS.contains(&dof) {
+                return err(
+                    p,
+                    format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
                 );
             }
         }
-    }
-    for (i, name) in spec.outputs.iter().enumerate() {
-        let p = format!("outputs[{i}]");
-        let path = match name.split_once(':') {
-            None => name.as_str(),
-            Some((q, "vel" | "disp")) => q,
-            Some((_, s)) => {
+        [c, n, load] => {
+            node_ref(&format!("{c}/{n}"), p, &names.components, &names.nodes)?;
+            if !LOADS.contains(&load) {
                 return err(
-                    &p,
-                    format!("suffix ':{s}' in '{name}' must be ':vel' or ':disp'"),
+                    p,
+                    format!("'{load}' in '{name}' is not one of {}", LOADS.join(", ")),
                 );
             }
-        };
-        let parts: Vec<&str> = path.split('/').collect();
-        let [c, n, dof] = parts[..] else {
+        }
+        _ => {
             return err(
-                &p,
-                format!("'{name}' is not '<component>/<node>/<ux|uy|uz|rx|ry|rz>'"),
-            );
-        };
-        node_ref(&format!("{c}/{n}"), &p, &comp_names, &nodes)?;
-        if !DOFS.contains(&dof) {
-            return err(
-                &p,
-                format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
+                p,
+                format!(
+                    "'{name}' is neither '<base>/<dof>' nor '<component>/<node>/<fx|fy|fz|mx|my|mz>'"
+                ),
             );
         }
     }
-    if let Some(from) = spec.migrated_from {
-        w.push(Warning {
-            path: "version".into(),
-            message: format!(
-                "a version-{from} file, read and migrated to version {SCENARIO_VERSION} (operation.engines became operation.rotors, named after their nodes); saving writes version {SCENARIO_VERSION}"
-            ),
-        });
+    Ok(())
+}
+
+/// An output name at path `p`: `<component>/<node>/<dof>`, optionally `:vel` or `:disp`.
+fn output(name: &str, p: &str, names: &Names<'_>) -> Result<(), ScenarioError> {
+    let path = match name.split_once(':') {
+        None => name,
+        Some((q, "vel" | "disp")) => q,
+        Some((_, s)) => {
+            return err(
+                p,
+                format!("suffix ':{s}' in '{name}' must be ':vel' or ':disp'"),
+            );
+        }
+    };
+    let parts: Vec<&str> = path.split('/').collect();
+    let [c, n, dof] = parts[..] else {
+        return err(
+            p,
+            format!("'{name}' is not '<component>/<node>/<ux|uy|uz|rx|ry|rz>'"),
+        );
+    };
+    node_ref(&format!("{c}/{n}"), p, &names.components, &names.nodes)?;
+    if !DOFS.contains(&dof) {
+        return err(
+            p,
+            format!("'{dof}' in '{name}' is not one of {}", DOFS.join(", ")),
+        );
     }
-    if let Some(op) = &spec.operation {
-        operation(spec, op, &comp_names, &nodes, &mut w)?;
-    }
-    Ok(w)
+    Ok(())
 }
 
 #[cfg(test)]
@@ -1092,6 +1208,33 @@ mod tests {
         assert_eq!(fmt_num(13.5), "13.5");
         assert_eq!(fmt_num(1e-9), "1e-9");
         assert!(plausible(1e15, "connections[2].stiffness[3]").is_ok());
+    }
+
+    /// The seat rules read from the units give what the physics asks (spelled out per field, so
+    /// a unit suffix that changes meaning fails here).
+    #[test]
+    fn seat_rules_by_field() {
+        let want = [
+            ("floor_position_m[1]", Rule::Finite),
+            ("seat_mass_kg", Rule::NonNegative),
+            ("seat_stiffness_n_m", Rule::Positive),
+            ("seat_damping_n_s_m", Rule::NonNegative),
+            ("cushion_stiffness_n_m", Rule::Positive),
+            ("cushion_damping_n_s_m", Rule::NonNegative),
+            ("occupant.mass_kg", Rule::Positive),
+            ("occupant.masses_kg[3]", Rule::Positive),
+            ("occupant.k1_n_m", Rule::Positive),
+            ("occupant.c1_n_s_m", Rule::NonNegative),
+            ("occupant.links_k_n_m[0]", Rule::Positive),
+            ("occupant.links_c_n_s_m[3]", Rule::NonNegative),
+        ];
+        for (field, rule) in want {
+            assert_eq!(seat_rule(field), rule, "{field}");
+        }
+        assert!(Rule::Positive.check(0.0).is_err() && Rule::NonNegative.check(0.0).is_ok());
+        assert!(
+            Rule::Within(1.0, 2.0).check(2.5).is_err() && Rule::Finite.check(f64::NAN).is_err()
+        );
     }
 
     /// The seat's node list here equals the one the dynamics builds.

@@ -72,6 +72,21 @@ pub const ENGINE_STATIONS: [(&str, f64); 2] = [("engine_inner", 0.5), ("engine_o
 /// length 1.5 m along x (nacelle with propeller hub): ½ m r² = 4.5 about x, m(3r² + L²)/12 = 21
 /// about y and z. Assumption.
 pub const ENGINE_INERTIA_KG_M2: Mat3 = [[4.5, 0.0, 0.0], [0.0, 21.0, 0.0], [0.0, 0.0, 21.0]];
+/// The uniform XV-15 half-wing section of the paper's Table 2 (EI flap and chord, GJ,
+/// m′ = 575 kg / 5.3 m) with EA = 2e9 N and a torsional mass moment of 20 kg m: the section the
+/// reduction and assembly tests and the benchmark share (the presets derive EA and ρJ from the
+/// constants above instead).
+pub fn xv15_test_section() -> crate::model::components::SectionSpec {
+    crate::model::components::SectionSpec {
+        ea_n: 2.0e9,
+        ei_flap_n_m2: WING_EI_FLAP_N_M2,
+        ei_chord_n_m2: WING_EI_CHORD_N_M2,
+        gj_n_m2: WING_GJ_N_M2,
+        mass_per_length_kg_m: WING_MASS_KG / WING_HALF_SPAN_M,
+        polar_inertia_per_length_kg_m: 20.0,
+    }
+}
+
 /// Fixed-interface modes kept per wing (the paper's "6 rigid + 6 elastic modes each").
 pub const WING_MODES: usize = 6;
 /// Modal damping ratio of the wings' fixed-interface modes (assumption: 2 %).

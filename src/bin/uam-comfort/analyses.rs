@@ -51,7 +51,7 @@ impl Loaded {
 
     /// A library result with the file named in its error.
     pub fn at<T>(&self, r: Result<T, AnalysesError>) -> Result<T, UserError> {
-        r.map_err(|e| UserError(format!("{}: {e}", self.file)))
+        r.map_err(|e| crate::failure::at(&self.file, e))
     }
 
     /// The study of `op` (the scenario's operation, or a what-if variation of it) for the

@@ -1,6 +1,6 @@
 //! Dynamics subcommands: `modes`, `frf`, `export-ss` (schemas in `docs/cli.md`).
 
-use crate::{UserError, options};
+use crate::{CliError, UserError, options};
 use clap::Args;
 use serde_json::{Value, json};
 use std::path::PathBuf;
@@ -17,8 +17,8 @@ fn load(path: &std::path::Path) -> Result<(VehicleSpec, Assembly), UserError> {
 }
 
 /// An analysis failure of the scenario `path`, naming the file (`<file>: singular at 0.5 Hz …`).
-fn in_file<E: std::fmt::Display>(path: &std::path::Path) -> impl Fn(E) -> UserError + '_ {
-    move |e| UserError(format!("{}: {e}", path.display()))
+fn in_file<E: crate::failure::Fault>(path: &std::path::Path) -> impl Fn(E) -> UserError + '_ {
+    move |e| crate::failure::at(path.display(), e)
 }
 
 #[derive(Args)]
@@ -295,8 +295,10 @@ fn state_space_of(spec: &VehicleSpec, assembly: &Assembly) -> Result<StateSpace,
 pub fn export_ss(args: &ExportSsArgs) -> Result<String, UserError> {
     let _ = args.json;
     let (spec, assembly) = load(&args.scenario)?;
-    let ss = state_space_of(&spec, &assembly)
-        .map_err(|e| UserError(format!("{}: {}", args.scenario.display(), e.0)))?;
+    let ss = state_space_of(&spec, &assembly).map_err(|e| match e {
+        CliError::User(m) => CliError::User(format!("{}: {m}", args.scenario.display())),
+        internal => internal,
+    })?;
     let signals = |s: &[uam_comfort::dynamics::state_space::Signal]| -> Vec<Value> {
         s.iter()
             .map(|s| json!({"name": s.name, "unit": s.unit}))

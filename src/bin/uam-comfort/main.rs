@@ -1,10 +1,13 @@
 //! `uam-comfort`: the command-line interface (native only). Thin: parsing and printing here, all
-//! numerics in the library. Bad input exits with code 2 and a message on stderr.
+//! numerics in the library. Bad input exits with code 2, a failure of the program itself with
+//! code 70, each with one message on stderr (see `failure`).
 
 #[cfg(not(target_arch = "wasm32"))]
 mod analyses;
 #[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
+#[cfg(not(target_arch = "wasm32"))]
+mod failure;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
@@ -61,17 +64,8 @@ enum Command {
     VibratoryLoads(studies::VibratoryLoadsArgs),
 }
 
-/// An error meant for the user: printed on stderr, exit code 2.
 #[cfg(not(target_arch = "wasm32"))]
-#[derive(Debug)]
-pub struct UserError(pub String);
-
-#[cfg(not(target_arch = "wasm32"))]
-impl<E: std::fmt::Display> From<E> for UserError {
-    fn from(e: E) -> Self {
-        UserError(e.to_string())
-    }
-}
+pub use failure::{CliError, UserError};
 
 #[cfg(not(target_arch = "wasm32"))]
 fn main() -> std::process::ExitCode {
@@ -113,9 +107,9 @@ fn main() -> std::process::ExitCode {
                 _ => std::process::ExitCode::SUCCESS,
             }
         }
-        Err(UserError(msg)) => {
-            eprintln!("error: {}", uam_comfort::model::message::sanitize(&msg));
-            std::process::ExitCode::from(2)
+        Err(e) => {
+            eprintln!("{}", uam_comfort::model::message::sanitize(&e.message()));
+            std::process::ExitCode::from(e.exit_code())
         }
     }
 }

@@ -122,7 +122,7 @@ mod tests {
     fn msg<T: std::fmt::Debug>(r: Result<T, UserError>) -> String {
         match r {
             Ok(v) => panic!("accepted {v:?}"),
-            Err(UserError(m)) => m,
+            Err(e) => e.message().trim_start_matches("error: ").to_owned(),
         }
     }
 

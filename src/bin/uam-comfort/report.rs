@@ -19,9 +19,8 @@ pub struct ReportArgs {
 pub fn report_cmd(args: &ReportArgs) -> Result<String, UserError> {
     let path = args.scenario.display();
     let (spec, assembly) = crate::scenario::load(&args.scenario)?;
-    let modes = coupled_modes(&assembly.system).map_err(|e| UserError(format!("{path}: {e}")))?;
-    let r =
-        report(&spec, &assembly.system, &modes).map_err(|e| UserError(format!("{path}: {e}")))?;
+    let modes = coupled_modes(&assembly.system).map_err(|e| crate::failure::at(&path, e))?;
+    let r = report(&spec, &assembly.system, &modes).map_err(|e| crate::failure::at(&path, e))?;
     if args.json {
         return Ok(serde_json::to_string(&r)?);
     }

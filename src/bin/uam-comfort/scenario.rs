@@ -48,7 +48,7 @@ pub fn read_text(path: &Path) -> Result<String, UserError> {
 pub fn load(path: &Path) -> Result<(VehicleSpec, Assembly), UserError> {
     let text = read_text(path)?;
     let (spec, assembly, warnings) =
-        load_and_assemble(&text).map_err(|e| UserError(format!("{}: {e}", path.display())))?;
+        load_and_assemble(&text).map_err(|e| crate::failure::at(path.display(), e))?;
     for w in warnings {
         warn(format!("warning: {}: {w}", path.display()));
     }

@@ -7,8 +7,8 @@ use std::os::unix::process::ExitStatusExt as _;
 use std::process::Command;
 use std::time::{Duration, Instant};
 
-/// Address-space cap of every CLI run, KiB (`ulimit -v`): 2 GiB. The shipped scenarios need
-/// about 0.3 GiB of address space in a debug build (faer's worker threads reserve stacks); the
+/// Address-space cap of every CLI run, KiB (`ulimit -v`): 2 GiB. `report` of the paper scenario
+/// runs within 0.3 GiB of address space in a debug build (measured with `ulimit -v 300000`); the
 /// inputs the bounded-resource tests feed ran to 3.3 GB and 2.9 TB requests before the model-size
 /// budget, so any regression of that kind dies here (an allocation failure aborts: no exit
 /// code, reported below as a signal) instead of swapping the CI machine.

@@ -7,7 +7,8 @@
 // weighting tab gives ISO 2631-1 Table 3 values; the wgpu view draws and animates; reload
 // restores the autosave; a share link reproduces the state in a fresh page; a broken link is
 // reported; a seat and a rotor added through the UI and saved with Save give the CLI's report of
-// the saved file (web/e2e/configuration.mjs). Clicks use the widget rectangles the app publishes. Screenshots and the measured
+// the saved file (web/e2e/configuration.mjs); the bad-input corpus is refused without losing an
+// edit, a dropped CSV is rated on the Measured tab, Export PNG gives the plot (web/e2e/files.mjs). Clicks use the widget rectangles the app publishes. Screenshots and the measured
 // timings (load, edit recompute, .wasm size) go to web/artifacts/.
 //
 // Usage: node web/e2e.mjs [--dist DIR] [--backend webgpu|webgl]   (prints "N passed, N failed")
@@ -20,6 +21,7 @@ import { fileURLToPath } from 'node:url';
 import { execFileSync } from 'node:child_process';
 import { checkModeView } from './e2e/mode_view.mjs';
 import { checkConfigurationEdit } from './e2e/configuration.mjs';
+import { checkFiles } from './e2e/files.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -33,6 +35,9 @@ fs.mkdirSync(artifacts, { recursive: true });
 // Independent of the code; the table is printed to 3 digits, hence the 0.0006 tolerance.
 const TABLE = { Wk: 0.967, Wd: 0.512 };
 const TABLE_TOL = 0.0006;
+// A drawn view has at least this share of its plot area in saturated (curve) colours (a 2 px
+// curve across the plot is about 0.3 %; axes and labels alone give none).
+const GEOMETRY_MIN_FRACTION = 0.0005;
 
 const BASE_FLAGS = ['--headless', '--no-sandbox', '--no-first-run', '--disable-background-networking',
   '--disable-component-update', '--disable-sync', '--disable-quic'];
@@ -107,6 +112,20 @@ function nonBackground(img, r, scale) {
   return { n, total, bg };
 }
 
+// Pixels in a CSS-pixel rectangle whose colour is saturated (max − min channel > 60): the curves,
+// bands and markers of a plot. Axes, grid lines and labels are grey in the app's theme, so a plot
+// with only its frame drawn has none of these.
+function colouredPixels(img, r, scale) {
+  let n = 0, total = 0;
+  for (let y = Math.floor(r.y * scale); y < Math.min(img.height, (r.y + r.h) * scale); y++)
+    for (let x = Math.floor(r.x * scale); x < Math.min(img.width, (r.x + r.w) * scale); x++) {
+      const i = (y * img.width + x) * 4; total++;
+      const c = [img.rgba[i], img.rgba[i + 1], img.rgba[i + 2]];
+      if (Math.max(...c) - Math.min(...c) > 60) n++;
+    }
+  return { n, total };
+}
+
 // Distinct colours (quantised to 5 bits per channel) covering at least 0.1 % of a rectangle.
 function colourCount(img, r, scale) {
   const counts = new Map(); let total = 0;
@@ -135,20 +154,46 @@ function check(name, ok, detail) {
   else { failed++; console.log(`FAIL ${name}${detail ? ' - ' + detail : ''}`); }
 }
 
-// The native CLI's report of a scenario (the reference the browser must match to 1e-9). The
-// binary `cargo test` just built (scripts/test runs it first) is used when present: a `cargo run`
-// would resolve features without the dev-dependencies and rebuild the app's dependency tree.
-function cliReport(file) {
+// Newest modification time (ms) of the files under `dir` (recursively) and of `extra` files.
+function newestMtime(dir, extra = []) {
+  let t = 0;
+  const walk = (d) => { for (const e of fs.readdirSync(d, { withFileTypes: true })) {
+    const p = path.join(d, e.name);
+    if (e.isDirectory()) walk(p); else t = Math.max(t, fs.statSync(p).mtimeMs);
+  } };
+  walk(dir);
+  for (const f of extra) if (fs.existsSync(f)) t = Math.max(t, fs.statSync(f).mtimeMs);
+  return t;
+}
+
+// The native CLI binary, never older than the sources: the one `cargo test` built (scripts/test
+// runs it first, same features, so nothing is rebuilt) when it is newer than every file under
+// src/ and Cargo.toml/Cargo.lock; otherwise `cargo build` brings it up to date first. Checked once.
+let cliBinary = null;
+function freshCli() {
+  if (cliBinary) return cliBinary;
   const repo = path.join(here, '..');
   const targetDir = process.env.CARGO_TARGET_DIR ? path.resolve(repo, process.env.CARGO_TARGET_DIR) : path.join(repo, 'target');
   const built = path.join(targetDir, 'debug', 'uam-comfort');
-  const args = ['report', path.resolve(repo, file), '--json'];
-  const out = fs.existsSync(built)
-    ? execFileSync(built, args, { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 })
-    : execFileSync('cargo', ['run', '-q', '--locked', '--bin', 'uam-comfort', '--', ...args],
-      { cwd: repo, encoding: 'utf8', maxBuffer: 64 << 20 });
+  const sources = newestMtime(path.join(repo, 'src'), [path.join(repo, 'Cargo.toml'), path.join(repo, 'Cargo.lock')]);
+  if (!fs.existsSync(built) || fs.statSync(built).mtimeMs < sources) {
+    console.log(`     CLI binary ${fs.existsSync(built) ? 'older than the sources' : 'missing'}: cargo build --bin uam-comfort`);
+    execFileSync('cargo', ['build', '-q', '--locked', '--bin', 'uam-comfort'], { cwd: repo, stdio: 'inherit' });
+  }
+  // (cargo is the judge after that: a file under src/ that no target reads does not relink it)
+  if (!fs.existsSync(built)) throw new Error(`no ${built} after cargo build`);
+  cliBinary = built;
+  return built;
+}
+
+// The native CLI's JSON output of `args` (run in the repository).
+function cliJson(args) {
+  const out = execFileSync(freshCli(), args, { cwd: path.join(here, '..'), encoding: 'utf8', maxBuffer: 64 << 20 });
   return JSON.parse(out);
 }
+
+// The native CLI's report of a scenario (the reference the browser must match to 1e-9).
+const cliReport = (file) => cliJson(['report', path.resolve(here, '..', file), '--json']);
 
 // Largest relative difference between the numbers of two JSON values of the same shape
 // (Infinity if the shapes or strings differ); keys in `skip` are ignored.
@@ -195,11 +240,14 @@ async function openApp(browser, url, cfg) {
 const readState = (page) => page.evaluate(() => window.wasmBindings && window.wasmBindings.app_state_json
   ? JSON.parse(window.wasmBindings.app_state_json()) : { ready: false });
 
+// The first state satisfying `pred`; throws when `ms` pass without one (a check must not go on
+// with a state that never came: the backend's run fails, naming the condition and the last state).
 async function waitState(page, pred, ms = 10_000) {
   let st = { ready: false };
   const deadline = Date.now() + ms;
   while (Date.now() < deadline) { st = await readState(page); if (pred(st)) return st; await page.waitForTimeout(100); }
-  return st;
+  throw new Error(`waitState: no state within ${ms} ms satisfies ${pred.toString().replace(/\s+/g, ' ')}; `
+    + `last: ready ${st.ready}, tab ${st.tab}, origin ${st.origin}, status ${JSON.stringify(st.status)}, error ${JSON.stringify(st.error)}`);
 }
 
 async function clickWidget(page, st, key) {
@@ -287,7 +335,10 @@ async function runBackend(base, name, reference) {
       const img = decodePng(await page.screenshot({ path: path.join(artifacts, `e2e-${name}-${tab}.png`) }));
       const n = nonBackground(img, cssRect(s2, 'plot', box, dpr), scale);
       const c = colourCount(img, cssRect(s2, 'plot', box, dpr), scale);
-      check(`[${name}] view '${tab}' drawn`, s2.tab === tab && n.n > 0.003 * n.total && c >= 4, `${n.n} of ${n.total} px, ${c} colours`);
+      const g = colouredPixels(img, cssRect(s2, 'plot', box, dpr), scale);
+      check(`[${name}] view '${tab}' drawn (curves, not only axes)`, s2.tab === tab && n.n > 0.003 * n.total && c >= 4
+        && g.n >= GEOMETRY_MIN_FRACTION * g.total,
+      `${n.n} of ${n.total} px, ${c} colours, ${g.n} coloured px (${(100 * g.n / g.total).toFixed(2)} %)`);
     }
 
     // The weighting tab: a click on an egui widget changes the core value (ISO 2631-1 Table 3).
@@ -299,7 +350,7 @@ async function runBackend(base, name, reference) {
     s = await waitState(page, (x) => x.weighting === 'Wd');
     check(`[${name}] click on 'Wd' → |Wd(4 Hz)| vs Table 3`, s.weighting === 'Wd' && Math.abs(s.weighting_magnitude - TABLE.Wd) <= TABLE_TOL, `${s.weighting_magnitude}`);
 
-    // The mode view (issue 7): select a mode through the UI; the 3-D view draws and animates.
+    // The mode view: select a mode through the UI; the 3-D view draws and animates.
     await clickWidget(page, s, 'tab_modes');
     s = await waitState(page, (x) => x.tab === 'modes' && x.widgets.mode_view);
     await page.waitForTimeout(300);
@@ -345,12 +396,20 @@ async function runBackend(base, name, reference) {
       await fresh.context.close();
     }
 
-    // Issue 13: a seat and a rotor added through the UI, saved, rated by the CLI (fresh page).
+    // A seat and a rotor added through the UI, saved, rated by the CLI (fresh page).
     const cfgPage = await openApp(browser, url, cfg);
     await checkConfigurationEdit(cfgPage.page, { name, check, readState, waitState, clickWidget,
       cliReportOf: cliReport, maxRelDiff, diffNote, artifacts });
     check(`[${name}] no console errors (configuration edit)`, cfgPage.errors.length === 0, cfgPage.errors.join(' | '));
     await cfgPage.context.close();
+
+    // Files: the bad-input corpus refused without losing an edit, a CSV dropped and rated on the
+    // Measured tab, Export PNG (fresh page).
+    const filePage = await openApp(browser, url, cfg);
+    await checkFiles(filePage.page, { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff,
+      decodePng, colouredPixels, artifacts });
+    check(`[${name}] no console errors (files)`, filePage.errors.length === 0, filePage.errors.join(' | '));
+    await filePage.context.close();
 
     // The generated vehicles open in the app (`?preset=`), every occupant rated as the CLI rates
     // it, and draw (screenshots for the docs).

@@ -1,4 +1,4 @@
-// Issue 13 in the browser: a seat and a rotor added through the UI (the "Seats" and "Rotors"
+// In the browser: a seat and a rotor added through the UI (the "Seats" and "Rotors"
 // sections' buttons), the scenario saved with the app's Save button (the download is captured),
 // and the browser's report equals the native CLI's `report --json` of that saved file to 1e-9
 // relative. Also: the verdict card names the worst seat, and the desync view is drawn with the

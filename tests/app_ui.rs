@@ -88,7 +88,7 @@ fn clicking_a_weighting_changes_the_state_and_the_core_value() {
 }
 
 /// The rendered frame shows the wgpu view: inside its rectangle, a good share of pixels differ
-/// from the view's background (the ribbon is drawn by our own pipeline, not by egui).
+/// from the view's background (the vehicle is drawn by our own pipeline, not by egui).
 #[test]
 fn wgpu_view_is_drawn_in_the_frame() {
     let mut h = harness();

@@ -14,30 +14,10 @@ use std::collections::BTreeMap;
 /// Refusals of the current frame's fields: field id → reason.
 pub type FieldErrors = BTreeMap<String, String>;
 
-/// What a field accepts.
-#[derive(Clone, Copy)]
-pub enum Accept {
-    /// Finite and > 0.
-    Positive,
-    /// Finite and ≥ 0.
-    NonNegative,
-    /// Finite, within the closed range.
-    Within(f64, f64),
-}
-
-impl Accept {
-    /// Ok, or why `v` is refused.
-    pub fn check(self, v: f64) -> Result<(), String> {
-        match self {
-            Accept::Positive if v.is_finite() && v > 0.0 => Ok(()),
-            Accept::Positive => Err(format!("must be finite and > 0, got {v}")),
-            Accept::NonNegative if v.is_finite() && v >= 0.0 => Ok(()),
-            Accept::NonNegative => Err(format!("must be finite and >= 0, got {v}")),
-            Accept::Within(lo, hi) if v.is_finite() && (lo..=hi).contains(&v) => Ok(()),
-            Accept::Within(lo, hi) => Err(format!("must be between {lo} and {hi}, got {v}")),
-        }
-    }
-}
+/// What a field accepts: the validator's rules ([`crate::model::validate::Rule`]); seat fields
+/// take theirs from [`seat_rule`], so the editor refuses exactly what a scenario file may not hold.
+pub use crate::model::validate::Rule as Accept;
+use crate::model::validate::seat_rule;
 
 /// One numeric field.
 pub struct Field<'a> {
@@ -251,7 +231,7 @@ pub fn seat_panel(
                             unit: "kg",
                             range: (0.5, 100.0),
                             log: true,
-                            accept: Accept::Positive,
+                            accept: seat_rule(&format!("occupant.masses_kg[{i}]")),
                             baseline: Some(t3.masses_kg[i]),
                         },
                         &mut fm.masses_kg[i],
@@ -266,7 +246,7 @@ pub fn seat_panel(
                         unit: "N/m",
                         range: (1e3, 1e6),
                         log: true,
-                        accept: Accept::Positive,
+                        accept: seat_rule("occupant.k1_n_m"),
                         baseline: Some(t3.k1_n_m),
                     },
                     &mut fm.k1_n_m,
@@ -280,7 +260,7 @@ pub fn seat_panel(
                         unit: "N s/m",
                         range: (1.0, 1e4),
                         log: true,
-                        accept: Accept::NonNegative,
+                        accept: seat_rule("occupant.c1_n_s_m"),
                         baseline: Some(t3.c1_n_s_m),
                     },
                     &mut fm.c1_n_s_m,
@@ -304,7 +284,7 @@ pub fn seat_panel(
                             unit: "N/m",
                             range: (1e3, 1e6),
                             log: true,
-                            accept: Accept::Positive,
+                            accept: seat_rule(&format!("occupant.links_k_n_m[{i}]")),
                             baseline: Some(t3.links_k_n_m[i]),
                         },
                         &mut fm.links_k_n_m[i],
@@ -319,7 +299,7 @@ pub fn seat_panel(
                             unit: "N s/m",
                             range: (1.0, 1e4),
                             log: true,
-                            accept: Accept::NonNegative,
+                            accept: seat_rule(&format!("occupant.links_c_n_s_m[{i}]")),
                             baseline: Some(t3.links_c_n_s_m[i]),
                         },
                         &mut fm.links_c_n_s_m[i],
@@ -336,7 +316,7 @@ pub fn seat_panel(
                         unit: "kg",
                         range: (20.0, 150.0),
                         log: false,
-                        accept: Accept::Positive,
+                        accept: seat_rule("occupant.mass_kg"),
                         baseline: None,
                     },
                     mass_kg,
@@ -360,7 +340,7 @@ pub fn seat_panel(
                     unit: "kg",
                     range: (1.0, 60.0),
                     log: true,
-                    accept: Accept::Positive,
+                    accept: seat_rule("seat_mass_kg"),
                     baseline: b(|s| s.seat_mass_kg),
                 },
                 &mut seat.seat_mass_kg,
@@ -374,7 +354,7 @@ pub fn seat_panel(
                     unit: "N/m",
                     range: (2e3, 1e6),
                     log: true,
-                    accept: Accept::Positive,
+                    accept: seat_rule("seat_stiffness_n_m"),
                     baseline: b(|s| s.seat_stiffness_n_m),
                 },
                 &mut seat.seat_stiffness_n_m,
@@ -388,7 +368,7 @@ pub fn seat_panel(
                     unit: "N s/m",
                     range: (10.0, 1e4),
                     log: true,
-                    accept: Accept::NonNegative,
+                    accept: seat_rule("seat_damping_n_s_m"),
                     baseline: b(|s| s.seat_damping_n_s_m),
                 },
                 &mut seat.seat_damping_n_s_m,
@@ -407,7 +387,7 @@ pub fn seat_panel(
                     unit: "N/m",
                     range: (2e3, 1e6),
                     log: true,
-                    accept: Accept::Positive,
+                    accept: seat_rule("cushion_stiffness_n_m"),
                     baseline: b(|s| s.cushion_stiffness_n_m),
                 },
                 &mut seat.cushion_stiffness_n_m,
@@ -421,7 +401,7 @@ pub fn seat_panel(
                     unit: "N s/m",
                     range: (1.0, 1e4),
                     log: true,
-                    accept: Accept::NonNegative,
+                    accept: seat_rule("cushion_damping_n_s_m"),
                     baseline: b(|s| s.cushion_damping_n_s_m),
                 },
                 &mut seat.cushion_damping_n_s_m,

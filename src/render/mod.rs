@@ -10,13 +10,9 @@
 //! - [`vehicle_view`]: the GPU pipelines (off-screen, depth-tested, MSAA with fallback, and the
 //!   copy into egui's pass) and WGSL.
 //! - [`offscreen`]: render to a texture and read it back (native tests, screenshots).
-//! - [`geometry`], [`mode_view`]: the earlier 2-D ribbon stand-in (kept for its off-screen
-//!   pipeline test).
 
 pub mod camera;
 pub mod colormap;
-pub mod geometry;
-pub mod mode_view;
 #[cfg(not(target_arch = "wasm32"))]
 pub mod offscreen;
 pub mod scene;

@@ -1,8 +1,6 @@
-//! Render the mode view into an off-screen texture and read the pixels back (RGBA8, row-major,
+//! Render the 3-D vehicle view into an off-screen texture and read the pixels back (RGBA8, row-major,
 //! top row first). Used by the native GPU tests and for screenshots without a window.
 
-use super::geometry::Vertex;
-use super::mode_view::{ModeViewRenderer, Uniforms};
 use super::vehicle_view::{FrameInput, VehicleRenderer};
 use eframe::egui_wgpu::wgpu;
 
@@ -38,64 +36,6 @@ pub fn headless_device() -> Result<(wgpu::Adapter, wgpu::Device, wgpu::Queue), O
     }))
     .map_err(|e| OffscreenError::Device(e.to_string()))?;
     Ok((adapter, device, queue))
-}
-
-/// Renders `vertices` on a `background` RGBA clear colour into a `width × height` texture and
-/// returns its pixels (`width · height · 4` bytes).
-pub fn render_rgba(
-    device: &wgpu::Device,
-    queue: &wgpu::Queue,
-    width: u32,
-    height: u32,
-    background: [f64; 4],
-    vertices: &[Vertex],
-) -> Result<Vec<u8>, OffscreenError> {
-    let format = wgpu::TextureFormat::Rgba8Unorm;
-    let texture = device.create_texture(&wgpu::TextureDescriptor {
-        label: Some("offscreen target"),
-        size: wgpu::Extent3d {
-            width,
-            height,
-            depth_or_array_layers: 1,
-        },
-        mip_level_count: 1,
-        sample_count: 1,
-        dimension: wgpu::TextureDimension::D2,
-        format,
-        usage: wgpu::TextureUsages::RENDER_ATTACHMENT | wgpu::TextureUsages::COPY_SRC,
-        view_formats: &[],
-    });
-    let view = texture.create_view(&wgpu::TextureViewDescriptor::default());
-    let mut renderer = ModeViewRenderer::new(device, format, 1);
-    renderer.prepare(
-        device,
-        queue,
-        vertices,
-        &Uniforms::for_viewport(width as f32, height as f32),
-    );
-    let mut encoder = device.create_command_encoder(&wgpu::CommandEncoderDescriptor::default());
-    {
-        let [r, g, b, a] = background;
-        let mut pass = encoder.begin_render_pass(&wgpu::RenderPassDescriptor {
-            label: Some("offscreen pass"),
-            color_attachments: &[Some(wgpu::RenderPassColorAttachment {
-                view: &view,
-                depth_slice: None,
-                resolve_target: None,
-                ops: wgpu::Operations {
-                    load: wgpu::LoadOp::Clear(wgpu::Color { r, g, b, a }),
-                    store: wgpu::StoreOp::Store,
-                },
-            })],
-            depth_stencil_attachment: None,
-            timestamp_writes: None,
-            occlusion_query_set: None,
-            multiview_mask: None,
-        });
-        renderer.paint(&mut pass);
-    }
-    queue.submit([encoder.finish()]);
-    read_rgba(device, queue, &texture, width, height)
 }
 
 /// Renders one frame of the 3-D vehicle view off-screen with `renderer` and reads back the

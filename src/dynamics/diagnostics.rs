@@ -141,7 +141,7 @@ pub fn rigid_orthogonality(
     let mut worst: Option<(usize, f64)> = None;
     for m in modes.iter().filter(|m| !m.rigid_body) {
         let norm = quad(&sys.mass, &m.shape, &m.shape).sqrt();
-        if !(norm > 0.0) {
+        if norm.is_nan() || norm <= 0.0 {
             continue;
         }
         let c = basis

@@ -523,6 +523,9 @@ fn forcing(sys: &SecondOrderSystem, inputs: &[Input]) -> Result<Mat<f64>, Analys
     Ok(e)
 }
 
+/// Four matrices a step of the state-space construction returns together.
+type Blocks4 = (Mat<f64>, Mat<f64>, Mat<f64>, Mat<f64>);
+
 /// Static condensation of the massless, undamped coordinates `s` (Guyan):
 /// `K̃ = K_rr − K_srᵀ K_ss⁻¹ K_sr`, `Ẽ = E_r − K_srᵀ K_ss⁻¹ E_s`. Returns `K̃`, `Ẽ`,
 /// `K_ss⁻¹ K_sr` and `K_ss⁻¹ E_s` (the last two recover `x_s`); a singular `K_ss` is a mechanism.
@@ -533,7 +536,7 @@ fn condense_static(
     k_rr: Mat<f64>,
     e: Mat<f64>,
     e_r: Mat<f64>,
-) -> Result<(Mat<f64>, Mat<f64>, Mat<f64>, Mat<f64>), AnalysisError> {
+) -> Result<Blocks4, AnalysisError> {
     let (nr, nw) = (r_idx.len(), e.ncols());
     if s_idx.is_empty() {
         return Ok((k_rr, e_r, Mat::zeros(0, nr), Mat::zeros(0, nw)));
@@ -627,7 +630,7 @@ fn massless_damped_rows(
     d_idx: &[usize],
     [k_dm, c_dm, k_dd, e_d]: [&Mat<f64>; 4],
     nm: usize,
-) -> Result<(Mat<f64>, Mat<f64>, Mat<f64>, Mat<f64>), AnalysisError> {
+) -> Result<Blocks4, AnalysisError> {
     if d_idx.is_empty() {
         return Ok((
             Mat::zeros(0, nm),

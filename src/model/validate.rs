@@ -722,7 +722,7 @@ fn lumped(l: &LumpedSpec, p: &str) -> Result<(), ScenarioError> {
 
 /// The rule of a seat field, `field` relative to the seat (`seat_mass_kg`,
 /// `occupant.k1_n_m`, `occupant.links_c_n_s_m[2]`), read from its unit: every stiffness (N/m)
-/// > 0 (a zero spring leaves a mechanism), every damping (N s/m) ≥ 0, occupant masses > 0, the
+/// positive (a zero spring leaves a mechanism), every damping (N s/m) ≥ 0, occupant masses > 0, the
 /// seat's mass ≥ 0 (a massless seat node is allowed), positions finite.
 pub fn seat_rule(field: &str) -> Rule {
     let name = field.split('[').next().unwrap_or(field);

@@ -270,17 +270,18 @@ impl UamComfortApp {
         match parse_scenario(origin, json) {
             Ok(spec) => {
                 let now = platform::now_ms;
-                self.session.load(spec, origin, &now);
+                if let Err(e) = self.session.try_load(spec, origin, &now) {
+                    self.status =
+                        format!("not opened (your work is kept): {origin} does not compute: {e}");
+                    return;
+                }
                 self.field_errors.clear();
                 self.drafts.clear();
                 self.texts.clear();
                 self.flight = 0;
                 self.occupant = 0;
                 self.selected_mode = 0;
-                self.status = match &self.session.error {
-                    None => format!("opened {origin}"),
-                    Some(e) => format!("opened {origin}, but it does not compute: {e}"),
-                };
+                self.status = format!("opened {origin}");
             }
             Err(e) => self.status = format!("not opened (your work is kept): {e}"),
         }

@@ -199,6 +199,31 @@ impl Session {
         self.recompute(now_ms);
     }
 
+    /// Replaces the scenario like [`Session::load`] only if `spec` computes; otherwise the
+    /// session is untouched (the edited model, its results and its history stay) and the reason
+    /// is returned. What opening a file or a link uses: a file that validates but fails after
+    /// assembly (a mechanism, an overflow) must not replace the user's work.
+    pub fn try_load(
+        &mut self,
+        spec: VehicleSpec,
+        origin: &str,
+        now_ms: &dyn Fn() -> f64,
+    ) -> Result<(), String> {
+        let mut probe = Session::new(spec, origin, now_ms);
+        if let Some(e) = probe.error.take() {
+            return Err(e);
+        }
+        probe.undo = std::mem::take(&mut self.undo);
+        probe.undo.push(self.committed.clone());
+        if probe.undo.len() > MAX_HISTORY {
+            probe.undo.remove(0);
+        }
+        probe.recomputes += self.recomputes;
+        probe.structure_builds += self.structure_builds;
+        *self = probe;
+        Ok(())
+    }
+
     fn push_undo(&mut self, spec: VehicleSpec) {
         self.undo.push(spec);
         if self.undo.len() > MAX_HISTORY {
@@ -391,6 +416,31 @@ mod tests {
         for (name, json) in PRESETS {
             parse_scenario(name, json).unwrap();
         }
+    }
+
+    #[test]
+    fn opening_a_model_that_does_not_compute_keeps_the_edited_one() {
+        let now = clock();
+        let mut s = Session::paper(&now).unwrap();
+        seat_mut(&mut s.spec).seat_stiffness_n_m *= 1.5;
+        s.recompute(&now);
+        s.commit();
+        let edited = s.spec.clone();
+        let report = s.results.as_ref().unwrap().evaluation.report.clone();
+        let json = include_str!("../../tests/fixtures/bad/mechanism.json");
+        let bad = parse_scenario("mechanism.json", json).unwrap();
+        let e = s.try_load(bad, "mechanism.json", &now).unwrap_err();
+        assert!(e.contains("mechanism"), "{e}");
+        assert_eq!(s.spec, edited);
+        assert_eq!(s.results.as_ref().unwrap().evaluation.report, report);
+        assert!(s.error.is_none());
+        // A good file still opens, and undo brings the edit back.
+        let (name, good) = PRESETS[0];
+        s.try_load(parse_scenario(name, good).unwrap(), name, &now)
+            .unwrap();
+        assert_ne!(s.spec, edited);
+        s.undo(&now);
+        assert_eq!(s.spec, edited);
     }
 
     #[test]

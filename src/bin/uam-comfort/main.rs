@@ -9,8 +9,9 @@ mod calibrate;
 #[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
-mod import;
 mod failure;
+#[cfg(not(target_arch = "wasm32"))]
+mod import;
 #[cfg(not(target_arch = "wasm32"))]
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]

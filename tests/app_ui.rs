@@ -584,3 +584,100 @@ fn a_rotor_placed_from_the_3d_view_sits_on_the_clicked_node() {
     assert_eq!(op.rotors[4].node, node);
     assert_verdict_equals(&h, &fresh_report(&spec));
 }
+
+/// The Calibrate panel: a 2.37 Hz undamped target (the paper's Table 5 seat mode) with the pilot
+/// cushion stiffness free, typed in the panel, run on the worker thread ("running…" shown while
+/// it runs), accepted. The edited scenario equals the core's `calibrate()` result for the same
+/// targets and the panel's default bounds (a decade either side of the initial value) exactly (the same deterministic
+/// code), and independently a fresh modal analysis of it has an elastic mode at 2.37 Hz (1e-9
+/// relative, the core converges to ~1e-13); the verdict equals a fresh core report (1e-12).
+/// Undo restores the paper's scenario.
+#[test]
+fn calibrating_in_the_panel_applies_the_cores_result_and_undoes() {
+    use eframe::egui::accesskit::Role;
+    use uam_comfort::analyses::calibration::targets::{
+        ModeTarget, ParameterSpec, TargetKind, Targets,
+    };
+    use uam_comfort::analyses::calibration::{CalibrationOptions, calibrate};
+    let path = "components[3].seat.cushion_stiffness_n_m";
+    let mut h = harness();
+    h.run_steps(2);
+    let paper = h.state().session.spec.clone();
+    let before = pilot_a_v(&h, 0);
+    h.get_by_label("Calibrate").click_accesskit();
+    h.run_steps(2);
+    h.get_by_label("Add target").click_accesskit();
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::TextInput, "target 1").focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(Role::TextInput, "target 1")
+        .type_text("2.37");
+    h.run_steps(2);
+    h.get_by_label(path).click_accesskit();
+    h.run_steps(2);
+    h.get_by_label("Run calibration").click_accesskit();
+    h.run_steps(1);
+    let t0 = std::time::Instant::now();
+    let mut saw_running = false;
+    while h.state().calibrate.outcome.is_none() {
+        saw_running |= h.query_by_label("running…").is_some();
+        assert!(
+            t0.elapsed() < std::time::Duration::from_secs(300),
+            "calibration did not finish"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(50));
+        h.run_steps(1);
+    }
+    assert!(saw_running, "no running state shown");
+    h.run_steps(2);
+    let k0 = 37_700.0;
+    let targets = Targets {
+        modes: vec![ModeTarget {
+            frequency_hz: 2.37,
+            kind: TargetKind::Undamped,
+            label: None,
+            shape: None,
+            weight: None,
+            symmetry: None,
+            component: None,
+        }],
+        parameters: vec![ParameterSpec {
+            path: path.to_owned(),
+            min: k0 / 10.0,
+            max: k0 * 10.0,
+            tied: Vec::new(),
+        }],
+    };
+    let want = calibrate(
+        &serde_json::to_value(&paper).unwrap(),
+        &targets,
+        &CalibrationOptions::default(),
+    )
+    .unwrap();
+    let want: uam_comfort::model::VehicleSpec = serde_json::from_value(want.scenario).unwrap();
+    h.get_by_label("Accept").click_accesskit();
+    h.run_steps(3);
+    let spec = h.state().session.spec.clone();
+    assert_eq!(spec, want, "the accepted scenario is the core's result");
+    assert_ne!(spec, paper);
+    let sys = assemble(&spec).expect("assembles").system;
+    let modes = coupled_modes(&sys).expect("modes");
+    let nearest = modes.iter().map(|m| m.frequency_hz).fold(f64::NAN, |a, f| {
+        if (f - 2.37).abs() < (a - 2.37).abs() || a.is_nan() {
+            f
+        } else {
+            a
+        }
+    });
+    assert!(
+        (nearest - 2.37).abs() <= 1e-9 * 2.37,
+        "seat mode {nearest} Hz"
+    );
+    let after = pilot_a_v(&h, 0);
+    let fresh = fresh_report(&spec).conditions[0].occupants[0].a_v_m_s2;
+    assert!((after - fresh).abs() <= 1e-12 * fresh, "{after} vs {fresh}");
+    assert!((after - before).abs() > 1e-3 * before, "{before} → {after}");
+    h.get_by_label("Undo").click_accesskit();
+    h.run_steps(3);
+    assert_eq!(h.state().session.spec, paper, "undo restores the paper");
+}

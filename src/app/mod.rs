@@ -7,6 +7,7 @@
 //! on screen. The scenario is autosaved in the browser's storage and restored on reload; a share
 //! link carries it in the URL fragment. The state is published as JSON through [`hook`].
 
+pub mod calibrate;
 pub mod edit;
 pub mod help;
 pub mod hook;
@@ -165,6 +166,8 @@ pub struct UamComfortApp {
     plot_data: PlotData,
     plot_rect: Option<egui::Rect>,
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// The Calibrate panel.
+    pub calibrate: calibrate::Calibrate,
 }
 
 impl UamComfortApp {
@@ -220,6 +223,7 @@ impl UamComfortApp {
             plot_data: PlotData::default(),
             plot_rect: None,
             screenshot: Default::default(),
+            calibrate: calibrate::Calibrate::default(),
         }
     }
 
@@ -321,7 +325,9 @@ impl UamComfortApp {
             self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
             return;
         }
-        if name.to_ascii_lowercase().ends_with(".csv") {
+        if calibrate::is_targets(text) {
+            self.status = self.calibrate.load(name, text);
+        } else if name.to_ascii_lowercase().ends_with(".csv") {
             self.open_csv(name, text);
         } else {
             self.open_scenario(name, text);
@@ -597,6 +603,9 @@ impl UamComfortApp {
                     .show(ui, |ui| {
                         panels::structure_panel(ui, &mut cx, &mut spec, &baseline)
                     });
+                egui::CollapsingHeader::new("Calibrate")
+                    .default_open(false)
+                    .show(ui, |ui| self.calibrate.ui(ui, &mut spec));
             });
         }
         self.widget_rects.extend(rects);

@@ -536,3 +536,38 @@ fn peak_sensitivities_match_finite_differences() {
         );
     }
 }
+
+/// The step API (`Calibration::step`, one iteration per call, for a caller without threads):
+/// Levenberg-Marquardt accepts only steps that lower the cost, so the residual reported after
+/// every step never rises and the accepted count never falls; stepped to the end on the seat rig
+/// (seat stiffness ×1.3 from one undamped mode) it recovers the change to 1e-6 like `calibrate`.
+#[test]
+fn stepping_the_calibration_lowers_the_residual_monotonically() {
+    use uam_comfort::analyses::calibration::Calibration;
+    let base = seat_rig();
+    let p = "components[0].seat.seat_stiffness_n_m";
+    let truth = with(&base, &[(p, 1.3)]);
+    let targets = Targets {
+        modes: vec![target(modes_of(&truth)[0].0, TargetKind::Undamped)],
+        parameters: free(&[p]),
+    };
+    let mut c = Calibration::new(&base, &targets, &CalibrationOptions::default()).unwrap();
+    let (mut n_prev, mut r_prev) = c.progress();
+    assert_eq!(n_prev, 0);
+    let mut steps = 0;
+    while c.step().unwrap() {
+        let (n, r) = c.progress();
+        assert!(
+            r <= r_prev && n >= n_prev,
+            "step {steps}: {r_prev} -> {r}, {n_prev} -> {n}"
+        );
+        (n_prev, r_prev) = (n, r);
+        steps += 1;
+        assert!(steps <= 100, "did not stop");
+    }
+    let res = c.finish();
+    assert_eq!(res.status, Status::Converged);
+    let want = path::get(&truth, p).unwrap();
+    let err = (res.parameters[0].final_value - want).abs() / want;
+    assert!(err < 1e-6, "{} vs {want}", res.parameters[0].final_value);
+}

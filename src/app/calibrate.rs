@@ -9,12 +9,14 @@
 //! Wan-Schimmels occupant has no fields in the file; freeing one of its Table 3 parameters writes
 //! the occupant out as `four_mass` with the Table 3 values (the same model) first.
 //!
-//! Natively the calibration runs on a worker thread and the panel shows "running…"; in the
-//! browser (wasm32 has no threads) it runs synchronously in the frame of the click.
+//! Natively the calibration runs on a worker thread; in the browser (wasm32 has no threads) it
+//! takes one Levenberg-Marquardt iteration per frame ([`Calibration::step`]). Either way the
+//! panel shows "running…" with the accepted iterations and the residual so far, and the app
+//! keeps repainting.
 
 use crate::analyses::calibration::targets::{ModeTarget, ParameterSpec, TargetKind, Targets};
 use crate::analyses::calibration::{
-    CalibrationOptions, CalibrationResult, Status, calibrate, path,
+    Calibration, CalibrationOptions, CalibrationResult, Status, path,
 };
 use crate::model::VehicleSpec;
 use crate::model::components::{FourMassSpec, OccupantSpec};
@@ -91,6 +93,33 @@ pub struct Outcome {
 
 type Reply = Result<Outcome, String>;
 
+/// What the worker says.
+#[cfg(not(target_arch = "wasm32"))]
+enum Message {
+    /// Accepted iterations and the residual so far.
+    Progress(usize, f64),
+    /// The end.
+    Done(Reply),
+}
+
+/// A run in progress.
+struct Job {
+    #[cfg(target_arch = "wasm32")]
+    from: VehicleSpec,
+    #[cfg(not(target_arch = "wasm32"))]
+    rx: std::sync::mpsc::Receiver<Message>,
+    /// The scenario and targets before the first frame, then the iteration (browser).
+    #[cfg(target_arch = "wasm32")]
+    state: WebJob,
+}
+
+#[cfg(target_arch = "wasm32")]
+enum WebJob {
+    Pending(Value, Targets),
+    Stepping(Box<Calibration>),
+    Failed,
+}
+
 /// The panel's state.
 #[derive(Default)]
 pub struct Calibrate {
@@ -100,8 +129,9 @@ pub struct Calibrate {
     pasted: String,
     /// Last message (errors in the error colour).
     message: Option<(bool, String)>,
-    #[cfg(not(target_arch = "wasm32"))]
-    running: Option<std::sync::mpsc::Receiver<Reply>>,
+    running: Option<Job>,
+    /// Accepted iterations and residual of the run in progress.
+    progress: Option<(usize, f64)>,
     /// The last result.
     pub outcome: Option<Outcome>,
 }
@@ -201,10 +231,8 @@ fn verdict(spec: &VehicleSpec) -> Result<Vec<ConditionVerdict>, String> {
         .collect())
 }
 
-/// Calibrates `scenario` to `targets` and rates both models (the worker's job).
-pub fn run(from: VehicleSpec, scenario: Value, targets: Targets) -> Reply {
-    let result = calibrate(&scenario, &targets, &CalibrationOptions::default())
-        .map_err(|e| e.to_string())?;
+/// The calibration's outcome with both models rated.
+fn conclude(from: VehicleSpec, result: CalibrationResult) -> Reply {
     let json = serde_json::to_string(&result.scenario).map_err(|e| e.to_string())?;
     let spec = super::session::parse_scenario("calibrated scenario", &json)?;
     let before = verdict(&from)?;
@@ -215,6 +243,25 @@ pub fn run(from: VehicleSpec, scenario: Value, targets: Targets) -> Reply {
         spec,
         from,
     })
+}
+
+/// The worker: iterates, reporting progress, then rates both models.
+#[cfg(not(target_arch = "wasm32"))]
+fn work(
+    from: VehicleSpec,
+    scenario: &Value,
+    targets: &Targets,
+    tx: &std::sync::mpsc::Sender<Message>,
+    ctx: &egui::Context,
+) -> Reply {
+    let mut c = Calibration::new(scenario, targets, &CalibrationOptions::default())
+        .map_err(|e| e.to_string())?;
+    while c.step().map_err(|e| e.to_string())? {
+        let (n, r) = c.progress();
+        let _ = tx.send(Message::Progress(n, r));
+        ctx.request_repaint();
+    }
+    conclude(from, c.finish())
 }
 
 impl Calibrate {
@@ -261,10 +308,7 @@ impl Calibrate {
 
     /// Whether a calibration is running.
     pub fn is_running(&self) -> bool {
-        #[cfg(not(target_arch = "wasm32"))]
-        return self.running.is_some();
-        #[cfg(target_arch = "wasm32")]
-        false
+        self.running.is_some()
     }
 
     /// The targets as the core takes them (field path of the first bad entry otherwise).
@@ -317,51 +361,84 @@ impl Calibrate {
         };
         self.outcome = None;
         self.message = None;
+        self.progress = None;
         let from = spec.clone();
         #[cfg(not(target_arch = "wasm32"))]
         {
             let (tx, rx) = std::sync::mpsc::channel();
             let ctx = ctx.clone();
             std::thread::spawn(move || {
-                let _ = tx.send(run(from, scenario, targets));
+                let reply = work(from, &scenario, &targets, &tx, &ctx);
+                let _ = tx.send(Message::Done(reply));
                 ctx.request_repaint();
             });
-            self.running = Some(rx);
+            self.running = Some(Job { rx });
         }
         #[cfg(target_arch = "wasm32")]
         {
-            let _ = ctx;
-            self.finish(run(from, scenario, targets));
+            ctx.request_repaint();
+            self.running = Some(Job {
+                from,
+                state: WebJob::Pending(scenario, targets),
+            });
         }
     }
 
     fn finish(&mut self, reply: Reply) {
+        self.running = None;
+        self.progress = None;
         match reply {
             Ok(o) => self.outcome = Some(o),
             Err(e) => self.message = Some((true, format!("not calibrated: {e}"))),
         }
     }
 
-    /// Takes the worker's reply when it has come.
+    /// Takes the worker's messages.
+    #[cfg(not(target_arch = "wasm32"))]
     fn poll(&mut self, ctx: &egui::Context) {
-        #[cfg(not(target_arch = "wasm32"))]
-        if let Some(rx) = &self.running {
-            match rx.try_recv() {
-                Ok(reply) => {
-                    self.running = None;
-                    self.finish(reply);
-                }
-                Err(std::sync::mpsc::TryRecvError::Empty) => {
-                    ctx.request_repaint_after(std::time::Duration::from_millis(100));
-                }
-                Err(std::sync::mpsc::TryRecvError::Disconnected) => {
-                    self.running = None;
-                    self.message = Some((true, "the calibration stopped unexpectedly".into()));
+        use std::sync::mpsc::TryRecvError;
+        let Some(job) = &self.running else { return };
+        loop {
+            match job.rx.try_recv() {
+                Ok(Message::Progress(n, r)) => self.progress = Some((n, r)),
+                Ok(Message::Done(reply)) => return self.finish(reply),
+                Err(TryRecvError::Empty) => break,
+                Err(TryRecvError::Disconnected) => {
+                    return self.finish(Err("the calibration stopped unexpectedly".into()));
                 }
             }
         }
-        #[cfg(target_arch = "wasm32")]
-        let _ = ctx;
+        ctx.request_repaint_after(std::time::Duration::from_millis(100));
+    }
+
+    /// One iteration per frame (the frame of the click has shown "running…" already).
+    #[cfg(target_arch = "wasm32")]
+    fn poll(&mut self, ctx: &egui::Context) {
+        let Some(job) = &mut self.running else { return };
+        ctx.request_repaint();
+        let state = std::mem::replace(&mut job.state, WebJob::Failed);
+        let next = match state {
+            WebJob::Pending(scenario, targets) => {
+                Calibration::new(&scenario, &targets, &CalibrationOptions::default())
+                    .map(|c| WebJob::Stepping(Box::new(c)))
+            }
+            WebJob::Stepping(mut c) => match c.step() {
+                Ok(true) => {
+                    self.progress = Some(c.progress());
+                    Ok(WebJob::Stepping(c))
+                }
+                Ok(false) => {
+                    let from = job.from.clone();
+                    return self.finish(conclude(from, c.finish()));
+                }
+                Err(e) => Err(e),
+            },
+            WebJob::Failed => return,
+        };
+        match next {
+            Ok(state) => job.state = state,
+            Err(e) => self.finish(Err(e.to_string())),
+        }
     }
 
     /// The panel; `spec` is the scenario being edited (an accepted calibration replaces it).
@@ -386,6 +463,9 @@ impl Calibrate {
             if self.is_running() {
                 ui.spinner();
                 ui.label("running…");
+                if let Some((n, r)) = self.progress {
+                    ui.small(format!("{n} iteration(s), residual {r:.3e}"));
+                }
             }
         });
         if let Some((is_error, m)) = &self.message {

@@ -169,90 +169,168 @@ impl Iterate {
     }
 }
 
-/// Calibrates `scenario` (its JSON value) to `targets` (checked here first).
+/// Calibrates `scenario` (its JSON value) to `targets` (checked here first): [`Calibration`]
+/// run to the end.
 pub fn calibrate(
     scenario: &Value,
     targets: &Targets,
     opts: &CalibrationOptions,
 ) -> Result<CalibrationResult, CalibrationError> {
-    targets::check(targets, scenario)?;
-    let needs_poles = targets.modes.iter().any(|m| m.kind != TargetKind::Undamped);
-    let mut ev = Evaluator::new(scenario, &targets.parameters, needs_poles)?;
-    let x0 = ev.x0();
-    let (lo, hi) = ev.bounds();
-    let (point, spec) = ev.point(&x0)?;
-    let shapes = resolve_shapes(targets, &point)?;
-    let init_pairs = pair_initial(&targets.modes, &shapes, &point.modes);
-    let pairs = complete(&init_pairs, targets)?;
-    let mut it = iterate_from(point, pairs, targets)?;
-    let initial_freqs = it.freqs.clone();
-    let initial_residual = it.cost().sqrt() * std::f64::consts::SQRT_2;
-    let mut jac = jacobian(&mut ev, &it, targets, &spec)?;
-    let mut mu = 1e-3 * max_diag(&jac);
-    let mut nu = 2.0;
-    let mut iterations = 0;
-    let mut stopped = false;
-    let mut min_tracking = vec![1.0f64; targets.modes.len()];
-    for _ in 0..opts.max_iterations {
-        let g = gradient(&jac, &it.r);
-        if projected_gradient_norm(&it.point.x, &g, &lo, &hi) <= 1e-12 || it.cost() <= 1e-26 {
-            stopped = true;
-            break;
+    let mut c = Calibration::new(scenario, targets, opts)?;
+    while c.step()? {}
+    Ok(c.finish())
+}
+
+/// A calibration in progress. [`Calibration::step`] takes one Levenberg-Marquardt iteration (a
+/// trial step and, when it is accepted, the new Jacobian), so that a caller without threads
+/// (the app in the browser) can run one step per frame and show progress; [`calibrate`] runs it
+/// to the end.
+pub struct Calibration {
+    targets: Targets,
+    ev: Evaluator,
+    spec: crate::model::VehicleSpec,
+    lo: Vec<f64>,
+    hi: Vec<f64>,
+    it: Iterate,
+    jac: Vec<Vec<f64>>,
+    mu: f64,
+    nu: f64,
+    /// Accepted steps.
+    iterations: usize,
+    /// Iterations taken (accepted or not), bounded by `max_iterations`.
+    trials: usize,
+    max_iterations: usize,
+    stopped: bool,
+    min_tracking: Vec<f64>,
+    initial_freqs: Vec<f64>,
+    initial_residual: f64,
+}
+
+impl Calibration {
+    /// Checks the targets, evaluates the starting point, pairs the targets with modes and
+    /// computes the first Jacobian.
+    pub fn new(
+        scenario: &Value,
+        targets: &Targets,
+        opts: &CalibrationOptions,
+    ) -> Result<Self, CalibrationError> {
+        targets::check(targets, scenario)?;
+        let needs_poles = targets.modes.iter().any(|m| m.kind != TargetKind::Undamped);
+        let mut ev = Evaluator::new(scenario, &targets.parameters, needs_poles)?;
+        let x0 = ev.x0();
+        let (lo, hi) = ev.bounds();
+        let (point, spec) = ev.point(&x0)?;
+        let shapes = resolve_shapes(targets, &point)?;
+        let init_pairs = pair_initial(&targets.modes, &shapes, &point.modes);
+        let pairs = complete(&init_pairs, targets)?;
+        let it = iterate_from(point, pairs, targets)?;
+        let initial_freqs = it.freqs.clone();
+        let initial_residual = it.cost().sqrt() * std::f64::consts::SQRT_2;
+        let jac = jacobian(&mut ev, &it, targets, &spec)?;
+        let mu = 1e-3 * max_diag(&jac);
+        Ok(Self {
+            targets: targets.clone(),
+            ev,
+            spec,
+            lo,
+            hi,
+            it,
+            jac,
+            mu,
+            nu: 2.0,
+            iterations: 0,
+            trials: 0,
+            max_iterations: opts.max_iterations,
+            stopped: false,
+            min_tracking: vec![1.0; targets.modes.len()],
+            initial_freqs,
+            initial_residual,
+        })
+    }
+
+    /// One iteration; `Ok(true)` while the iteration goes on.
+    pub fn step(&mut self) -> Result<bool, CalibrationError> {
+        if self.stopped || self.trials >= self.max_iterations {
+            return Ok(false);
         }
-        let Some((x_new, predicted)) = projected_step(&jac, &g, mu, &it.point.x, &lo, &hi)? else {
-            stopped = true;
-            break;
+        self.trials += 1;
+        let g = gradient(&self.jac, &self.it.r);
+        let x = &self.it.point.x;
+        if projected_gradient_norm(x, &g, &self.lo, &self.hi) <= 1e-12 || self.it.cost() <= 1e-26 {
+            self.stopped = true;
+            return Ok(false);
+        }
+        let Some((x_new, predicted)) =
+            projected_step(&self.jac, &g, self.mu, x, &self.lo, &self.hi)?
+        else {
+            self.stopped = true;
+            return Ok(false);
         };
-        let trial = ev
+        let trial = self
+            .ev
             .point(&x_new)
-            .and_then(|(p, _)| tracked(p, &it.shapes, targets));
-        let accepted = match trial {
-            Ok(t) if predicted > 0.0 && t.cost() < it.cost() => {
-                let rho = (it.cost() - t.cost()) / predicted;
-                mu *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
-                nu = 2.0;
-                for (m, v) in min_tracking.iter_mut().zip(&t.tracking_mac) {
+            .and_then(|(p, _)| tracked(p, &self.it.shapes, &self.targets));
+        match trial {
+            Ok(t) if predicted > 0.0 && t.cost() < self.it.cost() => {
+                let rho = (self.it.cost() - t.cost()) / predicted;
+                self.mu *= (1.0f64 / 3.0).max(1.0 - (2.0 * rho - 1.0).powi(3));
+                self.nu = 2.0;
+                for (m, v) in self.min_tracking.iter_mut().zip(&t.tracking_mac) {
                     *m = m.min(*v);
                 }
-                it = t;
-                true
+                self.it = t;
+                self.iterations += 1;
+                self.jac = jacobian(&mut self.ev, &self.it, &self.targets, &self.spec)?;
             }
             // A failed model (e.g. a bound reached an invalid value) is a rejected step.
             _ => {
-                mu *= nu;
-                nu *= 2.0;
-                false
+                self.mu *= self.nu;
+                self.nu *= 2.0;
             }
-        };
-        if accepted {
-            iterations += 1;
-            jac = jacobian(&mut ev, &it, targets, &spec)?;
         }
-        if !mu.is_finite() {
-            stopped = true;
-            break;
+        if !self.mu.is_finite() {
+            self.stopped = true;
+            return Ok(false);
         }
+        Ok(self.trials < self.max_iterations)
     }
-    let names: Vec<String> = targets.parameters.iter().map(|p| p.path.clone()).collect();
-    let ident = identifiability::identifiability(&jac, &names);
-    let status = if !stopped {
-        Status::MaxIterations
-    } else if ident.undetermined.is_empty() {
-        Status::Converged
-    } else {
-        Status::Undetermined
-    };
-    Ok(result(
-        &ev,
-        &it,
-        targets,
-        &initial_freqs,
-        initial_residual,
-        iterations,
-        ident,
-        status,
-        &min_tracking,
-    ))
+
+    /// Accepted steps so far and the residual `‖r‖` of the current iterate.
+    pub fn progress(&self) -> (usize, f64) {
+        (
+            self.iterations,
+            self.it.cost().sqrt() * std::f64::consts::SQRT_2,
+        )
+    }
+
+    /// The result at the current iterate (identifiability from its Jacobian).
+    pub fn finish(self) -> CalibrationResult {
+        let names: Vec<String> = self
+            .targets
+            .parameters
+            .iter()
+            .map(|p| p.path.clone())
+            .collect();
+        let ident = identifiability::identifiability(&self.jac, &names);
+        let status = if !self.stopped {
+            Status::MaxIterations
+        } else if ident.undetermined.is_empty() {
+            Status::Converged
+        } else {
+            Status::Undetermined
+        };
+        result(
+            &self.ev,
+            &self.it,
+            &self.targets,
+            &self.initial_freqs,
+            self.initial_residual,
+            self.iterations,
+            ident,
+            status,
+            &self.min_tracking,
+        )
+    }
 }
 
 /// Every target needs a mode.

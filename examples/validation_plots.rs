@@ -326,6 +326,159 @@ fn calibrated_fig7(dir: &Path) -> Res<()> {
     Ok(())
 }
 
+/// Figs. 8, 10 and 11-12 analogues of the calibrated preset next to the uncalibrated vehicle.
+fn calibrated_figs_8_to_12(dir: &Path) -> Res<()> {
+    let (spec, sys) = load("paper-uam.json")?;
+    let (cal_spec, cal) = load("paper-uam-calibrated.json")?;
+    let study = Study::new(&spec, &sys, None)?;
+    let cal_study = Study::new(&cal_spec, &cal, None)?;
+    let freqs = log_grid(0.5, 80.0, 400)?;
+    // Fig. 8: seat pad vs floor.
+    let a = seat_vs_floor(&study, CRUISE, &freqs)?.remove(0);
+    let c = seat_vs_floor(&cal_study, CRUISE, &freqs)?.remove(0);
+    let mut p = Plot::new(
+        "Fig. 8 analogue, calibrated preset: Wk-weighted z, seat pad vs floor, cruise",
+        "frequency (Hz)",
+        "Wk-weighted peak acceleration (m/s²)",
+        (0.5, 80.0),
+        (1e-6, 5.0),
+    );
+    p.log_x = true;
+    p.log_y = true;
+    p.line(
+        &freqs,
+        &a.floor_weighted_z_m_s2,
+        "#bbb",
+        true,
+        "floor, uncalibrated",
+    );
+    p.line(
+        &freqs,
+        &a.seat_weighted_z_m_s2,
+        "#888",
+        true,
+        "seat pad, uncalibrated",
+    );
+    p.line(
+        &freqs,
+        &c.floor_weighted_z_m_s2,
+        COLORS[1],
+        false,
+        "floor, calibrated",
+    );
+    p.line(
+        &freqs,
+        &c.seat_weighted_z_m_s2,
+        "black",
+        false,
+        "seat pad, calibrated",
+    );
+    p.write(dir, "validation-calibrated-fig8.svg")?;
+    println!(
+        "\n## Calibrated Fig. 8: SEAT at 10 Hz uncalibrated {:.4}, calibrated {:.4}",
+        a.seat_value, c.seat_value
+    );
+    // Fig. 10: cruise vs transition.
+    let modes = coupled_modes(&sys)?;
+    let cal_modes = coupled_modes(&cal)?;
+    let mut p = Plot::new(
+        "Fig. 10 analogue, calibrated preset: a_v, cruise (10°) vs transition (45°), 160 N",
+        "frequency (Hz)",
+        "a_v (m/s² RMS)",
+        (0.5, 80.0),
+        (1e-4, 2.0),
+    );
+    p.log_x = true;
+    p.log_y = true;
+    println!("\n## Calibrated Fig. 10: peak a_v (m/s²) and its frequency");
+    for (flight, name, color) in [
+        (CRUISE, "cruise", COLORS[0]),
+        (TRANSITION, "transition", COLORS[1]),
+    ] {
+        let u = seat_response(&study, flight, &freqs, &modes)?.remove(0);
+        let k = seat_response(&cal_study, flight, &freqs, &cal_modes)?.remove(0);
+        p.line(
+            &freqs,
+            &u.a_v_m_s2,
+            color,
+            true,
+            &format!("{name}, uncalibrated"),
+        );
+        p.line(
+            &freqs,
+            &k.a_v_m_s2,
+            color,
+            false,
+            &format!("{name}, calibrated"),
+        );
+        for (tag, r) in [("uncalibrated", &u), ("calibrated", &k)] {
+            let (i, v) = r
+                .a_v_m_s2
+                .iter()
+                .enumerate()
+                .fold((0, 0.0f64), |m, (i, v)| if *v > m.1 { (i, *v) } else { m });
+            println!("  {name:<10} {tag:<12} max {v:.4} at {:.2} Hz", freqs[i]);
+        }
+    }
+    p.hline(LIMIT_M_S2, "#d62728", "0.03 g");
+    p.write(dir, "validation-calibrated-fig10.svg")?;
+    // Figs. 11-12: one engine detuned by ±δ.
+    println!(
+        "\n## Calibrated Figs. 11-12 (cruise): a_v and MTVV (m/s²), uncalibrated | calibrated"
+    );
+    let mut p = Plot::new(
+        "Figs. 11-12 analogue, calibrated preset: one engine at 10 Hz (1 ± δ), cruise",
+        "case: engine 1-4 at δ = 2 % (left) and 5 % (right)",
+        "m/s²",
+        (0.5, 8.5),
+        (0.0, 0.6),
+    );
+    let mut syncs = (0.0, 0.0);
+    for (block, delta) in [0.02, 0.05].iter().enumerate() {
+        let du = desync(&study, CRUISE, *delta)?.remove(0);
+        let dc = desync(&cal_study, CRUISE, *delta)?.remove(0);
+        syncs = (du.synchronised_a_v_m_s2, dc.synchronised_a_v_m_s2);
+        println!(
+            "  δ = {} %: synchronised {:.4} | {:.4}",
+            delta * 100.0,
+            syncs.0,
+            syncs.1
+        );
+        for (k, (u, c)) in du.cases.iter().zip(&dc.cases).enumerate() {
+            let x = 1.0 + (block * 4 + k / 2) as f64 + if u.sign < 0 { -0.15 } else { 0.15 };
+            p.marker(x, u.a_v_m_s2, "#888", u.sign > 0);
+            p.marker(x, c.a_v_m_s2, COLORS[0], c.sign > 0);
+            p.marker(x, c.mtvv_m_s2, COLORS[4], c.sign > 0);
+            println!(
+                "    {:<24} {} a_v {:.4} | {:.4}  MTVV {:.4} | {:.4}",
+                u.engine,
+                if u.sign < 0 { "−" } else { "+" },
+                u.a_v_m_s2,
+                c.a_v_m_s2,
+                u.mtvv_m_s2,
+                c.mtvv_m_s2
+            );
+        }
+    }
+    p.hline(syncs.0, "#888", "synchronised a_v, uncalibrated");
+    p.hline(syncs.1, "black", "synchronised a_v, calibrated");
+    p.hline(LIMIT_M_S2, "#d62728", "comfort limit 0.03 g");
+    p.legend.push((
+        "a_v uncalibrated (hollow −δ, filled +δ)".into(),
+        "#888".into(),
+        false,
+    ));
+    p.legend
+        .push(("a_v calibrated".into(), COLORS[0].into(), false));
+    p.legend.push((
+        "beating MTVV (1 s), calibrated".into(),
+        COLORS[4].into(),
+        false,
+    ));
+    p.write(dir, "validation-calibrated-fig11-12.svg")?;
+    Ok(())
+}
+
 fn main() -> Res<()> {
     let dir = PathBuf::from(
         std::env::args()
@@ -334,6 +487,7 @@ fn main() -> Res<()> {
     );
     std::fs::create_dir_all(&dir)?;
     calibrated_fig7(&dir)?;
+    calibrated_figs_8_to_12(&dir)?;
     if std::env::args().any(|a| a == "--only-calibrated") {
         return Ok(());
     }

@@ -99,7 +99,7 @@ enum Message {
     /// Accepted iterations and the residual so far.
     Progress(usize, f64),
     /// The end.
-    Done(Reply),
+    Done(Box<Reply>),
 }
 
 /// A run in progress.
@@ -369,7 +369,7 @@ impl Calibrate {
             let ctx = ctx.clone();
             std::thread::spawn(move || {
                 let reply = work(from, &scenario, &targets, &tx, &ctx);
-                let _ = tx.send(Message::Done(reply));
+                let _ = tx.send(Message::Done(Box::new(reply)));
                 ctx.request_repaint();
             });
             self.running = Some(Job { rx });
@@ -401,7 +401,7 @@ impl Calibrate {
         loop {
             match job.rx.try_recv() {
                 Ok(Message::Progress(n, r)) => self.progress = Some((n, r)),
-                Ok(Message::Done(reply)) => return self.finish(reply),
+                Ok(Message::Done(reply)) => return self.finish(*reply),
                 Err(TryRecvError::Empty) => break,
                 Err(TryRecvError::Disconnected) => {
                     return self.finish(Err("the calibration stopped unexpectedly".into()));

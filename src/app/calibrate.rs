@@ -15,9 +15,7 @@
 //! keeps repainting.
 
 use crate::analyses::calibration::targets::{ModeTarget, ParameterSpec, TargetKind, Targets};
-use crate::analyses::calibration::{
-    Calibration, CalibrationOptions, CalibrationResult, Status, path,
-};
+use crate::analyses::calibration::{Calibration, CalibrationOptions, CalibrationResult, Status};
 use crate::model::VehicleSpec;
 use crate::model::components::{FourMassSpec, OccupantSpec};
 use eframe::egui;
@@ -595,69 +593,7 @@ impl Calibrate {
 
     fn outcome_ui(&mut self, ui: &mut egui::Ui, spec: &mut VehicleSpec) {
         let Some(o) = &self.outcome else { return };
-        let r = &o.result;
-        ui.separator();
-        let status = match r.status {
-            Status::Converged => "converged",
-            Status::Undetermined => "undetermined: the targets do not determine every parameter",
-            Status::MaxIterations => "iteration limit reached",
-        };
-        ui.strong(format!(
-            "{status}: {} iteration(s), residual {:.3e} -> {:.3e}, worst error {:.3} %",
-            r.iterations,
-            r.initial_residual,
-            r.residual,
-            100.0 * r.max_relative_error
-        ));
-        if !r.identifiability.undetermined.is_empty() {
-            ui.colored_label(
-                ui.visuals().warn_fg_color,
-                format!(
-                    "undetermined: {}",
-                    r.identifiability.undetermined.join(", ")
-                ),
-            );
-        }
-        egui::Grid::new("calib_modes").striped(true).show(ui, |ui| {
-            for h in ["target", "Hz", "before", "after", "MAC", "mode"] {
-                ui.strong(h);
-            }
-            ui.end_row();
-            for m in &r.modes {
-                ui.label(m.label.as_deref().unwrap_or(kind_name(m.kind)));
-                ui.label(format!("{:.3}", m.target_hz));
-                ui.label(format!("{:.3}", m.initial_model_hz));
-                ui.label(format!(
-                    "{:.3} ({:+.2} %)",
-                    m.model_hz,
-                    100.0 * m.relative_error
-                ));
-                ui.label(m.mac.map_or("-".to_owned(), |v| format!("{v:.3}")));
-                ui.small(&m.model_label);
-                ui.end_row();
-            }
-        });
-        egui::Grid::new("calib_params_result")
-            .striped(true)
-            .show(ui, |ui| {
-                for p in &r.parameters {
-                    ui.small(&p.path);
-                    ui.label(format!(
-                        "{:.6} -> {:.6}{}",
-                        p.initial,
-                        p.final_value,
-                        if p.at_bound { " (at bound)" } else { "" }
-                    ));
-                    ui.end_row();
-                }
-            });
-        ui.strong("Verdict (worst seat a_v)");
-        for (b, a) in &o.verdict {
-            ui.label(format!(
-                "{}: {} {:.3} -> {} {:.3} m/s² ({} -> {})",
-                b.flight, b.occupant, b.a_v_m_s2, a.occupant, a.a_v_m_s2, b.level, a.level
-            ));
-        }
+        result_ui(ui, o);
         let current = *spec == o.from;
         if !current {
             ui.colored_label(
@@ -684,16 +620,83 @@ impl Calibrate {
     }
 }
 
+/// Status, targets before and after, parameters and the verdict change of a result.
+fn result_ui(ui: &mut egui::Ui, o: &Outcome) {
+    let r = &o.result;
+    ui.separator();
+    let status = match r.status {
+        Status::Converged => "converged",
+        Status::Undetermined => "undetermined: the targets do not determine every parameter",
+        Status::MaxIterations => "iteration limit reached",
+    };
+    ui.strong(format!(
+        "{status}: {} iteration(s), residual {:.3e} -> {:.3e}, worst error {:.3} %",
+        r.iterations,
+        r.initial_residual,
+        r.residual,
+        100.0 * r.max_relative_error
+    ));
+    if !r.identifiability.undetermined.is_empty() {
+        ui.colored_label(
+            ui.visuals().warn_fg_color,
+            format!(
+                "undetermined: {}",
+                r.identifiability.undetermined.join(", ")
+            ),
+        );
+    }
+    egui::Grid::new("calib_modes").striped(true).show(ui, |ui| {
+        for h in ["target", "Hz", "before", "after", "MAC", "mode"] {
+            ui.strong(h);
+        }
+        ui.end_row();
+        for m in &r.modes {
+            ui.label(m.label.as_deref().unwrap_or(kind_name(m.kind)));
+            ui.label(format!("{:.3}", m.target_hz));
+            ui.label(format!("{:.3}", m.initial_model_hz));
+            ui.label(format!(
+                "{:.3} ({:+.2} %)",
+                m.model_hz,
+                100.0 * m.relative_error
+            ));
+            ui.label(m.mac.map_or("-".to_owned(), |v| format!("{v:.3}")));
+            ui.small(&m.model_label);
+            ui.end_row();
+        }
+    });
+    egui::Grid::new("calib_params_result")
+        .striped(true)
+        .show(ui, |ui| {
+            for p in &r.parameters {
+                ui.small(&p.path);
+                ui.label(format!(
+                    "{:.6} -> {:.6}{}",
+                    p.initial,
+                    p.final_value,
+                    if p.at_bound { " (at bound)" } else { "" }
+                ));
+                ui.end_row();
+            }
+        });
+    ui.strong("Verdict (worst seat a_v)");
+    for (b, a) in &o.verdict {
+        ui.label(format!(
+            "{}: {} {:.3} -> {} {:.3} m/s² ({} -> {})",
+            b.flight, b.occupant, b.a_v_m_s2, a.occupant, a.a_v_m_s2, b.level, a.level
+        ));
+    }
+    if !r.identifiability.poorly_determined.is_empty() {
+        ui.small(format!(
+            "poorly determined: {}",
+            r.identifiability.poorly_determined.join(", ")
+        ));
+    }
+}
+
 fn kind_name(k: TargetKind) -> &'static str {
     match k {
         TargetKind::Undamped => "undamped",
         TargetKind::Damped => "damped",
         TargetKind::Peak => "peak",
     }
-}
-
-/// The value at `path` of `spec` (the panel's tests and tools).
-pub fn value_at(spec: &VehicleSpec, p: &str) -> Option<f64> {
-    let v = with_explicit_occupants(&serde_json::to_value(spec).ok()?);
-    path::get(&v, p).ok()
 }

@@ -681,3 +681,39 @@ fn calibrating_in_the_panel_applies_the_cores_result_and_undoes() {
     h.run_steps(3);
     assert_eq!(h.state().session.spec, paper, "undo restores the paper");
 }
+
+/// The Calibrate panel's offered parameters for the paper vehicle: each is a path the core's
+/// resolver (`analyses::calibration::path`) reads on the scenario with the occupant written out
+/// as `four_mass`, with the value offered; the seat, cushion, Table 3 occupant and airframe modal
+/// frequency are among them, and the occupant's k1 is Table 3's 49 341.6 N/m.
+#[test]
+fn the_calibrate_panel_offers_paths_the_core_resolves() {
+    use uam_comfort::analyses::calibration::path;
+    use uam_comfort::app::calibrate::candidates;
+    use uam_comfort::model::components::{FourMassSpec, OccupantSpec};
+    let h = UamComfortApp::headless("none".to_owned(), false);
+    let spec = h.session.spec.clone();
+    let offered = candidates(&spec);
+    for want in [
+        "components[3].seat.seat_stiffness_n_m",
+        "components[3].seat.cushion_damping_n_s_m",
+        "components[3].seat.occupant.k1_n_m",
+        "components[3].seat.occupant.masses_kg[3]",
+        "components[3].seat.occupant.links_k_n_m[2]",
+        "components[0].modal.modes[0].freq_hz",
+        "components[1].beam.sections[0].ei_flap_n_m2",
+    ] {
+        assert!(offered.iter().any(|c| c.path == want), "{want} not offered");
+    }
+    let mut v = serde_json::to_value(&spec).unwrap();
+    v["components"][3]["occupant"] =
+        serde_json::to_value(OccupantSpec::FourMass(FourMassSpec::table3())).unwrap();
+    for c in &offered {
+        assert_eq!(path::get(&v, &c.path).unwrap(), c.value, "{}", c.path);
+    }
+    let k1 = offered
+        .iter()
+        .find(|c| c.path == "components[3].seat.occupant.k1_n_m")
+        .unwrap();
+    assert_eq!(k1.value, 49_341.6);
+}

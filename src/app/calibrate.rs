@@ -159,7 +159,9 @@ fn numbers(prefix: &str, v: &Value, out: &mut Vec<Candidate>) {
                     out.extend(inner.into_iter().filter(|c| !c.path.contains(".shape")));
                 }
             }
-            Value::Array(items) if k.ends_with("_n_m") || k.ends_with("_n_s_m") => {
+            Value::Array(items)
+                if k.ends_with("_n_m") || k.ends_with("_n_s_m") || k.ends_with("_kg") =>
+            {
                 for (i, it) in items.iter().enumerate() {
                     if let Some(value) = it.as_f64().filter(|v| *v > 0.0) {
                         out.push(Candidate {

@@ -10,6 +10,7 @@
 pub mod edit;
 pub mod help;
 pub mod hook;
+pub mod import;
 pub mod panels;
 pub mod platform;
 pub mod png;
@@ -171,6 +172,8 @@ pub struct UamComfortApp {
     plot_data: PlotData,
     plot_rect: Option<egui::Rect>,
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// The import dialog (NASTRAN and universal files).
+    pub import: import::ImportDialog,
 }
 
 impl UamComfortApp {
@@ -226,6 +229,7 @@ impl UamComfortApp {
             plot_data: PlotData::default(),
             plot_rect: None,
             screenshot: Default::default(),
+            import: import::ImportDialog::default(),
         }
     }
 
@@ -327,7 +331,9 @@ impl UamComfortApp {
             self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
             return;
         }
-        if name.to_ascii_lowercase().ends_with(".csv") {
+        if import::is_import_file(name) {
+            self.import.add_file(name, text);
+        } else if name.to_ascii_lowercase().ends_with(".csv") {
             self.open_csv(name, text);
         } else {
             self.open_scenario(name, text);
@@ -1206,6 +1212,7 @@ impl eframe::App for UamComfortApp {
             });
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         help::window(&ctx);
+        import::window(self, &ctx);
         self.update_viewer();
         // Recompute at once on every change; record an undo step when the interaction ends.
         let now = platform::now_ms;

@@ -1,0 +1,234 @@
+//! The app's import dialog driven through the UI (egui_kittest on a real wgpu renderer): files
+//! are dropped as the window system drops them (`RawInput::dropped_files`), grid IDs are typed
+//! into the node fields, and "Apply import" replaces the paper's airframe through the undo
+//! history.
+#![cfg(feature = "app")]
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use eframe::egui;
+use eframe::egui::accesskit::Role;
+use egui_kittest::Harness;
+use egui_kittest::kittest::Queryable;
+use uam_comfort::analyses::report::report;
+use uam_comfort::analyses::seat_response::coupled_modes;
+use uam_comfort::app::UamComfortApp;
+use uam_comfort::dynamics::assembly::assemble;
+use uam_comfort::import::component::{NodeRequest, Request, from_nastran};
+use uam_comfort::import::nastran::bdf::read_bulk_str;
+use uam_comfort::import::nastran::f06::read_f06_str;
+use uam_comfort::import::nastran::pch::read_pch_str;
+
+/// A file dropped on the window: a path and its bytes (the native integration reads the path;
+/// here the bytes are given so that a damaged copy can be dropped under the original name).
+#[derive(Debug)]
+struct Dropped {
+    path: PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl egui::DroppedFile for Dropped {
+    fn path(&self) -> &Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+fn fixture(name: &str) -> String {
+    std::fs::read_to_string(format!(
+        "{}/tests/fixtures/nastran/{name}",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap()
+}
+
+fn harness() -> Harness<'static, UamComfortApp> {
+    let mut h = Harness::builder()
+        .with_size([1400.0, 850.0])
+        .wgpu()
+        .build_eframe(|cc| UamComfortApp::new(cc));
+    h.run_steps(2);
+    h
+}
+
+/// Drops files together (one frame).
+fn drop_files(h: &mut Harness<'static, UamComfortApp>, files: &[(&str, String)]) {
+    for (name, text) in files {
+        let f = Dropped {
+            path: PathBuf::from(name),
+            bytes: text.clone().into_bytes(),
+        };
+        h.input_mut().dropped_files.push(Arc::new(f));
+    }
+    h.run_steps(2);
+}
+
+/// The paper's attachment nodes on the stick's grids (wing roots on the wing-root grids,
+/// the pilot floor on fuselage grid 2); the order is the dialog's (node names sorted).
+const MAPPING: [(&str, u64); 3] = [
+    ("pilot_floor", 2),
+    ("wing_attach_left", 11),
+    ("wing_attach_right", 21),
+];
+
+fn type_mapping(h: &mut Harness<'static, UamComfortApp>) {
+    for (node, grid) in MAPPING {
+        h.get_by_role_and_label(Role::TextInput, node).focus();
+        h.run_steps(1);
+        h.get_by_role_and_label(Role::TextInput, node)
+            .type_text(&grid.to_string());
+        h.run_steps(1);
+    }
+}
+
+fn pilot_a_v(h: &Harness<'static, UamComfortApp>) -> f64 {
+    let r = h.state().report(1.0).report.expect("a report");
+    r["conditions"][0]["occupants"][0]["a_v_m_s2"]
+        .as_f64()
+        .expect("a_v")
+}
+
+/// NASTRAN-95 stick (print, punch, bulk data dropped together): the dialog shows the grids and
+/// modes, the typed mapping replaces the paper's airframe by exactly the component the core's
+/// `from_nastran` makes of the same files and mapping (equality: the same code on the same
+/// text), the report is recomputed to what the core's report gives for that scenario (1e-12
+/// relative: only the component cache differs), and Undo brings the paper's model back.
+#[test]
+fn dropped_nastran_files_replace_the_airframe_and_undo_restores_it() {
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    let before = pilot_a_v(&h);
+    let paper_vertices = h.state().mode_viewer.report().vertices;
+    let (f06, pch, bdf) = (
+        fixture("stick.f06"),
+        fixture("stick.pch"),
+        fixture("stick.dat"),
+    );
+    drop_files(
+        &mut h,
+        &[
+            ("stick.f06", f06.clone()),
+            ("stick.pch", pch.clone()),
+            ("stick.dat", bdf.clone()),
+        ],
+    );
+    assert!(h.state().import.open, "the dialog opens on the drop");
+    assert_eq!(
+        h.state().import.files.len(),
+        3,
+        "the three files read together"
+    );
+    assert!(
+        h.query_by_label_contains("10 grids").is_some(),
+        "grids shown"
+    );
+    assert!(
+        h.query_by_label_contains("grid point weight generator")
+            .is_some(),
+        "mass source shown"
+    );
+    type_mapping(&mut h);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.error, None);
+    assert!(!h.state().import.open, "the dialog closes when applied");
+
+    let req = Request {
+        name: "airframe".to_owned(),
+        nodes: MAPPING
+            .iter()
+            .map(|(n, id)| NodeRequest {
+                name: (*n).to_owned(),
+                id: *id,
+            })
+            .collect(),
+        mass: None,
+    };
+    let want = from_nastran(
+        &read_f06_str("stick.f06", &f06).unwrap(),
+        Some(&read_pch_str("stick.pch", &pch).unwrap()),
+        Some(&read_bulk_str("stick.dat", &bdf).unwrap()),
+        &req,
+    )
+    .unwrap();
+    let mut spec = paper.clone();
+    let slot = spec
+        .components
+        .iter_mut()
+        .find(|c| c.name == "airframe")
+        .unwrap();
+    *slot = want.entry;
+    assert_eq!(
+        h.state().session.spec,
+        spec,
+        "the airframe is the core's import"
+    );
+
+    let results = h.state().session.results.as_ref().expect("results");
+    assert_eq!(
+        results.spec, spec,
+        "the results belong to the imported model"
+    );
+    assert_eq!(h.state().session.error, None);
+    let after = pilot_a_v(&h);
+    let sys = assemble(&spec).expect("assembles").system;
+    let core = report(&spec, &sys, &coupled_modes(&sys).expect("modes")).expect("report");
+    let core = core.conditions[0].occupants[0].a_v_m_s2;
+    assert!((after - core).abs() <= 1e-12 * core, "{after} vs {core}");
+    assert!(
+        (after - before).abs() > 1e-3 * before,
+        "the verdict must move with the airframe: {before} → {after}"
+    );
+
+    // The 3-D view is rebuilt on the imported model: 3 airframe nodes instead of the paper's 11.
+    let vertices = h.state().mode_viewer.report().vertices;
+    assert!(
+        vertices > 0 && vertices != paper_vertices,
+        "scene {paper_vertices} → {vertices} vertices"
+    );
+
+    h.get_by_label("Undo").click();
+    h.run_steps(3);
+    assert_eq!(
+        h.state().session.spec,
+        paper,
+        "undo restores the paper's airframe"
+    );
+    assert!((pilot_a_v(&h) - before).abs() <= 1e-12 * before);
+}
+
+/// A truncated punch file (cut before its last `-CONT-` card) dropped with its print file: the
+/// dialog shows the reader's `file:line: field: reason`, "Apply import" is refused with it, and
+/// the model and the undo history are unchanged.
+#[test]
+fn a_truncated_punch_is_refused_and_the_model_kept() {
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    let depth = h.state().session.history_depth();
+    let cut: String = fixture("stick.pch")
+        .lines()
+        .take(378)
+        .map(|l| format!("{l}\n"))
+        .collect();
+    drop_files(
+        &mut h,
+        &[("stick.f06", fixture("stick.f06")), ("stick.pch", cut)],
+    );
+    let why = "stick.pch:378: mode 14 grid 22 R1 R2 R3: truncated: the file ends before this grid's -CONT- card";
+    assert!(
+        h.query_by_label_contains(why).is_some(),
+        "the reader's error is shown"
+    );
+    type_mapping(&mut h);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    let e = h.state().import.error.clone().unwrap_or_default();
+    assert!(e.contains(why), "{e}");
+    assert!(h.query_by_label_contains("not applied:").is_some());
+    assert_eq!(h.state().session.spec, paper, "the model is kept");
+    assert_eq!(h.state().session.history_depth(), depth);
+}

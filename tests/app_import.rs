@@ -16,10 +16,11 @@ use uam_comfort::analyses::report::report;
 use uam_comfort::analyses::seat_response::coupled_modes;
 use uam_comfort::app::UamComfortApp;
 use uam_comfort::dynamics::assembly::assemble;
-use uam_comfort::import::component::{NodeRequest, Request, from_nastran};
+use uam_comfort::import::component::{NodeRequest, Request, from_nastran, from_uff};
 use uam_comfort::import::nastran::bdf::read_bulk_str;
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
+use uam_comfort::import::uff::read_uff_str;
 
 /// A file dropped on the window: a path and its bytes (the native integration reads the path;
 /// here the bytes are given so that a damaged copy can be dropped under the original name).
@@ -39,8 +40,12 @@ impl egui::DroppedFile for Dropped {
 }
 
 fn fixture(name: &str) -> String {
+    fixture_in("nastran", name)
+}
+
+fn fixture_in(dir: &str, name: &str) -> String {
     std::fs::read_to_string(format!(
-        "{}/tests/fixtures/nastran/{name}",
+        "{}/tests/fixtures/{dir}/{name}",
         env!("CARGO_MANIFEST_DIR")
     ))
     .unwrap()
@@ -82,6 +87,21 @@ fn type_mapping(h: &mut Harness<'static, UamComfortApp>) {
         h.get_by_role_and_label(Role::TextInput, node)
             .type_text(&grid.to_string());
         h.run_steps(1);
+    }
+}
+
+/// The core's request for [`MAPPING`] on the airframe.
+fn request() -> Request {
+    Request {
+        name: "airframe".to_owned(),
+        nodes: MAPPING
+            .iter()
+            .map(|(n, id)| NodeRequest {
+                name: (*n).to_owned(),
+                id: *id,
+            })
+            .collect(),
+        mass: None,
     }
 }
 
@@ -137,17 +157,7 @@ fn dropped_nastran_files_replace_the_airframe_and_undo_restores_it() {
     assert_eq!(h.state().import.error, None);
     assert!(!h.state().import.open, "the dialog closes when applied");
 
-    let req = Request {
-        name: "airframe".to_owned(),
-        nodes: MAPPING
-            .iter()
-            .map(|(n, id)| NodeRequest {
-                name: (*n).to_owned(),
-                id: *id,
-            })
-            .collect(),
-        mass: None,
-    };
+    let req = request();
     let want = from_nastran(
         &read_f06_str("stick.f06", &f06).unwrap(),
         Some(&read_pch_str("stick.pch", &pch).unwrap()),
@@ -231,4 +241,33 @@ fn a_truncated_punch_is_refused_and_the_model_kept() {
     assert!(h.query_by_label_contains("not applied:").is_some());
     assert_eq!(h.state().session.spec, paper, "the model is kept");
     assert_eq!(h.state().session.history_depth(), depth);
+}
+
+/// The universal file of the same stick (pyuff-written, mass from its mass-normalised rigid-body
+/// modes): the dialog names that source, and the applied airframe is exactly `from_uff`'s.
+#[test]
+fn a_dropped_universal_file_replaces_the_airframe() {
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    let unv = fixture_in("uff", "stick.unv");
+    drop_files(&mut h, &[("stick.unv", unv.clone())]);
+    assert!(
+        h.query_by_label_contains("mass-normalised rigid-body modes")
+            .is_some(),
+        "mass source shown"
+    );
+    type_mapping(&mut h);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.error, None);
+    let want = from_uff(&read_uff_str("stick.unv", &unv).unwrap(), &request()).unwrap();
+    let mut spec = paper;
+    let slot = spec
+        .components
+        .iter_mut()
+        .find(|c| c.name == "airframe")
+        .unwrap();
+    *slot = want.entry;
+    assert_eq!(h.state().session.spec, spec);
+    assert_eq!(h.state().session.error, None);
 }

@@ -225,6 +225,24 @@ impl ImportDialog {
     }
 }
 
+/// `text` in glyphs the app's font has: the superscripts of the core's messages spelled out
+/// (`Qᵀ` as `Q^T`, `⁻¹` as `^-1`, an arrow as `->`); any other character outside Latin (a file's
+/// own text echoed in an error) shown as `?`.
+pub fn displayable(text: &str) -> String {
+    text.replace('ᵀ', "^T")
+        .replace("⁻¹", "^-1")
+        .replace('→', "->")
+        .chars()
+        .map(|c| {
+            if (c as u32) < 0x250 || "—–…".contains(c) {
+                c
+            } else {
+                '?'
+            }
+        })
+        .collect()
+}
+
 /// Modal components of the scenario, with their node names.
 fn modal_components(spec: &VehicleSpec) -> Vec<(String, Vec<String>)> {
     spec.components
@@ -265,12 +283,14 @@ fn apply(app: &mut UamComfortApp) {
             }
             let files: Vec<&str> = app.import.files.iter().map(|(n, _)| n.as_str()).collect();
             app.status = format!(
-                "imported '{}' from {} (mass from {}; {} note(s)); Undo restores the previous model",
+                "imported '{}' from {} (mass from {}); Undo restores the previous model",
                 imported.entry.name,
                 files.join(" + "),
                 mass_source(&imported.mass_source),
-                imported.notes.len()
             );
+            for n in &imported.notes {
+                app.status += &displayable(&format!("; note: {n}"));
+            }
             app.import.open = false;
         }
         Err(e) => app.import.error = Some(e),
@@ -279,15 +299,18 @@ fn apply(app: &mut UamComfortApp) {
 
 fn contents_ui(ui: &mut egui::Ui, d: &ImportDialog) {
     for (name, c) in &d.files {
-        ui.label(format!("{name}: {}", format_of(c).name()));
+        ui.label(displayable(&format!("{name}: {}", format_of(c).name())));
     }
     for e in &d.read_errors {
-        ui.colored_label(ui.visuals().error_fg_color, format!("not read: {e}"));
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            displayable(&format!("not read: {e}")),
+        );
     }
     match &d.inventory {
         Some(Ok(inv)) => inventory_ui(ui, inv),
         Some(Err(e)) => {
-            ui.colored_label(ui.visuals().error_fg_color, e);
+            ui.colored_label(ui.visuals().error_fg_color, displayable(e));
         }
         None => {}
     }
@@ -323,10 +346,10 @@ fn inventory_ui(ui: &mut egui::Ui, inv: &Inventory) {
         });
     match &inv.mass {
         Some((m, source)) => {
-            ui.label(format!(
+            ui.label(displayable(&format!(
                 "mass {:.6e} kg, CG [{:.4}, {:.4}, {:.4}] m (from {source})",
                 m.mass_kg, m.cg_m[0], m.cg_m[1], m.cg_m[2]
-            ));
+            )));
             let i = m.inertia_kg_m2;
             ui.label(format!(
                 "inertia about the CG, kg m²: Ixx {:.5e}, Iyy {:.5e}, Izz {:.5e}, Ixy {:.4e}, Ixz {:.4e}, Iyz {:.4e}",
@@ -424,7 +447,10 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
             };
             nodes_ui(ui, d, &names);
             if let Some(e) = &d.error {
-                ui.colored_label(ui.visuals().error_fg_color, format!("not applied: {e}"));
+                ui.colored_label(
+                    ui.visuals().error_fg_color,
+                    displayable(&format!("not applied: {e}")),
+                );
             }
             ui.horizontal(|ui| {
                 apply_now = ui.button("Apply import").clicked();

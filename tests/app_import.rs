@@ -213,7 +213,7 @@ fn dropped_nastran_files_replace_the_airframe_and_undo_restores_it() {
 
 /// A truncated punch file (cut before its last `-CONT-` card) dropped with its print file: the
 /// dialog shows the reader's `file:line: field: reason`, "Apply import" is refused with it, and
-/// the model and the undo history are unchanged.
+/// the model and the undo history are unchanged; the intact punch dropped next is applied.
 #[test]
 fn a_truncated_punch_is_refused_and_the_model_kept() {
     let mut h = harness();
@@ -241,6 +241,14 @@ fn a_truncated_punch_is_refused_and_the_model_kept() {
     assert!(h.query_by_label_contains("not applied:").is_some());
     assert_eq!(h.state().session.spec, paper, "the model is kept");
     assert_eq!(h.state().session.history_depth(), depth);
+
+    // The whole punch dropped into the open dialog replaces the refused one; the mapping stays.
+    drop_files(&mut h, &[("stick.pch", fixture("stick.pch"))]);
+    assert!(h.query_by_label_contains(why).is_none(), "the error is gone");
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.error, None);
+    assert_ne!(h.state().session.spec, paper, "now applied");
 }
 
 /// The universal file of the same stick (pyuff-written, mass from its mass-normalised rigid-body

@@ -42,8 +42,8 @@ pub struct ImportDialog {
     pub open: bool,
     /// Files read, by name.
     pub files: Vec<(String, FileContent)>,
-    /// Files that could not be read: `file:line: field: reason`.
-    pub read_errors: Vec<String>,
+    /// Files that could not be read, by format: `file:line: field: reason`.
+    pub read_errors: Vec<(Format, String)>,
     /// What the files hold together (or why they do not combine).
     pub inventory: Option<Result<Inventory, String>>,
     /// Grid IDs present in the files.
@@ -98,7 +98,7 @@ fn format_of(c: &FileContent) -> Format {
 
 impl ImportDialog {
     /// Reads one dropped file into the dialog (a new batch when the dialog was closed; a file
-    /// of a format already present replaces that one).
+    /// of a format already present, read or refused, replaces that one).
     pub fn add_file(&mut self, name: &str, text: &str) {
         if !self.open {
             *self = Self {
@@ -109,17 +109,14 @@ impl ImportDialog {
             };
         }
         self.error = None;
+        let Some(f) = Format::of_name(name) else {
+            return;
+        };
+        self.files.retain(|(_, x)| format_of(x) != f);
+        self.read_errors.retain(|(x, _)| *x != f);
         match read(name, text) {
-            Ok(c) => {
-                let f = format_of(&c);
-                self.files.retain(|(_, x)| format_of(x) != f);
-                self.read_errors.retain(|e| !e.starts_with(name));
-                self.files.push((name.to_owned(), c));
-            }
-            Err(e) => {
-                self.files.retain(|(n, _)| n != name);
-                self.read_errors.push(e);
-            }
+            Ok(c) => self.files.push((name.to_owned(), c)),
+            Err(e) => self.read_errors.push((f, e)),
         }
         let contents: Vec<FileContent> = self.files.iter().map(|(_, c)| c.clone()).collect();
         self.grids = contents.iter().flat_map(grids_of).collect();
@@ -167,7 +164,8 @@ impl ImportDialog {
     /// file).
     pub fn convert(&self, req: &Request) -> Result<Imported, String> {
         if !self.read_errors.is_empty() {
-            return Err(self.read_errors.join("; "));
+            let why: Vec<&str> = self.read_errors.iter().map(|(_, e)| e.as_str()).collect();
+            return Err(why.join("; "));
         }
         let pch = match self.content(Format::Punch) {
             Some(FileContent::Punch(p)) => Some(p.as_ref()),
@@ -301,7 +299,7 @@ fn contents_ui(ui: &mut egui::Ui, d: &ImportDialog) {
     for (name, c) in &d.files {
         ui.label(displayable(&format!("{name}: {}", format_of(c).name())));
     }
-    for e in &d.read_errors {
+    for (_, e) in &d.read_errors {
         ui.colored_label(
             ui.visuals().error_fg_color,
             displayable(&format!("not read: {e}")),

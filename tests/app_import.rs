@@ -244,7 +244,10 @@ fn a_truncated_punch_is_refused_and_the_model_kept() {
 
     // The whole punch dropped into the open dialog replaces the refused one; the mapping stays.
     drop_files(&mut h, &[("stick.pch", fixture("stick.pch"))]);
-    assert!(h.query_by_label_contains(why).is_none(), "the error is gone");
+    assert!(
+        h.query_by_label_contains(why).is_none(),
+        "the error is gone"
+    );
     h.get_by_label("Apply import").click();
     h.run_steps(3);
     assert_eq!(h.state().import.error, None);

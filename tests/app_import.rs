@@ -152,6 +152,11 @@ fn dropped_nastran_files_replace_the_airframe_and_undo_restores_it() {
         "mass source shown"
     );
     type_mapping(&mut h);
+    if let Some(dir) = std::env::var_os("UAM_SAVE_FRAMES")
+        && let Ok(image) = h.render()
+    {
+        let _ = image.save(Path::new(&dir).join("app_import_dialog.png"));
+    }
     h.get_by_label("Apply import").click();
     h.run_steps(3);
     assert_eq!(h.state().import.error, None);

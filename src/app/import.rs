@@ -322,7 +322,8 @@ fn inventory_ui(ui: &mut egui::Ui, inv: &Inventory) {
     ui.label(head);
     egui::ScrollArea::vertical()
         .id_salt("import_modes")
-        .max_height(160.0)
+        .max_height(110.0)
+        .min_scrolled_height(110.0)
         .show(ui, |ui| {
             egui::Grid::new("import_mode_table")
                 .striped(true)
@@ -392,7 +393,8 @@ fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
     ui.label("file grid of each attachment node (empty: not imported):");
     egui::ScrollArea::vertical()
         .id_salt("import_nodes")
-        .max_height(220.0)
+        .max_height(150.0)
+        .min_scrolled_height(150.0)
         .show(ui, |ui| {
             egui::Grid::new("import_node_table").show(ui, |ui| {
                 for n in names {
@@ -443,19 +445,20 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
                     .unwrap_or_default(),
                 _ => modal.first().map(|(_, v)| v.clone()).unwrap_or_default(),
             };
-            nodes_ui(ui, d, &names);
-            if let Some(e) = &d.error {
-                ui.colored_label(
-                    ui.visuals().error_fg_color,
-                    displayable(&format!("not applied: {e}")),
-                );
-            }
+            // The buttons and the refusal above the (scrolling) node list: always in view.
             ui.horizontal(|ui| {
                 apply_now = ui.button("Apply import").clicked();
                 if ui.button("Cancel").clicked() {
                     d.open = false;
                 }
             });
+            if let Some(e) = &d.error {
+                ui.colored_label(
+                    ui.visuals().error_fg_color,
+                    displayable(&format!("not applied: {e}")),
+                );
+            }
+            nodes_ui(ui, d, &names);
         });
     if !open {
         app.import.open = false;

@@ -11,6 +11,7 @@ pub mod calibrate;
 pub mod edit;
 pub mod help;
 pub mod hook;
+pub mod import;
 pub mod panels;
 pub mod platform;
 pub mod png;
@@ -176,6 +177,8 @@ pub struct UamComfortApp {
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
     /// The Calibrate panel.
     pub calibrate: calibrate::Calibrate,
+    /// The import dialog (NASTRAN and universal files).
+    pub import: import::ImportDialog,
 }
 
 impl UamComfortApp {
@@ -233,6 +236,7 @@ impl UamComfortApp {
             plot_rect: None,
             screenshot: Default::default(),
             calibrate: calibrate::Calibrate::default(),
+            import: import::ImportDialog::default(),
         }
     }
 
@@ -335,7 +339,9 @@ impl UamComfortApp {
             self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
             return;
         }
-        if calibrate::is_targets(text) {
+        if import::is_import_file(name) {
+            self.import.add_file(name, text);
+        } else if calibrate::is_targets(text) {
             self.status = self.calibrate.load(name, text);
         } else if name.to_ascii_lowercase().ends_with(".csv") {
             self.open_csv(name, text);
@@ -1234,6 +1240,7 @@ impl eframe::App for UamComfortApp {
             });
         egui::CentralPanel::default().show(ui, |ui| self.central(ui));
         help::window(&ctx);
+        import::window(self, &ctx);
         self.update_viewer();
         // Recompute at once on every change; record an undo step when the interaction ends.
         let now = platform::now_ms;

@@ -106,7 +106,7 @@ fn request() -> Request {
 }
 
 fn pilot_a_v(h: &Harness<'static, UamComfortApp>) -> f64 {
-    let r = h.state().report(1.0).report.expect("a report");
+    let r = h.state().report(1.0).report.expect("a report").value();
     r["conditions"][0]["occupants"][0]["a_v_m_s2"]
         .as_f64()
         .expect("a_v")

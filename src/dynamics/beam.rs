@@ -75,7 +75,7 @@ fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
 }
 
 /// Local `12 × 12` stiffness and consistent mass of a uniform element of length `l`.
-fn element_local(
+pub(crate) fn element_local(
     s: &crate::model::components::SectionSpec,
     l: f64,
 ) -> ([[f64; 12]; 12], [[f64; 12]; 12]) {

@@ -10,6 +10,7 @@
 
 pub mod analyses;
 pub mod dynamics;
+pub mod import;
 pub mod iso2631;
 pub mod model;
 pub mod presets;

@@ -207,7 +207,11 @@ fn fixed_interface_modes(
     let want = selection.max_modes.unwrap_or(ni).min(ni);
     let opts = LanczosOptions {
         // one more than kept: the first dropped frequency and the singularity check
-        n_modes: Some(if guyan { 1 } else { (want + 1).min(ni) }),
+        n_modes: match (guyan, selection.max_modes) {
+            (true, _) => Some(1),
+            (false, Some(_)) => Some((want + 1).min(ni)),
+            (false, None) => None, // all below the cut-off
+        },
         cutoff: selection
             .cutoff_hz
             .map(|f| (2.0 * std::f64::consts::PI * f).powi(2)),

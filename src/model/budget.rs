@@ -24,6 +24,8 @@
 //! | `inputs × outputs × frequencies` of one response | [`MAX_RESPONSE_ENTRIES`] |
 //! | `frequencies × states²` of one response | [`MAX_RESPONSE_WORK`] |
 //! | `nodes × 6 × coordinates` (node recoveries) | [`MAX_RECOVERY_ENTRIES`] |
+//! | imported matrix file (OP4, MatrixMarket, DOF map) | [`MAX_MATRIX_FILE_BYTES`] |
+//! | rows of an imported component matrix / its stored entries | [`MAX_IMPORTED_DOFS`] / [`MAX_IMPORTED_NONZEROS`] |
 //!
 //! An excess is a [`ScenarioError`] naming the field, the size and the limit, e.g.
 //! `components[0].modal.modes: 20000 modes, at most 2000 (10 x the limit)`.
@@ -60,6 +62,14 @@ pub const MAX_RESPONSE_WORK: f64 = 1e10;
 /// Most entries of all node recoveries together (`nodes × 6 × coordinates`, 8 bytes each:
 /// 400 MB); a 20 000-node modal airframe with 2 000 modes would otherwise hold 1.9 GB.
 pub const MAX_RECOVERY_ENTRIES: usize = 50_000_000;
+/// Largest imported matrix or DOF-map file read, bytes (512 MiB: an OP4 ASCII file holds about
+/// 25 bytes per stored entry, so ~20 million entries).
+pub const MAX_MATRIX_FILE_BYTES: u64 = 512 * 1024 * 1024;
+/// Most rows/columns of an imported (sparse) component matrix, before its Craig-Bampton
+/// reduction: the sparse path never allocates `n × n`, but holds `T` (`n × (n_b + n_q)`).
+pub const MAX_IMPORTED_DOFS: usize = 500_000;
+/// Most stored entries of one imported matrix (16 bytes each with its row index: 320 MB).
+pub const MAX_IMPORTED_NONZEROS: usize = 20_000_000;
 
 /// The size of a scenario's model, as counted before assembly.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -6,6 +6,8 @@ mod analyses;
 #[cfg(not(target_arch = "wasm32"))]
 mod dynamics;
 #[cfg(not(target_arch = "wasm32"))]
+mod import_matrices;
+#[cfg(not(target_arch = "wasm32"))]
 mod iso;
 #[cfg(not(target_arch = "wasm32"))]
 mod options;
@@ -59,6 +61,18 @@ enum Command {
     SeatMap(studies::SeatMapArgs),
     /// 1P vibratory loads estimated from the flight condition (blade element, unbalance).
     VibratoryLoads(studies::VibratoryLoadsArgs),
+    /// Import a component from FE files and print its scenario entry.
+    #[command(subcommand)]
+    Import(Import),
+}
+
+/// What `import` reads.
+#[cfg(not(target_arch = "wasm32"))]
+#[derive(Subcommand)]
+enum Import {
+    /// K and M (OP4 ASCII or MatrixMarket) with a DOF map: sparse Craig-Bampton to the boundary
+    /// grids plus fixed-interface modes, printed as a modal component.
+    Matrices(import_matrices::MatricesArgs),
 }
 
 /// An error meant for the user: printed on stderr, exit code 2.
@@ -91,6 +105,7 @@ fn main() -> std::process::ExitCode {
         Command::BladePassage(args) => studies::blade_passage_cmd(&args),
         Command::SeatMap(args) => studies::seat_map_cmd(&args),
         Command::VibratoryLoads(args) => studies::vibratory_loads_cmd(&args),
+        Command::Import(Import::Matrices(args)) => import_matrices::import_matrices(&args),
     };
     match result {
         Ok(text) => {

@@ -1,0 +1,2 @@
+pub mod matrix_component;
+pub mod matrix_files;

@@ -5,7 +5,6 @@
 
 #![allow(clippy::unwrap_used, clippy::needless_range_loop)]
 
-use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::beam::build_beam;
 use uam_comfort::dynamics::craig_bampton::{ModeSelection, craig_bampton};
 use uam_comfort::dynamics::lanczos::{LanczosOptions, lowest_modes};

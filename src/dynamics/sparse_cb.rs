@@ -111,8 +111,10 @@ pub fn sparse_craig_bampton(
             t[(i, nb + q)] = modes.vectors[(r, q)];
         }
     }
-    let stiffness = linalg::symmetrize((t.transpose() * k.mul_dense(t.as_ref())).as_ref());
-    let mass = linalg::symmetrize((t.transpose() * m.mul_dense(t.as_ref())).as_ref());
+    let kt = k.mul_dense(t.as_ref());
+    let mt = m.mul_dense(t.as_ref());
+    let stiffness = linalg::symmetrize((t.transpose() * &kt).as_ref());
+    let mass = linalg::symmetrize((t.transpose() * &mt).as_ref());
     let hz = |l: f64| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI);
     let freqs: Vec<f64> = modes.values.iter().map(|&l| hz(l)).collect();
     let report = ReductionReport {

@@ -166,7 +166,7 @@ fn rigid_vectors(positions: &[[f64; 3]], nb: usize, nr: usize) -> Mat<f64> {
 
 fn is_rigid(k: &Mat<f64>, rigid: &Mat<f64>) -> bool {
     let kr = k * rigid;
-    let norm = |a: &Mat<f64>| a.norm_l2();
+    let norm = |a: &Mat<f64>| a.as_ref().norm_l2();
     norm(&kr) <= RIGID_TOL * norm(k) * norm(rigid)
 }
 

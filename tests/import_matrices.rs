@@ -188,8 +188,9 @@ fn imported_component_keeps_the_mass_properties() {
     // roll inertia about the CG (axis x): m L²/12 = 6.667 kg m² plus nothing else (ρJ is about y)
     assert!((ms.inertia_kg_m2[0][0] - 20.0 * 4.0 / 12.0).abs() < 1e-9);
     assert!((ms.inertia_kg_m2[1][1] - 0.2 * 2.0).abs() < 1e-9);
-    // 12 boundary DOFs + 8 modes − 6 rigid = 14 elastic modes
-    assert_eq!(ms.modes.len(), 14);
+    // 12 boundary DOFs + 8 modes − 6 rigid = 14 elastic modes, less those that do not move
+    // the boundary
+    assert_eq!(ms.modes.len() + c.decoupled_modes, 14);
 }
 
 #[test]
@@ -267,9 +268,14 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
         mm[(q, q)] += if a < 3 { mass_kg } else { inertia };
     }
     let (ld, _) = sym_generalized_eig(kk.as_ref(), mm.as_ref()).unwrap();
-    assert_eq!(ls.len(), ld.len());
-    for i in 6..ld.len() {
-        let e = (ls[i] - ld[i]) / ld[i];
-        assert!(e.abs() < 1e-8, "coupled mode {i}: {} vs dense {}", ls[i], ld[i]);
+    // the scenario leaves out the modes that do not move the boundary (decoupled, also
+    // eigenvalues of the dense model): every scenario eigenvalue is a dense one
+    assert_eq!(ls.len() + c.decoupled_modes, ld.len());
+    for i in 6..ls.len() {
+        let e = ld[6..]
+            .iter()
+            .map(|d| ((ls[i] - d) / d).abs())
+            .fold(f64::INFINITY, f64::min);
+        assert!(e < 1e-8, "coupled mode {i}: {} not among the dense ones ({e:.1e})", ls[i]);
     }
 }

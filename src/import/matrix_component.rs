@@ -11,7 +11,9 @@
 //! modal component's rigid-body coordinates, with the mass, centre of gravity and inertia of
 //! `Rᵀ M_r R` ([`crate::dynamics::fe::mass_properties`]), and the other `n_b + n_q − 6`
 //! eigenvectors its elastic modes. If the matrices are constrained (an FE model with SPCs),
-//! every eigenvector is elastic and the component is `free: false`.
+//! every eigenvector is elastic and the component is `free: false`. A mode that does not move
+//! the boundary (a fixed-interface mode without boundary reaction) is left out: no connection
+//! can excite or observe it, so every nodal response is unchanged.
 //!
 //! Units are those of the matrices: SI (N/m, kg, m) is assumed, as everywhere in this tool.
 
@@ -60,7 +62,14 @@ pub struct MatrixComponent {
     pub reduction: SparseCb,
     /// Free-free (rigid-body modes found).
     pub free: bool,
+    /// Modes of the reduced model left out because they do not move the boundary nodes
+    /// (`‖φ_b‖ ≤ DECOUPLED_TOL ‖φ‖`): fixed-interface modes with no reaction at the boundary,
+    /// which no connection can excite or observe.
+    pub decoupled_modes: usize,
 }
+
+/// Relative boundary motion below which a mode of the reduced model is decoupled.
+pub const DECOUPLED_TOL: f64 = 1e-8;
 
 /// Build the component (see the module notes). Errors name the grid, DOF or field.
 pub fn matrix_component(req: &MatrixComponentRequest<'_>) -> Result<MatrixComponent, String> {
@@ -113,8 +122,18 @@ pub fn matrix_component(req: &MatrixComponentRequest<'_>) -> Result<MatrixCompon
             }
         ));
     }
-    let spec = modal_spec(req, &red, free, &rigid, &positions, &lam, &phi, first_elastic);
+    let nb_rows = rows.len();
+    let kept: Vec<usize> = (first_elastic..lam.len())
+        .filter(|&k| {
+            let b: f64 = (0..nb_rows).map(|i| phi[(i, k)].powi(2)).sum();
+            let all: f64 = (0..phi.nrows()).map(|i| phi[(i, k)].powi(2)).sum();
+            b.sqrt() > DECOUPLED_TOL * all.sqrt()
+        })
+        .collect();
+    let decoupled_modes = lam.len() - first_elastic - kept.len();
+    let spec = modal_spec(req, &red, free, &rigid, &positions, &lam, &phi, &kept);
     Ok(MatrixComponent {
+        decoupled_modes,
         entry: ComponentEntry {
             name: req.name.to_string(),
             model: ComponentSpec::Modal(spec),
@@ -179,7 +198,7 @@ fn modal_spec(
     positions: &[[f64; 3]],
     lam: &[f64],
     phi: &Mat<f64>,
-    first_elastic: usize,
+    kept: &[usize],
 ) -> ModalSpec {
     let r = &red.reduction;
     let (mass_kg, cg_m, inertia_kg_m2) = if free {
@@ -197,8 +216,9 @@ fn modal_spec(
             position_m: positions.get(i).copied().unwrap_or([0.0; 3]),
         })
         .collect();
-    let modes = (first_elastic..lam.len())
-        .map(|k| ElasticModeSpec {
+    let modes = kept
+        .iter()
+        .map(|&k| ElasticModeSpec {
             freq_hz: lam[k].max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
             modal_mass_kg: 1.0,
             damping_ratio: 0.0,

@@ -11,7 +11,8 @@
 //!   followed by its values of consecutive rows. `L` is not relied on (pyNastran 1.4.1 writes the
 //!   column's word count there): a string's values run up to the next integer record.
 //!
-//! A record with `ICOL > NCOL` closes the matrix. Values are read by the field width of the
+//! Columns may come in any order (pyNastran writes sparse columns out of order), each once. A
+//! record with `ICOL > NCOL` closes the matrix. Values are read by the field width of the
 //! header's format (`E23.16`: 23 characters, so `-1.25E+03-1.25E+03` touching fields are split
 //! right) and may have a `D` exponent. Symmetric (`NF = 6`) matrices are stored in full.
 //!
@@ -239,7 +240,7 @@ fn read_op4_matrix(
     let h = op4_header(ctx, start + 1, lines[start])?;
     let mut entries: Vec<(usize, usize, f64)> = Vec::new();
     let mut pos = start + 1;
-    let mut last_col = 0usize;
+    let mut seen = vec![false; h.ncol];
     loop {
         let line_no = pos + 1;
         let Some(line) = lines.get(pos) else {
@@ -257,14 +258,16 @@ fn read_op4_matrix(
             }
             break;
         }
-        if icol < 1 || (icol as usize) <= last_col {
-            return Err(ctx.err(line_no, "ICOL", format!("{icol}: columns must be 1..{} and increasing", h.ncol)));
+        // Columns may come in any order (pyNastran 1.4.1 writes sparse ones out of order), but
+        // each at most once.
+        if icol < 1 || seen[icol as usize - 1] {
+            return Err(ctx.err(line_no, "ICOL", format!("{icol}: columns must be 1..{} and each given once", h.ncol)));
         }
         if irow < 0 || nw < 0 {
             return Err(ctx.err(line_no, "IROW/NW", "negative"));
         }
-        last_col = icol as usize;
-        let col = last_col - 1;
+        let col = icol as usize - 1;
+        seen[col] = true;
         if irow > 0 {
             let (vals, next) = op4_values(ctx, lines, pos, &h)?;
             let nv = vals.len();

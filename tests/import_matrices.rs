@@ -120,7 +120,12 @@ fn imported_matrices_equal_our_beam_element() {
         for i in 0..66 {
             for j in 0..66 {
                 let d = (ours[(row[i], row[j])] - t[(i, j)]).abs() / scale;
-                assert!(d < 1e-12, "{what}[{i},{j}]: {} vs {}", ours[(row[i], row[j])], t[(i, j)]);
+                assert!(
+                    d < 1e-12,
+                    "{what}[{i},{j}]: {} vs {}",
+                    ours[(row[i], row[j])],
+                    t[(i, j)]
+                );
             }
         }
     }
@@ -149,7 +154,12 @@ fn lanczos_on_the_imported_free_free_beam_matches_scipy() {
     }
     for i in 6..20 {
         let e = (r.values[i] - reference[i]) / reference[i];
-        assert!(e.abs() < 1e-10, "λ{i}: {} vs scipy {}", r.values[i], reference[i]);
+        assert!(
+            e.abs() < 1e-10,
+            "λ{i}: {} vs scipy {}",
+            r.values[i],
+            reference[i]
+        );
     }
 }
 
@@ -183,7 +193,11 @@ fn imported_component_keeps_the_mass_properties() {
     let ComponentSpec::Modal(ms) = &c.entry.model else {
         panic!("expected a modal component")
     };
-    assert!((ms.mass_kg - 20.0).abs() < 1e-12 * 20.0, "mass {}", ms.mass_kg);
+    assert!(
+        (ms.mass_kg - 20.0).abs() < 1e-12 * 20.0,
+        "mass {}",
+        ms.mass_kg
+    );
     assert!((ms.cg_m[1] - 1.0).abs() < 1e-12 && ms.cg_m[0].abs() < 1e-12);
     // roll inertia about the CG (axis x): m L²/12 = 6.667 kg m² plus nothing else (ρJ is about y)
     assert!((ms.inertia_kg_m2[0][0] - 20.0 * 4.0 / 12.0).abs() < 1e-9);
@@ -208,7 +222,11 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
             position_m: [0.0, 2.0, 0.0],
             dofs: DofSet::All,
             mass_kg,
-            inertia_kg_m2: [[inertia, 0.0, 0.0], [0.0, inertia, 0.0], [0.0, 0.0, inertia]],
+            inertia_kg_m2: [
+                [inertia, 0.0, 0.0],
+                [0.0, inertia, 0.0],
+                [0.0, 0.0, inertia],
+            ],
             carrier: None,
             part: None,
         }],
@@ -276,6 +294,10 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
             .iter()
             .map(|d| ((ls[i] - d) / d).abs())
             .fold(f64::INFINITY, f64::min);
-        assert!(e < 1e-8, "coupled mode {i}: {} not among the dense ones ({e:.1e})", ls[i]);
+        assert!(
+            e < 1e-8,
+            "coupled mode {i}: {} not among the dense ones ({e:.1e})",
+            ls[i]
+        );
     }
 }

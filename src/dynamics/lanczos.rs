@@ -358,7 +358,11 @@ struct Ritz {
 }
 
 /// Ritz pairs of the expanded part of the basis, ascending in λ (θ > 0 only).
-fn ritz_pairs(basis: &Basis, expanded: usize, last_r: &Mat<f64>) -> Result<Vec<Ritz>, LanczosError> {
+fn ritz_pairs(
+    basis: &Basis,
+    expanded: usize,
+    last_r: &Mat<f64>,
+) -> Result<Vec<Ritz>, LanczosError> {
     // symmetric Rayleigh-Ritz matrix from the projection coefficients (upper triangle)
     let h = Mat::from_fn(expanded, expanded, |i, j| {
         if i <= j {
@@ -429,7 +433,11 @@ fn accept(
         // Rayleigh quotient of the Ritz vector (φᵀ M φ = 1 up to round-off)
         let num = phi.col(j).transpose() * kphi.col(j);
         let den = phi.col(j).transpose() * mphi.col(j);
-        let lambda = if den > 0.0 { num / den } else { shift + r.lambda };
+        let lambda = if den > 0.0 {
+            num / den
+        } else {
+            shift + r.lambda
+        };
         let mut rr = 0.0;
         let mut kk = 0.0;
         for i in 0..phi.nrows() {
@@ -438,7 +446,11 @@ fn accept(
             kk += kphi[(i, j)] * kphi[(i, j)];
         }
         values.push(lambda);
-        residuals.push(if kk > 0.0 { (rr / kk).sqrt() } else { rr.sqrt() });
+        residuals.push(if kk > 0.0 {
+            (rr / kk).sqrt()
+        } else {
+            rr.sqrt()
+        });
     }
     PartialEigen {
         values,
@@ -498,7 +510,11 @@ mod tests {
         for (i, &l) in r.values.iter().enumerate() {
             let j = (i + 1) as f64;
             let exact = 2.0 * k / m * (1.0 - (j * std::f64::consts::PI / (n as f64 + 1.0)).cos());
-            assert!(((l - exact) / exact).abs() < 1e-10, "mode {}: {l} vs {exact}", i + 1);
+            assert!(
+                ((l - exact) / exact).abs() < 1e-10,
+                "mode {}: {l} vs {exact}",
+                i + 1
+            );
             assert!(r.residuals[i] < 1e-8, "residual {}", r.residuals[i]);
         }
         // mass-normalised: φᵀ M φ = I to round-off
@@ -506,7 +522,11 @@ mod tests {
         for i in 0..12 {
             for j in 0..12 {
                 let e = if i == j { 1.0 } else { 0.0 };
-                assert!((g[(i, j)] - e).abs() < 1e-10, "ΦᵀMΦ[{i},{j}] = {}", g[(i, j)]);
+                assert!(
+                    (g[(i, j)] - e).abs() < 1e-10,
+                    "ΦᵀMΦ[{i},{j}] = {}",
+                    g[(i, j)]
+                );
             }
         }
         assert!(r.subspace < n, "basis {} should be far below n", r.subspace);
@@ -539,7 +559,10 @@ mod tests {
         let pairs = (0..nm - 1)
             .filter(|&i| ((ld[i + 1] - ld[i]) / ld[i]).abs() < 1e-9)
             .count();
-        assert!(pairs >= 4, "expected degenerate bending pairs, found {pairs}");
+        assert!(
+            pairs >= 4,
+            "expected degenerate bending pairs, found {pairs}"
+        );
         assert!(((r.values[1] - r.values[0]) / r.values[0]).abs() < 1e-9);
     }
 

@@ -33,7 +33,7 @@ pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
 pub mod signals;
-pub mod sparse_cb;
 pub mod sparse;
+pub mod sparse_cb;
 pub mod state_space;
 pub mod synthetic;

@@ -309,9 +309,9 @@ impl SparseCholesky {
         let fa = a.to_faer()?;
         match fa.sp_cholesky(Side::Lower) {
             Ok(llt) => Ok(Self { llt, n: a.nrows }),
-            Err(LltError::Numeric(faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot {
-                index,
-            })) => Err(SparseError::NotPositiveDefinite {
+            Err(LltError::Numeric(
+                faer::linalg::cholesky::llt::factor::LltError::NonPositivePivot { index },
+            )) => Err(SparseError::NotPositiveDefinite {
                 index: original_index(&fa, index),
             }),
             Err(LltError::Generic(e)) => Err(SparseError::Factorisation(format!("{e:?}"))),
@@ -356,7 +356,14 @@ mod tests {
         let a = SparseMatrix::from_triplets(
             3,
             3,
-            &[(0, 0, 2.0), (2, 0, 1.0), (0, 0, 1.0), (1, 1, 4.0), (0, 2, 1.0), (2, 2, 5.0)],
+            &[
+                (0, 0, 2.0),
+                (2, 0, 1.0),
+                (0, 0, 1.0),
+                (1, 1, 4.0),
+                (0, 2, 1.0),
+                (2, 2, 5.0),
+            ],
         )
         .unwrap();
         assert_eq!(a.nnz(), 5);
@@ -400,7 +407,14 @@ mod tests {
         let bad = SparseMatrix::from_triplets(
             n,
             n,
-            &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0), (3, 3, -1.0), (4, 4, 1.0), (5, 5, 1.0)],
+            &[
+                (0, 0, 1.0),
+                (1, 1, 1.0),
+                (2, 2, 1.0),
+                (3, 3, -1.0),
+                (4, 4, 1.0),
+                (5, 5, 1.0),
+            ],
         )
         .unwrap();
         assert_eq!(

@@ -224,7 +224,11 @@ fn fixed_interface_modes(
     }
     let mut modes = lowest_modes_factored(kii, mii, factor, &opts).map_err(modes_err)?;
     check_not_singular(component, kii, mii, &modes, interior)?;
-    let keep = if guyan { 0 } else { want.min(modes.values.len()) };
+    let keep = if guyan {
+        0
+    } else {
+        want.min(modes.values.len())
+    };
     if modes.values.len() > keep {
         modes.next_above = Some(modes.values[keep]);
         modes.values.truncate(keep);
@@ -300,7 +304,10 @@ mod tests {
         // distinct fixed-interface frequencies, so each mode is defined up to its sign
         for q in 0..15 {
             let (a, b) = (d.fixed_interface_hz[q], r.fixed_interface_hz[q]);
-            assert!(((a - b) / a).abs() < 1e-9, "fixed-interface mode {q}: {a} vs {b}");
+            assert!(
+                ((a - b) / a).abs() < 1e-9,
+                "fixed-interface mode {q}: {a} vs {b}"
+            );
             if q > 0 {
                 assert!(d.fixed_interface_hz[q] / d.fixed_interface_hz[q - 1] > 1.0 + 1e-6);
             }
@@ -329,10 +336,8 @@ mod tests {
                 }
             }
         }
-        let (ls, _) =
-            linalg::sym_generalized_eig(r.stiffness.as_ref(), r.mass.as_ref()).unwrap();
-        let (ld, _) =
-            linalg::sym_generalized_eig(d.stiffness.as_ref(), d.mass.as_ref()).unwrap();
+        let (ls, _) = linalg::sym_generalized_eig(r.stiffness.as_ref(), r.mass.as_ref()).unwrap();
+        let (ld, _) = linalg::sym_generalized_eig(d.stiffness.as_ref(), d.mass.as_ref()).unwrap();
         // six rigid-body modes (λ ≈ 0 to round-off), then the elastic ones to 1e-9
         for i in 6..nr {
             assert!(((ls[i] - ld[i]) / ld[i]).abs() < 1e-9, "reduced mode {i}");
@@ -347,11 +352,17 @@ mod tests {
         let k = SparseMatrix::from_triplets(
             3,
             3,
-            &[(0, 0, 1.0), (0, 1, -1.0), (1, 0, -1.0), (1, 1, 1.0), (2, 2, 1.0)],
+            &[
+                (0, 0, 1.0),
+                (0, 1, -1.0),
+                (1, 0, -1.0),
+                (1, 1, 1.0),
+                (2, 2, 1.0),
+            ],
         )
         .unwrap();
-        let m = SparseMatrix::from_triplets(3, 3, &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0)])
-            .unwrap();
+        let m =
+            SparseMatrix::from_triplets(3, 3, &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0)]).unwrap();
         let sel = ModeSelection {
             max_modes: Some(1),
             cutoff_hz: None,

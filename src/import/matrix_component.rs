@@ -78,8 +78,8 @@ pub fn matrix_component(req: &MatrixComponentRequest<'_>) -> Result<MatrixCompon
         max_modes: Some(req.modes),
         cutoff_hz: None,
     };
-    let red = sparse_craig_bampton(req.name, req.mass, req.stiffness, &rows, &sel).map_err(|e| {
-        match &e {
+    let red = sparse_craig_bampton(req.name, req.mass, req.stiffness, &rows, &sel).map_err(
+        |e| match &e {
             crate::dynamics::sparse_cb::SparseCbError::SingularInterior { dof, .. } => {
                 let at = req
                     .dofs
@@ -89,8 +89,8 @@ pub fn matrix_component(req: &MatrixComponentRequest<'_>) -> Result<MatrixCompon
                 format!("{e}{at}")
             }
             _ => e.to_string(),
-        }
-    })?;
+        },
+    )?;
     let positions: Vec<[f64; 3]> = req
         .boundary
         .iter()

@@ -77,7 +77,12 @@ struct Ctx<'a> {
     file: &'a str,
 }
 impl Ctx<'_> {
-    fn err(&self, line: usize, field: impl Into<String>, reason: impl Into<String>) -> MatrixFileError {
+    fn err(
+        &self,
+        line: usize,
+        field: impl Into<String>,
+        reason: impl Into<String>,
+    ) -> MatrixFileError {
         MatrixFileError {
             file: self.file.to_string(),
             line,
@@ -92,16 +97,18 @@ fn check_size(ctx: &Ctx<'_>, text: &str) -> Result<(), MatrixFileError> {
         return Err(ctx.err(
             0,
             "file",
-            format!(
-                "{} bytes, at most {MAX_MATRIX_FILE_BYTES}",
-                text.len()
-            ),
+            format!("{} bytes, at most {MAX_MATRIX_FILE_BYTES}", text.len()),
         ));
     }
     Ok(())
 }
 
-fn check_dims(ctx: &Ctx<'_>, line: usize, nrows: usize, ncols: usize) -> Result<(), MatrixFileError> {
+fn check_dims(
+    ctx: &Ctx<'_>,
+    line: usize,
+    nrows: usize,
+    ncols: usize,
+) -> Result<(), MatrixFileError> {
     for (what, n) in [("rows", nrows), ("columns", ncols)] {
         if n > MAX_IMPORTED_DOFS {
             return Err(ctx.err(
@@ -116,9 +123,16 @@ fn check_dims(ctx: &Ctx<'_>, line: usize, nrows: usize, ncols: usize) -> Result<
 
 fn parse_float(ctx: &Ctx<'_>, line: usize, field: &str, s: &str) -> Result<f64, MatrixFileError> {
     let t = s.trim().replace(['D', 'd'], "E");
-    let v: f64 = t
-        .parse()
-        .map_err(|_| ctx.err(line, field, format!("'{}' is not a number", crate::model::message::sanitize(s.trim()))))?;
+    let v: f64 = t.parse().map_err(|_| {
+        ctx.err(
+            line,
+            field,
+            format!(
+                "'{}' is not a number",
+                crate::model::message::sanitize(s.trim())
+            ),
+        )
+    })?;
     if !v.is_finite() {
         return Err(ctx.err(line, field, format!("{v} is not finite")));
     }
@@ -130,7 +144,10 @@ fn parse_int(ctx: &Ctx<'_>, line: usize, field: &str, s: &str) -> Result<i64, Ma
         ctx.err(
             line,
             field,
-            format!("'{}' is not an integer", crate::model::message::sanitize(s.trim())),
+            format!(
+                "'{}' is not an integer",
+                crate::model::message::sanitize(s.trim())
+            ),
         )
     })
 }
@@ -183,7 +200,11 @@ fn op4_header(ctx: &Ctx<'_>, line_no: usize, line: &str) -> Result<Op4Header, Ma
         1 => 1,
         2 => 2,
         3 | 4 => {
-            return Err(ctx.err(line_no, "NTYPE", format!("{ntype} is complex; only real matrices (1, 2) are read")));
+            return Err(ctx.err(
+                line_no,
+                "NTYPE",
+                format!("{ntype} is complex; only real matrices (1, 2) are read"),
+            ));
         }
         _ => return Err(ctx.err(line_no, "NTYPE", format!("{ntype} is not 1-4"))),
     };
@@ -211,8 +232,22 @@ fn op4_header(ctx: &Ctx<'_>, line_no: usize, line: &str) -> Result<Op4Header, Ma
 
 /// `1P,3E23.16` → (3, 23).
 fn op4_format(ctx: &Ctx<'_>, line_no: usize, fmt: &str) -> Result<(usize, usize), MatrixFileError> {
-    let spec = fmt.rsplit(',').next().unwrap_or("").trim().to_ascii_uppercase();
-    let bad = || ctx.err(line_no, "format", format!("'{}' is not a Fortran nEw.d format", crate::model::message::sanitize(fmt)));
+    let spec = fmt
+        .rsplit(',')
+        .next()
+        .unwrap_or("")
+        .trim()
+        .to_ascii_uppercase();
+    let bad = || {
+        ctx.err(
+            line_no,
+            "format",
+            format!(
+                "'{}' is not a Fortran nEw.d format",
+                crate::model::message::sanitize(fmt)
+            ),
+        )
+    };
     let (n, rest) = spec.split_once(['E', 'D']).ok_or_else(bad)?;
     let w = rest.split('.').next().ok_or_else(bad)?;
     let n: usize = n.parse().map_err(|_| bad())?;
@@ -244,11 +279,21 @@ fn read_op4_matrix(
     loop {
         let line_no = pos + 1;
         let Some(line) = lines.get(pos) else {
-            return Err(ctx.err(line_no, "ICOL IROW NW", format!("file ends inside matrix '{}' (no closing record)", h.name)));
+            return Err(ctx.err(
+                line_no,
+                "ICOL IROW NW",
+                format!("file ends inside matrix '{}' (no closing record)", h.name),
+            ));
         };
         let rec = integer_record(line)
             .filter(|r| r.len() == 3)
-            .ok_or_else(|| ctx.err(line_no, "ICOL IROW NW", "expected a column record of three integers"))?;
+            .ok_or_else(|| {
+                ctx.err(
+                    line_no,
+                    "ICOL IROW NW",
+                    "expected a column record of three integers",
+                )
+            })?;
         let (icol, irow, nw) = (rec[0], rec[1], rec[2]);
         pos += 1;
         if icol > h.ncol as i64 {
@@ -261,7 +306,11 @@ fn read_op4_matrix(
         // Columns may come in any order (pyNastran 1.4.1 writes sparse ones out of order), but
         // each at most once.
         if icol < 1 || seen[icol as usize - 1] {
-            return Err(ctx.err(line_no, "ICOL", format!("{icol}: columns must be 1..{} and each given once", h.ncol)));
+            return Err(ctx.err(
+                line_no,
+                "ICOL",
+                format!("{icol}: columns must be 1..{} and each given once", h.ncol),
+            ));
         }
         if irow < 0 || nw < 0 {
             return Err(ctx.err(line_no, "IROW/NW", "negative"));
@@ -272,7 +321,11 @@ fn read_op4_matrix(
             let (vals, next) = op4_values(ctx, lines, pos, &h)?;
             let nv = vals.len();
             if nv as i64 != nw && (nv * h.words_per_value) as i64 != nw {
-                return Err(ctx.err(line_no, "NW", format!("{nw} words declared, {nv} values follow")));
+                return Err(ctx.err(
+                    line_no,
+                    "NW",
+                    format!("{nw} words declared, {nv} values follow"),
+                ));
             }
             push_run(ctx, line_no, &h, &mut entries, irow as usize, col, &vals)?;
             pos = next;
@@ -310,15 +363,23 @@ fn op4_sparse_column(
             ([_, irow], true) => *irow,
             ([_, _, _], _) => break, // next column record
             _ => {
-                return Err(ctx.err(line_no, "IS", format!(
-                    "a {} string header has {} integer(s)",
-                    if h.bigmat { "BIGMAT" } else { "sparse" },
-                    if h.bigmat { 2 } else { 1 }
-                )));
+                return Err(ctx.err(
+                    line_no,
+                    "IS",
+                    format!(
+                        "a {} string header has {} integer(s)",
+                        if h.bigmat { "BIGMAT" } else { "sparse" },
+                        if h.bigmat { 2 } else { 1 }
+                    ),
+                ));
             }
         };
         if irow < 1 {
-            return Err(ctx.err(line_no, "IROW", format!("{irow} (from the string header) must be ≥ 1")));
+            return Err(ctx.err(
+                line_no,
+                "IROW",
+                format!("{irow} (from the string header) must be ≥ 1"),
+            ));
         }
         let (vals, next) = op4_values(ctx, lines, pos + 1, h)?;
         push_run(ctx, line_no, h, entries, irow as usize, col, &vals)?;
@@ -348,7 +409,14 @@ fn op4_values(
             vals.push(parse_float(ctx, pos + 1, &format!("value {}", k + 1), &s)?);
         }
         if chars.len() > h.width * h.per_line {
-            return Err(ctx.err(pos + 1, "values", format!("line longer than {} fields of {} characters", h.per_line, h.width)));
+            return Err(ctx.err(
+                pos + 1,
+                "values",
+                format!(
+                    "line longer than {} fields of {} characters",
+                    h.per_line, h.width
+                ),
+            ));
         }
         pos += 1;
     }
@@ -365,14 +433,22 @@ fn push_run(
     vals: &[f64],
 ) -> Result<(), MatrixFileError> {
     if irow + vals.len() > h.nrow + 1 {
-        return Err(ctx.err(line_no, "IROW", format!(
-            "rows {irow}..{} exceed NROW = {}",
-            irow + vals.len() - 1,
-            h.nrow
-        )));
+        return Err(ctx.err(
+            line_no,
+            "IROW",
+            format!(
+                "rows {irow}..{} exceed NROW = {}",
+                irow + vals.len() - 1,
+                h.nrow
+            ),
+        ));
     }
     if entries.len() + vals.len() > MAX_IMPORTED_NONZEROS {
-        return Err(ctx.err(line_no, "values", format!("more than {MAX_IMPORTED_NONZEROS} stored entries")));
+        return Err(ctx.err(
+            line_no,
+            "values",
+            format!("more than {MAX_IMPORTED_NONZEROS} stored entries"),
+        ));
     }
     for (r, &v) in vals.iter().enumerate() {
         if v != 0.0 {
@@ -389,30 +465,70 @@ pub fn read_matrix_market(file: &str, text: &str) -> Result<NamedMatrix, MatrixF
     let ctx = Ctx { file };
     check_size(&ctx, text)?;
     let mut lines = text.lines().enumerate();
-    let (_, banner) = lines.next().ok_or_else(|| ctx.err(1, "banner", "empty file"))?;
-    let words: Vec<String> = banner.split_whitespace().map(str::to_ascii_lowercase).collect();
+    let (_, banner) = lines
+        .next()
+        .ok_or_else(|| ctx.err(1, "banner", "empty file"))?;
+    let words: Vec<String> = banner
+        .split_whitespace()
+        .map(str::to_ascii_lowercase)
+        .collect();
     if words.len() != 5 || words[0] != "%%matrixmarket" || words[1] != "matrix" {
-        return Err(ctx.err(1, "banner", "expected '%%MatrixMarket matrix <format> <field> <symmetry>'"));
+        return Err(ctx.err(
+            1,
+            "banner",
+            "expected '%%MatrixMarket matrix <format> <field> <symmetry>'",
+        ));
     }
     let coordinate = match words[2].as_str() {
         "coordinate" => true,
         "array" => false,
-        f => return Err(ctx.err(1, "format", format!("'{}' is not coordinate or array", crate::model::message::sanitize(f)))),
+        f => {
+            return Err(ctx.err(
+                1,
+                "format",
+                format!(
+                    "'{}' is not coordinate or array",
+                    crate::model::message::sanitize(f)
+                ),
+            ));
+        }
     };
     if !matches!(words[3].as_str(), "real" | "integer" | "double") {
-        return Err(ctx.err(1, "field", format!("'{}': only real or integer values are read", crate::model::message::sanitize(&words[3]))));
+        return Err(ctx.err(
+            1,
+            "field",
+            format!(
+                "'{}': only real or integer values are read",
+                crate::model::message::sanitize(&words[3])
+            ),
+        ));
     }
     let symmetric = match words[4].as_str() {
         "general" => false,
         "symmetric" => true,
-        s => return Err(ctx.err(1, "symmetry", format!("'{}': only general or symmetric are read", crate::model::message::sanitize(s)))),
+        s => {
+            return Err(ctx.err(
+                1,
+                "symmetry",
+                format!(
+                    "'{}': only general or symmetric are read",
+                    crate::model::message::sanitize(s)
+                ),
+            ));
+        }
     };
     let mut data = lines.filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('%'));
-    let (size_no, size_line) = data.next().ok_or_else(|| ctx.err(0, "size line", "missing"))?;
+    let (size_no, size_line) = data
+        .next()
+        .ok_or_else(|| ctx.err(0, "size line", "missing"))?;
     let size: Vec<&str> = size_line.split_whitespace().collect();
     let want = if coordinate { 3 } else { 2 };
     if size.len() != want {
-        return Err(ctx.err(size_no + 1, "size line", format!("expected {want} integers")));
+        return Err(ctx.err(
+            size_no + 1,
+            "size line",
+            format!("expected {want} integers"),
+        ));
     }
     let dim = |k: usize, f: &str| -> Result<usize, MatrixFileError> {
         let v = parse_int(&ctx, size_no + 1, f, size[k])?;
@@ -421,18 +537,27 @@ pub fn read_matrix_market(file: &str, text: &str) -> Result<NamedMatrix, MatrixF
     let (nrows, ncols) = (dim(0, "rows")?, dim(1, "columns")?);
     check_dims(&ctx, size_no + 1, nrows, ncols)?;
     if symmetric && nrows != ncols {
-        return Err(ctx.err(size_no + 1, "size line", "a symmetric matrix must be square"));
+        return Err(ctx.err(
+            size_no + 1,
+            "size line",
+            "a symmetric matrix must be square",
+        ));
     }
     let entries = if coordinate {
         let nnz = dim(2, "entries")?;
         if nnz > MAX_IMPORTED_NONZEROS {
-            return Err(ctx.err(size_no + 1, "entries", format!("{nnz}, at most {MAX_IMPORTED_NONZEROS}")));
+            return Err(ctx.err(
+                size_no + 1,
+                "entries",
+                format!("{nnz}, at most {MAX_IMPORTED_NONZEROS}"),
+            ));
         }
         mm_coordinate(&ctx, &mut data, nrows, ncols, nnz, symmetric)?
     } else {
         mm_array(&ctx, &mut data, nrows, ncols, symmetric)?
     };
-    let matrix = SparseMatrix::from_triplets(nrows, ncols, &entries).map_err(|e| ctx.err(0, "matrix", e.to_string()))?;
+    let matrix = SparseMatrix::from_triplets(nrows, ncols, &entries)
+        .map_err(|e| ctx.err(0, "matrix", e.to_string()))?;
     let name = std::path::Path::new(file)
         .file_stem()
         .map(|s| crate::model::message::sanitize(&s.to_string_lossy()))
@@ -454,7 +579,9 @@ fn mm_coordinate<'a>(
 ) -> Result<Vec<(usize, usize, f64)>, MatrixFileError> {
     let mut entries = Vec::with_capacity(nnz.min(1 << 20) * if symmetric { 2 } else { 1 });
     for k in 0..nnz {
-        let (no, line) = data.next().ok_or_else(|| ctx.err(0, "entries", format!("{nnz} declared, {k} found")))?;
+        let (no, line) = data
+            .next()
+            .ok_or_else(|| ctx.err(0, "entries", format!("{nnz} declared, {k} found")))?;
         let f: Vec<&str> = line.split_whitespace().collect();
         if f.len() != 3 {
             return Err(ctx.err(no + 1, "entry", "expected 'row column value'"));
@@ -462,7 +589,11 @@ fn mm_coordinate<'a>(
         let i = parse_int(ctx, no + 1, "row", f[0])?;
         let j = parse_int(ctx, no + 1, "column", f[1])?;
         if i < 1 || i as usize > nrows || j < 1 || j as usize > ncols {
-            return Err(ctx.err(no + 1, "row/column", format!("({i}, {j}) outside 1..{nrows} x 1..{ncols}")));
+            return Err(ctx.err(
+                no + 1,
+                "row/column",
+                format!("({i}, {j}) outside 1..{nrows} x 1..{ncols}"),
+            ));
         }
         let v = parse_float(ctx, no + 1, "value", f[2])?;
         let (i, j) = (i as usize - 1, j as usize - 1);
@@ -488,12 +619,22 @@ fn mm_array<'a>(
     symmetric: bool,
 ) -> Result<Vec<(usize, usize, f64)>, MatrixFileError> {
     if nrows.saturating_mul(ncols) > MAX_IMPORTED_NONZEROS {
-        return Err(ctx.err(0, "size line", format!("a dense {nrows} x {ncols} array exceeds {MAX_IMPORTED_NONZEROS} entries")));
+        return Err(ctx.err(
+            0,
+            "size line",
+            format!("a dense {nrows} x {ncols} array exceeds {MAX_IMPORTED_NONZEROS} entries"),
+        ));
     }
     let mut entries = Vec::new();
     for j in 0..ncols {
         for i in (if symmetric { j } else { 0 })..nrows {
-            let (no, line) = data.next().ok_or_else(|| ctx.err(0, "values", format!("file ends before entry ({}, {})", i + 1, j + 1)))?;
+            let (no, line) = data.next().ok_or_else(|| {
+                ctx.err(
+                    0,
+                    "values",
+                    format!("file ends before entry ({}, {})", i + 1, j + 1),
+                )
+            })?;
             let v = parse_float(ctx, no + 1, "value", line)?;
             if v != 0.0 {
                 entries.push((i, j, v));
@@ -533,17 +674,29 @@ pub fn read_dof_map(file: &str, text: &str) -> Result<Vec<GridDof>, MatrixFileEr
             return Err(ctx.err(line_no, "grid", format!("{grid} must be a positive id")));
         }
         if !(1..=6).contains(&comp) {
-            return Err(ctx.err(line_no, "component", format!("{comp} must be 1-6 (T1 T2 T3 R1 R2 R3)")));
+            return Err(ctx.err(
+                line_no,
+                "component",
+                format!("{comp} must be 1-6 (T1 T2 T3 R1 R2 R3)"),
+            ));
         }
         let d = GridDof {
             grid: grid as u64,
             component: comp as u8,
         };
         if let Some(first) = seen.insert(d, line_no) {
-            return Err(ctx.err(line_no, "grid,component", format!("grid {grid} component {comp} already given on line {first}")));
+            return Err(ctx.err(
+                line_no,
+                "grid,component",
+                format!("grid {grid} component {comp} already given on line {first}"),
+            ));
         }
         if out.len() >= MAX_IMPORTED_DOFS {
-            return Err(ctx.err(line_no, "line", format!("more than {MAX_IMPORTED_DOFS} DOFs")));
+            return Err(ctx.err(
+                line_no,
+                "line",
+                format!("more than {MAX_IMPORTED_DOFS} DOFs"),
+            ));
         }
         out.push(d);
     }
@@ -587,7 +740,11 @@ pub fn read_grid_positions(
             return Err(ctx.err(line_no, "grid", format!("grid {grid} given twice")));
         }
         if out.len() > MAX_IMPORTED_DOFS {
-            return Err(ctx.err(line_no, "line", format!("more than {MAX_IMPORTED_DOFS} grids")));
+            return Err(ctx.err(
+                line_no,
+                "line",
+                format!("more than {MAX_IMPORTED_DOFS} grids"),
+            ));
         }
     }
     Ok(out)
@@ -605,20 +762,32 @@ pub fn check_matrix(
 ) -> Result<(), MatrixFileError> {
     let ctx = Ctx { file };
     if m.nrows() != m.ncols() {
-        return Err(ctx.err(1, what, format!("{} x {} is not square", m.nrows(), m.ncols())));
+        return Err(ctx.err(
+            1,
+            what,
+            format!("{} x {} is not square", m.nrows(), m.ncols()),
+        ));
     }
     if m.nrows() != dofs.len() {
-        return Err(ctx.err(1, what, format!(
-            "{} rows, but the DOF map {} has {} lines",
-            m.nrows(),
-            dof_file,
-            dofs.len()
-        )));
+        return Err(ctx.err(
+            1,
+            what,
+            format!(
+                "{} rows, but the DOF map {} has {} lines",
+                m.nrows(),
+                dof_file,
+                dofs.len()
+            ),
+        ));
     }
     if let Some((i, j, rel)) = m.asymmetry()
         && rel > SYMMETRY_TOL
     {
-        let name = |r: usize| dofs.get(r).map_or(String::new(), |d| format!(" (grid {} component {})", d.grid, d.component));
+        let name = |r: usize| {
+            dofs.get(r).map_or(String::new(), |d| {
+                format!(" (grid {} component {})", d.grid, d.component)
+            })
+        };
         return Err(ctx.err(0, format!("{what}[{},{}]", i + 1, j + 1), format!(
             "not symmetric: |a_ij - a_ji| = {rel:.2e} of max|a| (tolerance {SYMMETRY_TOL:.0e}); row {}{} column {}{}",
             i + 1,
@@ -717,7 +886,10 @@ mod tests {
         let upper = "%%MatrixMarket matrix coordinate real symmetric\n3 3 1\n1 2 2.0\n";
         assert!(read_matrix_market("k.mtx", upper).is_err());
         let pattern = "%%MatrixMarket matrix coordinate pattern general\n3 3 1\n1 2\n";
-        assert_eq!(read_matrix_market("k.mtx", pattern).unwrap_err().field, "field");
+        assert_eq!(
+            read_matrix_market("k.mtx", pattern).unwrap_err().field,
+            "field"
+        );
     }
 
     #[test]
@@ -725,14 +897,28 @@ mod tests {
         let text = "grid,component\n# comment\n101,1\n101,2\n\n102,6\n";
         let d = read_dof_map("map.csv", text).unwrap();
         assert_eq!(d.len(), 3);
-        assert_eq!(d[2], GridDof { grid: 102, component: 6 });
+        assert_eq!(
+            d[2],
+            GridDof {
+                grid: 102,
+                component: 6
+            }
+        );
         let e = read_dof_map("map.csv", "101,7\n").unwrap_err();
         assert_eq!((e.line, e.field.as_str()), (1, "component"));
         let e = read_dof_map("map.csv", "101,1\n101,1\n").unwrap_err();
         assert_eq!(e.line, 2);
-        let k = SparseMatrix::from_triplets(3, 3, &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0), (0, 2, 0.5)]).unwrap();
+        let k = SparseMatrix::from_triplets(
+            3,
+            3,
+            &[(0, 0, 1.0), (1, 1, 1.0), (2, 2, 1.0), (0, 2, 0.5)],
+        )
+        .unwrap();
         let e = check_matrix("k.mtx", "K", &k, &d, "map.csv").unwrap_err();
-        assert!(e.reason.contains("not symmetric") && e.field == "K[1,3]", "{e}");
+        assert!(
+            e.reason.contains("not symmetric") && e.field == "K[1,3]",
+            "{e}"
+        );
         let e = check_matrix("k.mtx", "K", &k, &d[..2], "map.csv").unwrap_err();
         assert!(e.reason.contains("DOF map"), "{e}");
     }

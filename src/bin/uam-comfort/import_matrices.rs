@@ -93,7 +93,9 @@ fn parse_boundary(items: &[String]) -> Result<Vec<(String, u64)>, UserError> {
             .split_once('=')
             .ok_or_else(|| UserError(format!("--boundary '{item}': expected NAME=GRID")))?;
         let grid: u64 = grid.trim().parse().map_err(|_| {
-            UserError(format!("--boundary '{item}': grid '{grid}' is not a positive integer"))
+            UserError(format!(
+                "--boundary '{item}': grid '{grid}' is not a positive integer"
+            ))
         })?;
         let name = name.trim();
         if name.is_empty() || name.contains('/') {

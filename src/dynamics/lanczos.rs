@@ -120,7 +120,7 @@ pub enum LanczosError {
 /// Deterministic pseudo-random numbers in (−1, 1) (SplitMix64; only a starting block).
 struct Rng(u64);
 impl Rng {
-    fn next(&mut self) -> f64 {
+    fn uniform(&mut self) -> f64 {
         self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
         let mut z = self.0;
         z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
@@ -191,7 +191,7 @@ impl Basis {
                 }
                 // deflation: continue the basis with a fresh direction
                 random = true;
-                let mut fresh = Mat::from_fn(n, 1, |_, _| rng.next());
+                let mut fresh = Mat::from_fn(n, 1, |_, _| rng.uniform());
                 self.project_out(&mut fresh);
                 for i in 0..n {
                     w[(i, c)] = fresh[(i, 0)];
@@ -265,7 +265,7 @@ pub fn lowest_modes_factored(
         h: Mat::zeros(cap + p, cap + p),
         cols: 0,
     };
-    let start = Mat::from_fn(n, p, |_, _| rng.next());
+    let start = Mat::from_fn(n, p, |_, _| rng.uniform());
     basis.append(m, start, &mut rng);
     let mut expanded = 0; // columns whose Op image is in the basis
     let mut solves = 0;
@@ -463,7 +463,7 @@ fn accept(
 }
 
 #[cfg(test)]
-#[allow(clippy::unwrap_used)]
+#[allow(clippy::unwrap_used, clippy::needless_range_loop)]
 mod tests {
     use super::*;
     use crate::dynamics::lattice::LatticeSpec;

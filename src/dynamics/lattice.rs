@@ -80,13 +80,13 @@ impl LatticeSpec {
                     for (axis, b) in ends.iter().enumerate() {
                         if let Some(b) = *b {
                             let dofs = element_dofs(axis, a, b);
-                            for r in 0..12 {
-                                for c in 0..12 {
-                                    if ke[r][c] != 0.0 {
-                                        kt.push((dofs[r], dofs[c], ke[r][c]));
+                            for (r, (kr, mr)) in ke.iter().zip(me.iter()).enumerate() {
+                                for (c, (&kv, &mv)) in kr.iter().zip(mr.iter()).enumerate() {
+                                    if kv != 0.0 {
+                                        kt.push((dofs[r], dofs[c], kv));
                                     }
-                                    if me[r][c] != 0.0 {
-                                        mt.push((dofs[r], dofs[c], me[r][c]));
+                                    if mv != 0.0 {
+                                        mt.push((dofs[r], dofs[c], mv));
                                     }
                                 }
                             }
@@ -111,9 +111,9 @@ fn element_dofs(axis: usize, a: usize, b: usize) -> [usize; 12] {
     let perm = [axis, (axis + 1) % 3, (axis + 2) % 3];
     let mut d = [0usize; 12];
     for (end, node) in [a, b].into_iter().enumerate() {
-        for l in 0..3 {
-            d[6 * end + l] = 6 * node + perm[l];
-            d[6 * end + 3 + l] = 6 * node + 3 + perm[l];
+        for (l, &g) in perm.iter().enumerate() {
+            d[6 * end + l] = 6 * node + g;
+            d[6 * end + 3 + l] = 6 * node + 3 + g;
         }
     }
     d

@@ -172,10 +172,10 @@ fn rigid_vectors(positions: &[[f64; 3]], nb: usize, nr: usize) -> Mat<f64> {
     let mut r = Mat::<f64>::zeros(nr, 6);
     for (g, x) in positions.iter().enumerate() {
         let t = rigid_transform(*x, [0.0; 3]);
-        for a in 0..6 {
-            for c in 0..6 {
+        for (a, row) in t.iter().enumerate() {
+            for (c, &v) in row.iter().enumerate() {
                 if 6 * g + a < nb {
-                    r[(6 * g + a, c)] = t[a][c];
+                    r[(6 * g + a, c)] = v;
                 }
             }
         }

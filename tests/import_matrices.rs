@@ -209,12 +209,29 @@ fn imported_component_keeps_the_mass_properties() {
 
 #[test]
 fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
-    // Second method: the dense Craig-Bampton of the same matrices with the same boundary and
-    // modes, coupled by hand to a 5 kg mass on a 6-DOF spring at the tip; the scenario path
-    // (sparse reduction → modal component → assembly) must give the same elastic frequencies
-    // to 1e-8 (both are exact changes of coordinates of one reduced model; the dense and
-    // Lanczos fixed-interface modes agree to ~1e-12).
-    let c = imported_beam(8);
+    // Second method: the dense Craig-Bampton of the same matrices (the beam clamped at grid
+    // 101, i.e. K and M with its rows removed, as after NASTRAN SPCs) with the same boundary
+    // (grid 111) and 8 modes, coupled by hand to a 5 kg mass on a 6-DOF spring at the tip; the
+    // scenario path (sparse reduction → modal component → assembly) must give the same
+    // frequencies to 1e-8 (both are exact changes of coordinates of one reduced model; the
+    // dense and Lanczos fixed-interface modes agree to ~1e-12).
+    let free: Vec<usize> = (6..66).collect();
+    let k = op4("beam_k_sparse.op4").submatrix(&free, &free);
+    let m = op4("beam_m_sparse.op4").submatrix(&free, &free);
+    let dofs = read_dof_map("beam_dofs.csv", &text("beam_dofs.csv")).unwrap()[6..].to_vec();
+    let pos = read_grid_positions("beam_grids.csv", &text("beam_grids.csv")).unwrap();
+    let boundary = vec![("tip".to_string(), 111u64)];
+    let c = matrix_component(&MatrixComponentRequest {
+        name: "beam",
+        stiffness: &k,
+        mass: &m,
+        dofs: &dofs,
+        boundary: &boundary,
+        positions_m: &pos,
+        modes: 8,
+    })
+    .unwrap();
+    assert!(!c.free);
     let (mass_kg, inertia, ks) = (5.0, 0.1, [1.0e5, 1.0e5, 1.0e5, 1.0e3, 1.0e3, 1.0e3]);
     let lumped = LumpedSpec {
         nodes: vec![LumpedNodeSpec {
@@ -259,14 +276,13 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
     let sys = &asm.system;
     let (ls, _) = sym_generalized_eig(sys.stiffness.as_ref(), sys.mass.as_ref()).unwrap();
     // dense path
-    let k = op4("beam_k_dense.op4").to_dense();
-    let m = op4("beam_m_sparse.op4").to_dense();
-    let bd: Vec<usize> = (0..6).chain(60..66).collect();
+    let (kd, md) = (k.to_dense(), m.to_dense());
+    let bd: Vec<usize> = (54..60).collect();
     let sel = ModeSelection {
         max_modes: Some(8),
         cutoff_hz: None,
     };
-    let r = craig_bampton("beam", m.as_ref(), k.as_ref(), &bd, &sel).unwrap();
+    let r = craig_bampton("beam", md.as_ref(), kd.as_ref(), &bd, &sel).unwrap();
     let nr = r.mass.nrows();
     let n = nr + 6;
     let mut kk = faer::Mat::<f64>::zeros(n, n);
@@ -278,7 +294,7 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
         }
     }
     for a in 0..6 {
-        let (t, q) = (6 + a, nr + a); // tip DOF a in x_b, the mass's DOF a
+        let (t, q) = (a, nr + a); // tip DOF a in x_b, the mass's DOF a
         kk[(t, t)] += ks[a];
         kk[(q, q)] += ks[a];
         kk[(t, q)] -= ks[a];
@@ -286,18 +302,17 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
         mm[(q, q)] += if a < 3 { mass_kg } else { inertia };
     }
     let (ld, _) = sym_generalized_eig(kk.as_ref(), mm.as_ref()).unwrap();
-    // the scenario leaves out the modes that do not move the boundary (decoupled, also
+    // modes that do not move the boundary are left out of the component (decoupled; also
     // eigenvalues of the dense model): every scenario eigenvalue is a dense one
     assert_eq!(ls.len() + c.decoupled_modes, ld.len());
-    for i in 6..ls.len() {
-        let e = ld[6..]
+    for (i, l) in ls.iter().enumerate() {
+        let e = ld
             .iter()
-            .map(|d| ((ls[i] - d) / d).abs())
+            .map(|d| ((l - d) / d).abs())
             .fold(f64::INFINITY, f64::min);
         assert!(
             e < 1e-8,
-            "coupled mode {i}: {} not among the dense ones ({e:.1e})",
-            ls[i]
+            "coupled mode {i}: {l} not among the dense ones ({e:.1e})"
         );
     }
 }

@@ -331,17 +331,28 @@ impl SparseCholesky {
 
 /// The pivot `index` of the permuted factorisation in the matrix's own numbering (the same AMD
 /// ordering `sp_cholesky` computes, recomputed only on failure).
+/// The row, in `a`'s own numbering, of the pivot faer reports as failed. faer numbers that pivot
+/// in the fill-reducing ordering, and differently per kernel: the simplicial kernel reports
+/// `k + 1` for column `k` (one past it), the supernodal one `k`. Both are mapped back through
+/// the permutation here.
 fn original_index(a: &SparseColMat<usize, f64>, index: usize) -> usize {
-    use faer::sparse::linalg::cholesky::factorize_symbolic_cholesky;
-    factorize_symbolic_cholesky(
+    use faer::sparse::linalg::cholesky::{SymbolicCholeskyRaw, factorize_symbolic_cholesky};
+    let Ok(symbolic) = factorize_symbolic_cholesky(
         a.symbolic(),
         Side::Lower,
         Default::default(),
         Default::default(),
-    )
-    .ok()
-    .and_then(|s| s.perm().and_then(|p| p.arrays().0.get(index).copied()))
-    .unwrap_or(index)
+    ) else {
+        return index;
+    };
+    let permuted = match symbolic.raw() {
+        SymbolicCholeskyRaw::Simplicial(_) => index.saturating_sub(1),
+        SymbolicCholeskyRaw::Supernodal(_) => index,
+    };
+    symbolic
+        .perm()
+        .and_then(|p| p.arrays().0.get(permuted).copied())
+        .unwrap_or(permuted)
 }
 
 #[cfg(test)]

@@ -45,7 +45,7 @@ pub struct LanczosOptions {
     pub tol: f64,
     /// Accepted true relative residual `‖K φ − λ M φ‖ / ‖K φ‖`.
     pub max_residual: f64,
-    /// Largest Krylov basis (columns) before giving up (`None`: `max(4 N + 8 p, 80)`, ≤ n).
+    /// Largest Krylov basis (columns) before giving up (`None`: `max(6 N + 8 p, 80)`, ≤ n).
     pub max_subspace: Option<usize>,
     /// Seed of the starting block.
     pub seed: u64,
@@ -255,7 +255,7 @@ pub fn lowest_modes_factored(
     let p = opts.block_size.clamp(1, n);
     let cap = opts
         .max_subspace
-        .unwrap_or((4 * want.min(n) + 8 * p).max(80))
+        .unwrap_or((6 * want.min(n) + 8 * p).max(80))
         .min(n)
         .max(p.min(n));
     let mut rng = Rng(opts.seed);
@@ -307,6 +307,13 @@ pub fn lowest_modes_factored(
             }
         }
         if basis.cols == expanded || basis.cols > cap {
+            if worst.is_infinite() {
+                // no acceptance was attempted: report the true residuals of the current
+                // approximations to the wanted pairs rather than a placeholder
+                let m_have = ritz.len().min(want);
+                let current = accept(k, m, &basis, expanded, &ritz[..m_have], opts.shift);
+                worst = current.residuals.iter().fold(0.0, |a: f64, &r| a.max(r));
+            }
             return Err(LanczosError::NoConvergence {
                 converged: n_ok,
                 wanted: want,
@@ -534,12 +541,15 @@ mod tests {
 
     #[test]
     fn lattice_modes_equal_the_dense_solver_with_repeated_pairs() {
-        // Second method: the dense Cholesky + symmetric eigensolver on the same 486-DOF clamped
-        // lattice (a square prism: its bending modes are degenerate pairs). Tolerance 1e-9
-        // relative on λ, the figure; both solvers are backward stable (≈ 1e-13 here).
+        // Second method: the dense symmetric eigensolver in inverse form (Cholesky of K,
+        // eigenvalues of L⁻¹ M L⁻ᵀ) on the same 486-DOF clamped lattice (a square prism: its
+        // bending modes are degenerate pairs). Tolerance 1e-9 relative on λ, the figure:
+        // the inverse form is accurate to ≈ n ε λ/λ₁ ≈ 1e-12 for these modes. (The M-Cholesky
+        // form `sym_generalized_eig` carries n ε λ_max/λ, ≈ 1e-8 here: no reference at 1e-9.)
         let (kk, mm) = clamped_lattice([3, 3, 10]);
         let (ld, _) =
-            linalg::sym_generalized_eig(kk.to_dense().as_ref(), mm.to_dense().as_ref()).unwrap();
+            linalg::sym_generalized_eig_lowest(kk.to_dense().as_ref(), mm.to_dense().as_ref())
+                .unwrap();
         let nm = 20;
         let opts = LanczosOptions {
             n_modes: Some(nm),

@@ -240,6 +240,50 @@ pub fn sym_generalized_eig_split(
     })
 }
 
+/// Symmetric generalized eigenproblem `K φ = λ M φ` with `K` SPD, solved in inverse form: with
+/// `K = L Lᵀ`, the eigenpairs `(θ, u)` of `L⁻¹ M L⁻ᵀ` give `λ = 1/θ`, `φ = L⁻ᵀ u / √θ`
+/// (`Φᵀ M Φ = I`). Eigenvalues ascending; pairs with `θ ≤ 0` (massless directions, λ = ∞) are
+/// dropped.
+///
+/// Why: the round-off of a backward-stable symmetric eigensolver is `n ε θ_max = n ε / λ_min` in
+/// θ, i.e. a relative error of about `n ε λ / λ_min` in λ: the LOWEST modes are accurate to
+/// round-off whatever `λ_max` is (the dense form of shift-invert with σ = 0), whereas
+/// [`sym_generalized_eig`] carries `n ε λ_max / λ`. Use it where the low modes of a stiff model
+/// are wanted to many digits (a reference for the partial eigensolvers).
+pub fn sym_generalized_eig_lowest(
+    k: MatRef<'_, f64>,
+    m: MatRef<'_, f64>,
+) -> Result<(Vec<f64>, Mat<f64>), LinalgError> {
+    let n = k.nrows();
+    if m.nrows() != n || m.ncols() != n || k.ncols() != n {
+        return Err(LinalgError::Dimension(format!(
+            "K {}x{}, M {}x{}",
+            k.nrows(),
+            k.ncols(),
+            m.nrows(),
+            m.ncols()
+        )));
+    }
+    check_finite(k, "stiffness matrix")?;
+    check_finite(m, "mass matrix")?;
+    let llt = symmetrize(k)
+        .llt(Side::Lower)
+        .map_err(|_| LinalgError::NotPositiveDefinite("stiffness matrix"))?;
+    let l = llt.L().to_owned();
+    // B = L⁻¹ M L⁻ᵀ: X = L⁻¹ M, then B = L⁻¹ Xᵀ (M symmetric).
+    let mut x = symmetrize(m);
+    l.solve_lower_triangular_in_place(x.as_mut());
+    let mut b = x.transpose().to_owned();
+    l.solve_lower_triangular_in_place(b.as_mut());
+    let (theta, u) = sym_eig(symmetrize(b.as_ref()).as_ref())?;
+    let mut phi = u;
+    l.transpose().solve_upper_triangular_in_place(phi.as_mut());
+    let kept: Vec<usize> = (0..n).rev().filter(|&c| theta[c] > 0.0).collect();
+    let values = kept.iter().map(|&c| 1.0 / theta[c]).collect();
+    let vectors = Mat::from_fn(n, kept.len(), |i, j| phi[(i, kept[j])] / theta[kept[j]].sqrt());
+    Ok((values, vectors))
+}
+
 /// Symmetric eigendecomposition of a symmetric matrix: ascending eigenvalues and orthonormal
 /// eigenvectors.
 pub fn sym_eig(a: MatRef<'_, f64>) -> Result<(Vec<f64>, Mat<f64>), LinalgError> {

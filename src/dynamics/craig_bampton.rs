@@ -148,7 +148,16 @@ pub fn craig_bampton(
             });
         }
     };
-    let (lam, phi) = match linalg::sym_generalized_eig(kii.as_ref(), mii.as_ref()) {
+    // Inverse form (K_ii is SPD, just factorised): the kept — lowest — modes carry round-off
+    // n ε λ/λ₁ instead of the M-Cholesky form's n ε λ_max/λ (4e-6 on mode 1 of a beam lattice
+    // with rotational DOFs, where λ_max/λ₁ ≈ 1e9). A massless interior direction (θ = 0)
+    // leaves fewer than n_i pairs.
+    let (lam, phi) = match linalg::sym_generalized_eig_lowest(kii.as_ref(), mii.as_ref()) {
+        Ok(x) if x.0.len() < ni => {
+            return Err(CbError::MasslessInterior {
+                component: component.to_string(),
+            });
+        }
         Ok(x) => x,
         Err(LinalgError::NotPositiveDefinite(_)) => {
             return Err(CbError::MasslessInterior {

@@ -242,8 +242,8 @@ pub fn sym_generalized_eig_split(
 
 /// Symmetric generalized eigenproblem `K φ = λ M φ` with `K` SPD, solved in inverse form: with
 /// `K = L Lᵀ`, the eigenpairs `(θ, u)` of `L⁻¹ M L⁻ᵀ` give `λ = 1/θ`, `φ = L⁻ᵀ u / √θ`
-/// (`Φᵀ M Φ = I`). Eigenvalues ascending; pairs with `θ ≤ 0` (massless directions, λ = ∞) are
-/// dropped.
+/// (`Φᵀ M Φ = I`). Eigenvalues ascending; pairs with `θ ≤ n ε θ_max` (massless directions,
+/// λ = ∞, at round-off) are dropped.
 ///
 /// Why: the round-off of a backward-stable symmetric eigensolver is `n ε θ_max = n ε / λ_min` in
 /// θ, i.e. a relative error of about `n ε λ / λ_min` in λ: the LOWEST modes are accurate to
@@ -278,7 +278,9 @@ pub fn sym_generalized_eig_lowest(
     let (theta, u) = sym_eig(symmetrize(b.as_ref()).as_ref())?;
     let mut phi = u;
     l.transpose().solve_upper_triangular_in_place(phi.as_mut());
-    let kept: Vec<usize> = (0..n).rev().filter(|&c| theta[c] > 0.0).collect();
+    // θ at round-off level of θ_max is a massless direction (λ = ∞), not a mode
+    let floor = n as f64 * f64::EPSILON * theta.last().copied().unwrap_or(0.0).abs();
+    let kept: Vec<usize> = (0..n).rev().filter(|&c| theta[c] > floor).collect();
     let values = kept.iter().map(|&c| 1.0 / theta[c]).collect();
     let vectors = Mat::from_fn(n, kept.len(), |i, j| phi[(i, kept[j])] / theta[kept[j]].sqrt());
     Ok((values, vectors))

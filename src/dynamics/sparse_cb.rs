@@ -301,23 +301,40 @@ mod tests {
         let d = craig_bampton("lattice", md.as_ref(), kd.as_ref(), &bd, &sel).unwrap();
         let r = &s.reduction;
         assert_eq!(r.report.kept_modes, 15);
+        // Third method for the fixed-interface modes: K_ii, M_ii assembled explicitly here and
+        // solved densely in inverse form (accurate to ≈ n ε λ/λ₁ ≈ 1e-12 for these modes), 1e-9.
+        // The dense reduction solves the same problem in M-Cholesky form, whose round-off is
+        // n ε λ_max/λ (λ_max/λ₁ ≈ 1e9 on this lattice: ≈ 4e-6 on mode 0); it is held to that.
+        let n = md.nrows();
+        let interior: Vec<usize> = (0..n).filter(|i| !bd.contains(i)).collect();
+        let (kii, mii) = (
+            linalg::submatrix(kd.as_ref(), &interior, &interior),
+            linalg::submatrix(md.as_ref(), &interior, &interior),
+        );
+        let (lref, _) = linalg::sym_generalized_eig_lowest(kii.as_ref(), mii.as_ref()).unwrap();
+        let (lm, _) = linalg::sym_generalized_eig(kii.as_ref(), mii.as_ref()).unwrap();
+        let lam_max = lm.last().copied().unwrap();
+        let hz = |l: f64| l.sqrt() / (2.0 * std::f64::consts::PI);
         // distinct fixed-interface frequencies, so each mode is defined up to its sign
         for q in 0..15 {
-            let (a, b) = (d.fixed_interface_hz[q], r.fixed_interface_hz[q]);
+            let (e, b) = (hz(lref[q]), r.fixed_interface_hz[q]);
             assert!(
-                ((a - b) / a).abs() < 1e-9,
-                "fixed-interface mode {q}: {a} vs {b}"
+                ((e - b) / e).abs() < 1e-9,
+                "fixed-interface mode {q}: reference {e} vs sparse {b}"
+            );
+            let dense_bound = n as f64 * f64::EPSILON * lam_max / lref[q];
+            let a = d.fixed_interface_hz[q];
+            assert!(
+                ((a - e) / e).abs() < dense_bound,
+                "dense mode {q}: {a} vs {e} (bound {dense_bound:.1e})"
             );
             if q > 0 {
-                assert!(d.fixed_interface_hz[q] / d.fixed_interface_hz[q - 1] > 1.0 + 1e-6);
+                assert!(lref[q] / lref[q - 1] > 1.0 + 1e-6);
             }
             assert!(s.mode_residuals[q] < 1e-8);
         }
-        let (df, sf) = (
-            d.report.first_dropped_hz.unwrap(),
-            r.report.first_dropped_hz.unwrap(),
-        );
-        assert!(((df - sf) / df).abs() < 1e-9);
+        let sf = r.report.first_dropped_hz.unwrap();
+        assert!(((hz(lref[15]) - sf) / sf).abs() < 1e-9);
         let nr = r.mass.nrows();
         let sign: Vec<f64> = (0..nr)
             .map(|c| {

@@ -282,7 +282,9 @@ pub fn sym_generalized_eig_lowest(
     let floor = n as f64 * f64::EPSILON * theta.last().copied().unwrap_or(0.0).abs();
     let kept: Vec<usize> = (0..n).rev().filter(|&c| theta[c] > floor).collect();
     let values = kept.iter().map(|&c| 1.0 / theta[c]).collect();
-    let vectors = Mat::from_fn(n, kept.len(), |i, j| phi[(i, kept[j])] / theta[kept[j]].sqrt());
+    let vectors = Mat::from_fn(n, kept.len(), |i, j| {
+        phi[(i, kept[j])] / theta[kept[j]].sqrt()
+    });
     Ok((values, vectors))
 }
 

@@ -13,6 +13,8 @@ pub mod component;
 pub mod error;
 pub mod inspect;
 pub mod lines;
+pub mod matrix_component;
+pub mod matrix_files;
 pub mod nastran;
 pub mod rigid;
 pub mod uff;

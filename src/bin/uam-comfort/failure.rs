@@ -92,6 +92,7 @@ user_faults!(
     uam_comfort::iso2631::metrics::MetricsError,
     uam_comfort::iso2631::beating::BeatingError,
     uam_comfort::dynamics::signals::SignalError,
+    uam_comfort::import::matrix_files::MatrixFileError,
 );
 
 impl Fault for uam_comfort::dynamics::diagnostics::LoadError {

@@ -46,6 +46,9 @@ pub enum ImportCommand {
     Nastran(NastranArgs),
     /// A universal file (datasets 15/2411 nodes, 55 modes, 164 units).
     Uff(UffArgs),
+    /// K and M (OP4 ASCII or MatrixMarket) with a DOF map: sparse Craig-Bampton to the boundary
+    /// grids plus fixed-interface modes, printed as a modal component.
+    Matrices(crate::import_matrices::MatricesArgs),
 }
 
 /// Options shared by the import sources.
@@ -345,5 +348,6 @@ pub fn import_cmd(args: &ImportArgs) -> Result<String, UserError> {
             let imported = from_uff(&uff, &req).map_err(user)?;
             print(&imported, a.common.json)
         }
+        ImportCommand::Matrices(a) => crate::import_matrices::import_matrices(a),
     }
 }

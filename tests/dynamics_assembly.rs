@@ -909,14 +909,16 @@ fn elastic_modes_are_mass_orthogonal_to_the_rigid_body_motions() {
         .iter()
         .map(|m| m.eigenvalue_rad2_s2)
         .fold(0.0, f64::max);
-    let (worst_mode, worst) = rigid_orthogonality(&sys, &modes, lam_max).unwrap().unwrap();
+    let (worst_mode, worst) = rigid_orthogonality(&sys, &modes, lam_max, f64::INFINITY)
+        .unwrap()
+        .unwrap();
     eprintln!("largest |Φ_rᵀ M φ| {worst:.2e} (mode {})", worst_mode + 1);
     assert!(worst < 1e-9, "{worst}");
     let k = modes.iter().position(|m| !m.rigid_body).unwrap();
     for (x, b) in modes[k].shape.iter_mut().zip(&basis[2]) {
         *x += 1e-2 * b;
     }
-    let e = rigid_orthogonality(&sys, &modes, lam_max).unwrap_err();
+    let e = rigid_orthogonality(&sys, &modes, lam_max, 45.0).unwrap_err();
     assert!(e.reason.contains(&format!("mode {}", k + 1)), "{e}");
     assert!(e.reason.contains("not mass-orthogonal"), "{e}");
 }

@@ -131,15 +131,24 @@ pub fn exact_rigid_basis(sys: &crate::dynamics::SecondOrderSystem) -> Vec<Vec<f6
 /// *Mechanical Vibrations*, 3rd ed., §2.6). A backward-stable eigensolver leaves at most about
 /// `ε λ_max / λ_k`; beyond [`RIGID_COUPLING_ROUNDOFF_FACTOR`] times that (and
 /// [`MIN_RIGID_COUPLING`]) the mode is part rigid motion, its frequency and shape are not to be
-/// trusted, and the model is refused naming the mode. Returns the largest coupling and its mode.
+/// trusted, and the model is refused naming the mode. Only modes up to `max_checked_hz` are
+/// checked: the check's caller passes [`COVERAGE_FACTOR`] × the analysis maximum, the modes that
+/// shape the response in the analysis band. Far above it (a 1.4 kHz arm mode of an
+/// ill-conditioned multicopter, whose rigid content its solve leaves at 3e-7) a mode acts on the
+/// band only quasi-statically, and the loss of accuracy there is the ill-conditioning warning's
+/// business. Returns the largest coupling and its mode.
 pub fn rigid_orthogonality(
     sys: &crate::dynamics::SecondOrderSystem,
     modes: &[super::modes::Mode],
     lam_max: f64,
+    max_checked_hz: f64,
 ) -> Result<Option<(usize, f64)>, ScenarioError> {
     let basis = exact_rigid_basis(sys);
     let mut worst: Option<(usize, f64)> = None;
-    for m in modes.iter().filter(|m| !m.rigid_body) {
+    for m in modes
+        .iter()
+        .filter(|m| !m.rigid_body && m.frequency_hz <= max_checked_hz)
+    {
         let norm = quad(&sys.mass, &m.shape, &m.shape).sqrt();
         if norm.is_nan() || norm <= 0.0 {
             continue;
@@ -424,7 +433,7 @@ fn check_modes(
     }
 
     if expected == 6 && zero == expected {
-        rigid_orthogonality(sys, modes, lam_max)?;
+        rigid_orthogonality(sys, modes, lam_max, COVERAGE_FACTOR * f_hi)?;
     }
 
     for (ci, c) in spec.components.iter().enumerate() {

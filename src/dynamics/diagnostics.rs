@@ -80,7 +80,7 @@ pub fn exact_rigid_basis(sys: &crate::dynamics::SecondOrderSystem) -> Vec<Vec<f6
     };
     let mut basis: Vec<Vec<f64>> = Vec::new();
     for c in 0..phi.ncols() {
-        let mut v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
+        let v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
         let (mut t, mut th) = ([0.0; 3], [0.0; 3]);
         if c < 3 {
             t[c] = 1.0;
@@ -111,16 +111,7 @@ pub fn exact_rigid_basis(sys: &crate::dynamics::SecondOrderSystem) -> Vec<Vec<f6
         if !exact {
             continue;
         }
-        for b in &basis {
-            let a = quad(&sys.mass, b, &v);
-            v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
-        }
-        let nn = quad(&sys.mass, &v, &v);
-        if nn > 1e-12 {
-            let s = nn.sqrt();
-            v.iter_mut().for_each(|x| *x /= s);
-            basis.push(v);
-        }
+        push_mass_orthonormal(&sys.mass, &mut basis, v);
     }
     basis
 }
@@ -199,6 +190,27 @@ pub fn is_free(spec: &VehicleSpec) -> bool {
             }),
             ComponentSpec::Seat(_) => true,
         })
+}
+
+/// Removes from `v` its components along the mass-orthonormal `basis`: `v -= Σ_b (bᵀ M v) b`
+/// (modified Gram-Schmidt).
+fn project_out(m: &Mat<f64>, basis: &[Vec<f64>], v: &mut [f64]) {
+    for b in basis {
+        let a = quad(m, b, v);
+        v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
+    }
+}
+
+/// Appends `v`, made mass-orthonormal to `basis`, unless nothing of it is left
+/// (`vᵀ M v ≤ 1e-12` after the projection).
+fn push_mass_orthonormal(m: &Mat<f64>, basis: &mut Vec<Vec<f64>>, mut v: Vec<f64>) {
+    project_out(m, basis, &mut v);
+    let nn = quad(m, &v, &v);
+    if nn > 1e-12 {
+        let s = nn.sqrt();
+        v.iter_mut().for_each(|x| *x /= s);
+        basis.push(v);
+    }
 }
 
 fn quad(m: &Mat<f64>, a: &[f64], b: &[f64]) -> f64 {
@@ -376,17 +388,8 @@ fn check_modes(
             && let Ok(phi) = rigid_body_coordinates(sys, [0.0; 3])
         {
             for c in 0..phi.ncols() {
-                let mut v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
-                for b in &basis {
-                    let a = quad(&sys.mass, b, &v);
-                    v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
-                }
-                let nn = quad(&sys.mass, &v, &v);
-                if nn > 1e-12 {
-                    let s = nn.sqrt();
-                    v.iter_mut().for_each(|x| *x /= s);
-                    basis.push(v);
-                }
+                let v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
+                push_mass_orthonormal(&sys.mass, &mut basis, v);
             }
         }
         let mut shares: Vec<(String, f64)> = spec
@@ -396,10 +399,7 @@ fn check_modes(
             .collect();
         for m in modes.iter().filter(|m| m.rigid_body) {
             let mut v = m.shape.clone();
-            for b in &basis {
-                let a = quad(&sys.mass, b, &v);
-                v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
-            }
+            project_out(&sys.mass, &basis, &mut v);
             for (part, mp) in &sys.mass_by_part {
                 let comp = part.split('/').next().unwrap_or(part);
                 if let Some(s) = shares.iter_mut().find(|(c, _)| c == comp) {

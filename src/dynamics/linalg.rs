@@ -196,6 +196,24 @@ fn sym_generalized_eig_block(
     Ok((values, phi))
 }
 
+/// The order `n` of the pencil `(K, M)`: both square `n × n` and finite, or the error naming
+/// what is wrong.
+fn check_pencil(k: MatRef<'_, f64>, m: MatRef<'_, f64>) -> Result<usize, LinalgError> {
+    let n = m.nrows();
+    if m.ncols() != n || k.nrows() != n || k.ncols() != n {
+        return Err(LinalgError::Dimension(format!(
+            "K {}x{}, M {}x{}",
+            k.nrows(),
+            k.ncols(),
+            m.nrows(),
+            m.ncols()
+        )));
+    }
+    check_finite(k, "stiffness matrix")?;
+    check_finite(m, "mass matrix")?;
+    Ok(n)
+}
+
 /// Symmetric generalized eigenproblem `K φ = λ M φ` (`M` SPD) solved on each decoupled block
 /// ([`decoupled_blocks`]) separately, then merged in ascending order.
 ///
@@ -209,18 +227,7 @@ pub fn sym_generalized_eig_split(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
 ) -> Result<SplitEigen, LinalgError> {
-    let n = m.nrows();
-    if m.ncols() != n || k.nrows() != n || k.ncols() != n {
-        return Err(LinalgError::Dimension(format!(
-            "K {}x{}, M {}x{}",
-            k.nrows(),
-            k.ncols(),
-            m.nrows(),
-            m.ncols()
-        )));
-    }
-    check_finite(k, "stiffness matrix")?;
-    check_finite(m, "mass matrix")?;
+    let n = check_pencil(k, m)?;
     let blocks = decoupled_blocks(k, m);
     // (λ, block scale, block index, column in block)
     let mut entries: Vec<(f64, f64, usize, usize)> = Vec::with_capacity(n);
@@ -263,18 +270,7 @@ pub fn sym_generalized_eig_lowest(
     k: MatRef<'_, f64>,
     m: MatRef<'_, f64>,
 ) -> Result<(Vec<f64>, Mat<f64>), LinalgError> {
-    let n = k.nrows();
-    if m.nrows() != n || m.ncols() != n || k.ncols() != n {
-        return Err(LinalgError::Dimension(format!(
-            "K {}x{}, M {}x{}",
-            k.nrows(),
-            k.ncols(),
-            m.nrows(),
-            m.ncols()
-        )));
-    }
-    check_finite(k, "stiffness matrix")?;
-    check_finite(m, "mass matrix")?;
+    let n = check_pencil(k, m)?;
     let llt = symmetrize(k)
         .llt(Side::Lower)
         .map_err(|_| LinalgError::NotPositiveDefinite("stiffness matrix"))?;

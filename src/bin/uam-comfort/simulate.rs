@@ -67,6 +67,22 @@ fn read_file(path: &Path) -> Result<std::io::BufReader<std::fs::File>, UserError
     Ok(std::io::BufReader::new(f))
 }
 
+/// The scenario's inputs resolved on `sys`, with the names a load or PSD column may give each:
+/// the scenario's own name and the state-space signal name (`frf --input` accepts both).
+fn inputs_with_names(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+) -> Result<(Vec<Input>, Vec<Vec<String>>), UserError> {
+    let inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
+    let names = spec
+        .inputs
+        .iter()
+        .zip(&inputs)
+        .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
+        .collect();
+    Ok((inputs, names))
+}
+
 /// The excitation and the state-space inputs it drives.
 fn excitation(
     args: &SimulateArgs,
@@ -74,13 +90,7 @@ fn excitation(
     sys: &SecondOrderSystem,
 ) -> Result<(Excitation, Vec<Input>), UserError> {
     if let Some(path) = &args.loads {
-        let inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
-        let names: Vec<Vec<String>> = spec
-            .inputs
-            .iter()
-            .zip(&inputs)
-            .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
-            .collect();
+        let (inputs, names) = inputs_with_names(spec, sys)?;
         let record = read_load_csv(read_file(path)?, &names)
             .map_err(|e| UserError(format!("{}: {e}", path.display())))?;
         return Ok((Excitation::Record(record), inputs));
@@ -452,13 +462,7 @@ fn random_cmd(
     use uam_comfort::analyses::load_csv::read_psd_csv;
     use uam_comfort::analyses::random_response::{response_psd, weighted_rms};
     use uam_comfort::iso2631::evaluation::{AxisFactors, Location, Purpose, vector_sum};
-    let inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
-    let names: Vec<Vec<String>> = spec
-        .inputs
-        .iter()
-        .zip(&inputs)
-        .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
-        .collect();
+    let (inputs, names) = inputs_with_names(spec, sys)?;
     let table = read_psd_csv(read_file(path)?, &names)
         .map_err(|e| UserError(format!("{}: {e}", path.display())))?;
     options::points("--load-psd rows", table.t_s.len())?;

@@ -232,6 +232,12 @@ impl RotorResponse {
         self.solver.method()
     }
 
+    /// The elastic poles of the response model, rad/s (upper half plane), when it is evaluated
+    /// by modal residues; `None` on the Hessenberg fallback.
+    pub fn poles(&self) -> Option<Vec<Complex64>> {
+        self.solver.poles()
+    }
+
     /// Number of occupants.
     pub fn n_occupants(&self) -> usize {
         self.occupants.len()

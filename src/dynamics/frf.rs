@@ -391,6 +391,19 @@ pub struct ModalFrf {
     outputs: Vec<Signal>,
 }
 
+impl ModalFrf {
+    /// The elastic poles, rad/s: every real pole and the upper pole `Re λ + j Im λ` (Im > 0) of
+    /// each oscillatory pair, recovered from the pair's `(−2 Re λ, |λ|²)`. The rigid-body block's
+    /// zero eigenvalues are not among them.
+    pub fn poles(&self) -> Vec<Complex64> {
+        let pairs = self.pairs.iter().map(|&(two_neg_re, abs2)| {
+            let re = -0.5 * two_neg_re;
+            Complex64::new(re, (abs2 - re * re).max(0.0).sqrt())
+        });
+        self.poles.iter().copied().chain(pairs).collect()
+    }
+}
+
 fn norm1(m: &Mat<Complex64>) -> f64 {
     (0..m.ncols())
         .map(|j| (0..m.nrows()).map(|i| m[(i, j)].norm()).sum::<f64>())
@@ -773,6 +786,15 @@ impl FastFrf {
             Self::Hessenberg(_, condition) => FastMethod::Hessenberg {
                 condition: *condition,
             },
+        }
+    }
+
+    /// The elastic poles ([`ModalFrf::poles`]) on the modal path; `None` on the Hessenberg
+    /// path, which computes no eigenvalues.
+    pub fn poles(&self) -> Option<Vec<Complex64>> {
+        match self {
+            Self::Modal(m) => Some(m.poles()),
+            Self::Hessenberg(..) => None,
         }
     }
 

@@ -28,6 +28,7 @@ pub mod occupant;
 pub mod system;
 
 pub use system::{BaseExcitation, CoordLabel, NodeRecovery, PartMass, SecondOrderSystem};
+pub mod adaptive_grid;
 pub mod complex_modes;
 pub mod expm;
 pub mod frf;

@@ -120,8 +120,25 @@ fn diag(d: Vec3) -> Mat3 {
     [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]]
 }
 
+/// How finely the stick model is discretised and how many elastic modes it exports.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Refinement {
+    /// Beam elements per stick segment (5 segments).
+    pub elements_per_segment: usize,
+    /// Elastic modes exported (after the six rigid-body modes).
+    pub n_elastic: usize,
+}
+
+impl Refinement {
+    /// The paper's airframe: 3 elements per segment, [`N_ELASTIC`] elastic modes.
+    pub const PAPER: Refinement = Refinement {
+        elements_per_segment: ELEMENTS_PER_SEGMENT,
+        n_elastic: N_ELASTIC,
+    };
+}
+
 /// The stick model with stiffness scale `s` (1 = the base values) and the main mass's properties.
-fn stick_with(s: f64, main: Option<(f64, Vec3, Mat3)>) -> BeamSpec {
+fn stick_with(s: f64, main: Option<(f64, Vec3, Mat3)>, elements_per_segment: usize) -> BeamSpec {
     let stations = STATIONS
         .iter()
         .map(|(n, p)| StationSpec {
@@ -153,7 +170,7 @@ fn stick_with(s: f64, main: Option<(f64, Vec3, Mat3)>) -> BeamSpec {
     BeamSpec {
         stations,
         sections: vec![cabin.clone(), cabin.clone(), cabin, boom.clone(), boom],
-        elements_per_segment: ELEMENTS_PER_SEGMENT,
+        elements_per_segment,
         flap_direction: [0.0, 0.0, 1.0],
         point_masses,
         clamps: vec![],
@@ -178,7 +195,7 @@ pub fn beam_rigid_mass(fe: &FeModel, p: Vec3) -> Mat<f64> {
 /// The main mass that completes the secondary masses to the targets exactly:
 /// `(mass kg, offset from the hub station m, own inertia kg m²)`.
 pub fn main_mass() -> Result<(f64, Vec3, Mat3), PresetError> {
-    let fe0 = build_beam(&stick_with(1.0, None)).map_err(PresetError::beam)?;
+    let fe0 = build_beam(&stick_with(1.0, None, ELEMENTS_PER_SEGMENT)).map_err(PresetError::beam)?;
     let r0 = beam_rigid_mass(&fe0, CG_M);
     let (m0, c0, _) = mass_properties(&r0, CG_M);
     let mm = MASS_KG - m0;
@@ -262,28 +279,41 @@ pub struct StickModel {
     pub stiffness_scale: f64,
     /// Free-free frequencies, Hz (six ≈ 0 first).
     pub freqs_hz: Vec<f64>,
-    /// Kinds of the first [`N_ELASTIC`] elastic modes.
+    /// Kinds of the exported elastic modes.
     pub kinds: Vec<ModeKind>,
 }
 
 /// The stick model tuned so its first vertical bending mode is at `first_bending_hz`.
 pub fn stick_model(first_bending_hz: f64) -> Result<StickModel, PresetError> {
+    stick_model_refined(first_bending_hz, Refinement::PAPER)
+}
+
+/// [`stick_model`] at the discretisation and mode count of `r`.
+pub fn stick_model_refined(first_bending_hz: f64, r: Refinement) -> Result<StickModel, PresetError> {
     if !(first_bending_hz.is_finite() && first_bending_hz > 0.0) {
         return Err(PresetError::Tuning(format!(
             "first bending frequency must be > 0, got {first_bending_hz}"
         )));
     }
     let main = main_mass()?;
-    let fe1 = build_beam(&stick_with(1.0, Some(main))).map_err(PresetError::beam)?;
+    let fe1 = build_beam(&stick_with(1.0, Some(main), r.elements_per_segment))
+        .map_err(PresetError::beam)?;
     let (f1, phi1) = free_modes(&fe1)?;
     let kv = (6..f1.len())
         .find(|&k| classify(&fe1, &phi1, k) == ModeKind::Vertical)
         .ok_or_else(|| PresetError::Tuning("no vertical bending mode".into()))?;
     let s = (first_bending_hz / f1[kv]).powi(2);
-    let beam = stick_with(s, Some(main));
+    let beam = stick_with(s, Some(main), r.elements_per_segment);
     let fe = build_beam(&beam).map_err(PresetError::beam)?;
     let (freqs_hz, phi) = free_modes(&fe)?;
-    let kinds = (6..6 + N_ELASTIC).map(|k| classify(&fe, &phi, k)).collect();
+    if freqs_hz.len() < 6 + r.n_elastic {
+        return Err(PresetError::Tuning(format!(
+            "the stick model has {} elastic modes, {} asked for",
+            freqs_hz.len().saturating_sub(6),
+            r.n_elastic
+        )));
+    }
+    let kinds = (6..6 + r.n_elastic).map(|k| classify(&fe, &phi, k)).collect();
     Ok(StickModel {
         beam,
         stiffness_scale: s,
@@ -322,19 +352,24 @@ pub fn export_nodes() -> Vec<(&'static str, Vec3, &'static str)> {
 pub struct Airframe {
     /// The tuned stick model.
     pub stick: StickModel,
-    /// The modal component (6 rigid + [`N_ELASTIC`] elastic modes).
+    /// The modal component (6 rigid + the exported elastic modes).
     pub modal: ModalSpec,
 }
 
 /// Build the BO105-like airframe with its first vertical bending at `first_bending_hz`.
 pub fn airframe(first_bending_hz: f64) -> Result<Airframe, PresetError> {
-    let stick = stick_model(first_bending_hz)?;
+    airframe_refined(first_bending_hz, Refinement::PAPER)
+}
+
+/// [`airframe`] at the discretisation and mode count of `r` (the large benchmark vehicle).
+pub fn airframe_refined(first_bending_hz: f64, r: Refinement) -> Result<Airframe, PresetError> {
+    let stick = stick_model_refined(first_bending_hz, r)?;
     let fe = build_beam(&stick.beam).map_err(PresetError::beam)?;
     let (freqs, phi) = free_modes(&fe)?;
     let (m, cg, inertia) = beam_mass_properties(&fe);
     let nodes = export_nodes();
-    let mut modes = Vec::with_capacity(N_ELASTIC);
-    for k in 6..6 + N_ELASTIC {
+    let mut modes = Vec::with_capacity(r.n_elastic);
+    for k in 6..6 + r.n_elastic {
         let mut shape = std::collections::BTreeMap::new();
         let mut max = (0.0f64, 1.0f64);
         for (name, pos, station) in &nodes {

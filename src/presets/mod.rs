@@ -11,6 +11,7 @@
 pub mod bo105;
 pub mod calibrated;
 pub mod lift_cruise;
+pub mod large;
 pub mod multicopter;
 pub mod parts;
 pub mod tiltrotor;

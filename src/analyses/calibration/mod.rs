@@ -25,6 +25,7 @@ pub mod pairing;
 pub mod path;
 pub mod sensitivity;
 pub mod targets;
+pub mod uff_targets;
 
 use serde::Serialize;
 use serde_json::Value;

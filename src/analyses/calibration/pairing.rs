@@ -62,15 +62,32 @@ pub fn admissible(target: &ModeTarget, mode: &Mode) -> bool {
     symmetry_ok && component_ok
 }
 
-/// The target's measured shape and the mode's shape at the same DOFs (nodes `"<comp>/<node>"`
-/// the model does not have are skipped; `names[k]` names `node_shapes[k]`).
+/// The DOFs `[ux..rz]` a measured shape gives: those not zero at every one of its nodes. A
+/// direction that is exactly 0 at every node was not measured (a test with tri-axial
+/// accelerometers gives no rotations; a universal file with 3 values per node has none), so
+/// it is left out of the MAC instead of counting the model's motion there against the target.
+pub fn measured_dofs(target: &[(usize, [f64; 6])]) -> [bool; 6] {
+    let mut dofs = [false; 6];
+    for (_, v) in target {
+        for (d, x) in v.iter().enumerate() {
+            dofs[d] |= *x != 0.0;
+        }
+    }
+    dofs
+}
+
+/// The target's measured shape and the mode's shape at the same nodes and measured DOFs
+/// ([`measured_dofs`]); nodes the model does not have are skipped.
 fn shape_vectors(target: &[(usize, [f64; 6])], mode: &Mode) -> (Vec<f64>, Vec<f64>) {
+    let dofs = measured_dofs(target);
     let mut a = Vec::new();
     let mut b = Vec::new();
     for (k, v) in target {
         if let Some(m) = mode.node_shapes.get(*k) {
-            a.extend_from_slice(v);
-            b.extend_from_slice(m);
+            for d in (0..6).filter(|&d| dofs[d]) {
+                a.push(v[d]);
+                b.push(m[d]);
+            }
         }
     }
     (a, b)

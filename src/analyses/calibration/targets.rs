@@ -128,6 +128,50 @@ pub fn parse(text: &str) -> Result<Targets, CalibrationError> {
     })
 }
 
+/// A parameters file: `{"parameters": [...]}`, the free parameters of a targets file on their
+/// own (for targets read from a universal file, which holds no parameters).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ParametersFile {
+    /// Parameters to free.
+    pub parameters: Vec<ParameterSpec>,
+}
+
+/// Parses a parameters file, naming the field of a syntax or type error.
+pub fn parse_parameters(text: &str) -> Result<Vec<ParameterSpec>, CalibrationError> {
+    let mut de = serde_json::Deserializer::from_str(text);
+    serde_path_to_error::deserialize::<_, ParametersFile>(&mut de)
+        .map(|f| f.parameters)
+        .map_err(|e| {
+            let path = e.path().to_string();
+            bad(
+                if path == "." { String::new() } else { path },
+                e.into_inner().to_string(),
+            )
+        })
+}
+
+/// Parses a free parameter given as `PATH=MIN:MAX` (the CLI's `--free`).
+pub fn parse_free(text: &str) -> Result<ParameterSpec, CalibrationError> {
+    let bad_form = || {
+        bad(
+            "--free",
+            format!(
+                "'{text}': expected PATH=MIN:MAX, e.g. components[0].seat.seat_stiffness_n_m=1e4:1e5"
+            ),
+        )
+    };
+    let (path, bounds) = text.rsplit_once('=').ok_or_else(bad_form)?;
+    let (lo, hi) = bounds.split_once(':').ok_or_else(bad_form)?;
+    let num = |s: &str| s.trim().parse::<f64>().map_err(|_| bad_form());
+    Ok(ParameterSpec {
+        path: path.trim().to_owned(),
+        min: num(lo)?,
+        max: num(hi)?,
+        tied: Vec::new(),
+    })
+}
+
 /// Checks the targets on their own and against the scenario's JSON value: finite positive
 /// frequencies and weights, sizes, parameter paths that exist and hold a positive number inside
 /// its bounds, `0 < min ≤ max`, no path freed twice, no more free parameters than targets.

@@ -1,20 +1,35 @@
-//! `uam-comfort calibrate SCENARIO --targets T.json [--json]` (schema in `docs/cli.md`,
-//! method in `docs/calibration.md`).
+//! `uam-comfort calibrate SCENARIO --targets T.json [--json]`, or with the targets from a
+//! universal file's dataset-55 modes: `--targets gvt.unv --node <component>/<node>=ID ...
+//! (--parameters P.json | --free PATH=MIN:MAX ...)` (schema in `docs/cli.md`, method in
+//! `docs/calibration.md`).
 
 use crate::{UserError, scenario};
 use clap::Args;
 use std::path::PathBuf;
+use uam_comfort::analyses::calibration::uff_targets::{parse_node_map_entry, targets_from_uff};
 use uam_comfort::analyses::calibration::{
     CalibrationError, CalibrationOptions, CalibrationResult, Status, calibrate, targets,
 };
+use uam_comfort::import::inspect::Format;
 
 #[derive(Args)]
 pub struct CalibrateArgs {
     /// Scenario file (JSON, docs/scenario.md).
     scenario: PathBuf,
-    /// Targets file: {"modes": [...], "parameters": [...]} (docs/calibration.md).
+    /// Targets file: {"modes": [...], "parameters": [...]} (docs/calibration.md), or a universal
+    /// file (.unv/.uff) whose dataset-55 normal modes are the targets.
     #[arg(long)]
     targets: PathBuf,
+    /// With a universal file: which scenario node each file node is, `<component>/<node>=ID`
+    /// (repeat; every node of the file's modes must be mapped).
+    #[arg(long = "node", value_name = "NODE=ID")]
+    nodes: Vec<String>,
+    /// With a universal file: the free parameters, {"parameters": [...]} (JSON).
+    #[arg(long)]
+    parameters: Option<PathBuf>,
+    /// With a universal file: a free parameter `PATH=MIN:MAX` (repeat).
+    #[arg(long = "free", value_name = "PATH=MIN:MAX")]
+    free: Vec<String>,
     /// Print JSON (with the updated scenario).
     #[arg(long)]
     json: bool,
@@ -25,9 +40,8 @@ pub fn calibrate_cmd(args: &CalibrateArgs) -> Result<String, UserError> {
     let (spec, _) = scenario::load(&args.scenario)?;
     // The typed scenario in the current format: paths address what the validator prints.
     let value = serde_json::to_value(&spec)?;
-    let text = scenario::read_text(&args.targets)?;
     let in_targets = |e: CalibrationError| UserError(format!("{}: {e}", args.targets.display()));
-    let t = targets::parse(&text).map_err(in_targets)?;
+    let t = read_targets(args)?;
     let res = calibrate(&value, &t, &CalibrationOptions::default()).map_err(|e| match e {
         CalibrationError::Field { .. } => in_targets(e),
         other => UserError(format!("{}: {other}", args.scenario.display())),
@@ -55,6 +69,50 @@ pub fn calibrate_cmd(args: &CalibrateArgs) -> Result<String, UserError> {
         return Ok(serde_json::to_string(&res)?);
     }
     Ok(table(&res))
+}
+
+/// The targets: a JSON targets file, or a universal file's modes with the node map and the
+/// parameters given beside it.
+fn read_targets(args: &CalibrateArgs) -> Result<targets::Targets, UserError> {
+    let is_uff = Format::of_name(&args.targets.display().to_string()) == Some(Format::Uff);
+    if !is_uff {
+        if !args.nodes.is_empty() || args.parameters.is_some() || !args.free.is_empty() {
+            return Err(UserError(format!(
+                "{}: --node, --parameters and --free go with a universal file (.unv/.uff); a \
+                 JSON targets file holds its own parameters",
+                args.targets.display()
+            )));
+        }
+        let text = scenario::read_text(&args.targets)?;
+        return targets::parse(&text)
+            .map_err(|e| UserError(format!("{}: {e}", args.targets.display())));
+    }
+    let map = args
+        .nodes
+        .iter()
+        .map(|n| parse_node_map_entry(n).map_err(|e| UserError(format!("--node: {e}"))))
+        .collect::<Result<Vec<_>, _>>()?;
+    let uff = crate::import::read_uff(&args.targets)?;
+    let modes = targets_from_uff(&uff, &map).map_err(|e| UserError(e.to_string()))?;
+    let mut parameters = match &args.parameters {
+        Some(p) => {
+            let text = scenario::read_text(p)?;
+            targets::parse_parameters(&text)
+                .map_err(|e| UserError(format!("{}: {e}", p.display())))?
+        }
+        None => Vec::new(),
+    };
+    for f in &args.free {
+        parameters.push(targets::parse_free(f).map_err(|e| UserError(e.to_string()))?);
+    }
+    if parameters.is_empty() {
+        return Err(UserError(format!(
+            "{}: a universal file holds no parameters: give --parameters P.json or --free \
+             PATH=MIN:MAX",
+            args.targets.display()
+        )));
+    }
+    Ok(targets::Targets { modes, parameters })
 }
 
 fn table(res: &CalibrationResult) -> String {

@@ -310,3 +310,119 @@ fn load_psd_prints_the_library_psd_and_refuses_negative_values() {
     assert_eq!(out.status.code(), Some(2));
     assert!(stderr(&out).contains("line 3, column 2 ('shaker/uz'): a PSD cannot be negative"));
 }
+
+/// Reads a CSV of numbers with a header (the scipy reference files).
+fn read_reference(path: &str) -> Vec<Vec<f64>> {
+    std::fs::read_to_string(path)
+        .unwrap()
+        .lines()
+        .skip(1)
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect()
+}
+
+/// A measured floor acceleration as a base input (`--base-accel`): the 0.5 → 20 Hz chirp of
+/// `tests/fixtures/time/lsim-chirp.csv` as a universal-file dataset 58 written by pyuff (12
+/// digits) and as a `t,az` CSV drives the seat rig's shaker; the seat, seat-pad and head
+/// accelerations equal scipy.signal.lsim of the exported state space with linear input
+/// interpolation (an independent first-order hold) at every stored sample to 1e-9 of each
+/// output's peak (input rounding 5e-13; the in-library test of the same run measures 2.4e-11).
+#[test]
+fn base_acceleration_from_a_universal_file_or_csv_matches_lsim() {
+    let reference = read_reference("tests/fixtures/time/lsim-chirp.csv");
+    let mut csv = String::from("t,az\n");
+    for k in 0..2001 {
+        let t = k as f64 / 200.0;
+        let u = (2.0 * PI * (0.5 * t + 19.5 * t * t / 20.0)).sin();
+        csv.push_str(&format!("{t},{u:e}\n"));
+    }
+    let csv_path = temp_file("floor.csv", &csv);
+    for file in [
+        "tests/fixtures/time/seat-rig-chirp.unv",
+        csv_path.to_str().unwrap(),
+    ] {
+        let out = run(&[
+            "simulate",
+            "assets/scenarios/seat-rig.json",
+            "--base-accel",
+            file,
+            "--base-node",
+            "shaker",
+            "--json",
+        ]);
+        assert!(out.status.success(), "{file}: {}", stderr(&out));
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["sample_rate_hz"].as_f64().unwrap(), 200.0, "{file}");
+        assert_eq!(v["time_s"].as_array().unwrap().len(), 2001);
+        let names = ["pilot/seat/az", "pilot/seat_pad/az", "pilot/head/az"];
+        let mut worst = 0.0_f64;
+        for (o, name) in names.iter().enumerate() {
+            let out = v["outputs"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .find(|x| x["name"] == *name)
+                .unwrap_or_else(|| panic!("{name} in {}", v["outputs"]));
+            let y: Vec<f64> = out["values"]
+                .as_array()
+                .unwrap()
+                .iter()
+                .map(|x| x.as_f64().unwrap())
+                .collect();
+            let peak = reference.iter().map(|r| r[2 + o].abs()).fold(0.0, f64::max);
+            for row in &reference {
+                let k = (row[0] * 200.0).round() as usize;
+                let err = (y[k] - row[2 + o]).abs();
+                worst = worst.max(err / peak);
+                assert!(err <= 1e-9 * peak, "{file} {name} at {} s: {err:e}", row[0]);
+            }
+        }
+        eprintln!("{file}: worst error {worst:.2e} of the peak");
+        assert!(v["rating"]["axes"]["z"]["a_w"].as_f64().unwrap() > 0.0);
+    }
+}
+
+/// A floor acceleration for a base the scenario does not have, a record with a NaN, and a
+/// universal file without a time response are refused naming the base, line or dataset.
+#[test]
+fn bad_floor_accelerations_are_refused() {
+    let rows: String = (0..200)
+        .map(|k| format!("{},{}\n", f64::from(k) / 100.0, k % 3))
+        .collect();
+    let ok = temp_file("floor-ok.csv", &format!("t,az\n{rows}"));
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--base-accel",
+        ok.to_str().unwrap(),
+        "--base-node",
+        "table",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("base 'table': the scenario has no such base (bases: shaker)"),
+        "{}",
+        stderr(&out)
+    );
+    let nan = temp_file("floor-nan.csv", &format!("t,az\n0,0\n0.005,NaN\n{rows}"));
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--base-accel",
+        nan.to_str().unwrap(),
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(stderr(&out).contains("line 3"), "{}", stderr(&out));
+    let out = run(&[
+        "simulate",
+        "assets/scenarios/seat-rig.json",
+        "--base-accel",
+        "tests/fixtures/uff/stick.unv",
+    ]);
+    assert_eq!(out.status.code(), Some(2));
+    assert!(
+        stderr(&out).contains("stick.unv: dataset 58: no time response"),
+        "{}",
+        stderr(&out)
+    );
+}

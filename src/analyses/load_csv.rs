@@ -318,6 +318,20 @@ impl<'a> RecordCursor<'a> {
         Self { record, i: 0 }
     }
 
+    /// Starts at segment `i` (a [`RecordCursor::position`] of an earlier cursor on the same
+    /// record, to continue where it was).
+    pub fn starting_at(record: &'a LoadRecord, i: usize) -> Self {
+        Self {
+            record,
+            i: i.min(record.t_s.len().saturating_sub(2)),
+        }
+    }
+
+    /// The segment the cursor is in.
+    pub fn position(&self) -> usize {
+        self.i
+    }
+
     /// Writes every column's value at `t_s` (held outside the record) into `u` at its input
     /// index; inputs without a column are left as they are (the caller zeroes them).
     pub fn sample(&mut self, t_s: f64, u: &mut [f64]) {
@@ -336,6 +350,47 @@ impl<'a> RecordCursor<'a> {
             }
         }
     }
+}
+
+/// A measured floor acceleration read from a file: the `rate-signal` formats, a CSV `t,ax,ay,az`
+/// (m/s², [`crate::iso2631::signal_csv`]) or a universal file's dataset-58 time responses at one
+/// node ([`crate::import::uff::accel_record`]), told apart by the name's extension
+/// (`.unv`/`.uff`). Errors name the file and the line.
+pub fn read_accel_file(
+    name: &str,
+    text: &str,
+) -> Result<crate::iso2631::signal_csv::AccelRecord, String> {
+    use crate::import::inspect::Format;
+    if Format::of_name(name) == Some(Format::Uff) {
+        let uff = crate::import::uff::read_uff_str(name, text).map_err(|e| e.to_string())?;
+        return crate::import::uff::accel_record(&uff).map_err(|e| e.to_string());
+    }
+    crate::iso2631::signal_csv::read_accel_csv_str(
+        text,
+        &crate::iso2631::signal_csv::CsvOptions::default(),
+    )
+    .map_err(|e| format!("{name}: {e}"))
+}
+
+/// A uniformly sampled acceleration record as a load record: axis `a` (x, y, z) of `accel`, if
+/// present, becomes the column of input `inputs[a]` (`None`: the axis is not used), at times
+/// `t0 + k/fs`. The samples are the record's own; the simulation's first-order hold then
+/// interpolates them linearly, as it does any load record.
+pub fn accel_as_load_record(
+    accel: &crate::iso2631::signal_csv::AccelRecord,
+    inputs: [Option<usize>; 3],
+) -> LoadRecord {
+    let n = accel.len();
+    let t_s = (0..n)
+        .map(|k| accel.t0_s + k as f64 / accel.sample_rate_hz)
+        .collect();
+    let columns = accel
+        .axes
+        .iter()
+        .zip(inputs)
+        .filter_map(|(a, i)| Some((i?, a.clone()?)))
+        .collect();
+    LoadRecord { t_s, columns }
 }
 
 #[cfg(test)]

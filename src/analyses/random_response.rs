@@ -57,3 +57,55 @@ pub fn weighted_rms(freq_hz: &[f64], psd: &[f64], weighting: Option<Weighting>) 
         .sum();
     ms.max(0.0).sqrt()
 }
+
+/// The seat's response to stationary random loads: per axis the PSD and the weighted r.m.s.
+/// `a_w` (seat-surface weightings and factors, ISO 2631-1 Table 1), and `a_v`.
+#[derive(Clone, Debug, PartialEq)]
+pub struct SeatRandom {
+    /// Frequencies, Hz.
+    pub freq_hz: Vec<f64>,
+    /// Per axis x, y, z: the seat acceleration PSD, (m/s²)²/Hz (`None`: an axis the model does
+    /// not move).
+    pub psd: [Option<Vec<f64>>; 3],
+    /// Weighted r.m.s. per axis, m/s² (0 for an axis not moved).
+    pub a_w_m_s2: [f64; 3],
+    /// Vector sum `√Σ (k a_w)²`, m/s².
+    pub a_v_m_s2: f64,
+    /// Occupant and node rated.
+    pub occupant: String,
+}
+
+/// [`response_psd`] at the first occupant's seat signals and their ISO 2631-1 weighted r.m.s.
+/// (what `uam-comfort simulate --load-psd` prints as `rating`).
+pub fn seat_random(
+    spec: &crate::model::VehicleSpec,
+    sys: &crate::dynamics::SecondOrderSystem,
+    inputs: &[crate::dynamics::state_space::Input],
+    loads: &LoadRecord,
+) -> Result<SeatRandom, AnalysesError> {
+    use crate::iso2631::evaluation::{AxisFactors, Location, Purpose, vector_sum};
+    let seat = super::transient::seat_signals(spec, sys).ok_or_else(|| {
+        AnalysesError::InvalidParameter("the scenario has no seat signal to rate".into())
+    })?;
+    let outputs: Vec<_> = seat.axes.iter().map(|(_, o)| o.clone()).collect();
+    let ss = crate::dynamics::state_space::build_state_space(sys, inputs, &outputs)?;
+    let r = response_psd(&ss, loads)?;
+    let factors = AxisFactors::new(Location::SeatSurface, Purpose::Comfort)
+        .map_err(|e| AnalysesError::InvalidParameter(e.to_string()))?;
+    let mut psd: [Option<Vec<f64>>; 3] = [None, None, None];
+    let mut a_w = [0.0; 3];
+    for (row, (axis, _)) in seat.axes.iter().enumerate() {
+        if super::transient::output_is_zero(&ss, row) {
+            continue;
+        }
+        a_w[*axis] = weighted_rms(&r.freq_hz, &r.psd[row], Some(factors.weighting[*axis]));
+        psd[*axis] = Some(r.psd[row].clone());
+    }
+    Ok(SeatRandom {
+        a_v_m_s2: vector_sum(&a_w, &factors.k),
+        freq_hz: r.freq_hz,
+        psd,
+        a_w_m_s2: a_w,
+        occupant: format!("{}/{}", seat.occupant, seat.node),
+    })
+}

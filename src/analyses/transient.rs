@@ -6,6 +6,7 @@
 //! module only decides which inputs and outputs the state space has and how `u(t)` is filled.
 
 use super::AnalysesError;
+use super::load_csv::{LoadRecord, RecordCursor, accel_as_load_record, read_load_csv};
 use super::response::occupants;
 use super::schedule::{
     AmplitudeScaling, GustSpec, LoadHistory, RotorSpeedSchedule, ScheduleSpec, gust_shape,
@@ -13,9 +14,11 @@ use super::schedule::{
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::signals::{resolve_input, resolve_output};
 use crate::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
-use crate::dynamics::time_response::{discretise_foh, simulate};
+use crate::dynamics::time_response::{
+    Discretised, Simulator, SimulatorState, discretise_foh, sample_time_s,
+};
 use crate::iso2631::rating::{Rating, RatingOptions, rate_record};
-use crate::iso2631::signal_csv::{CsvOptions, uniform_record};
+use crate::iso2631::signal_csv::{AccelRecord, CsvOptions, uniform_record};
 use crate::model::VehicleSpec;
 use crate::model::operation::OperationSpec;
 
@@ -271,20 +274,22 @@ impl PresetEvent {
     }
 }
 
-/// The seat's response to a schedule and its ISO 2631-1 rating (what the app's Transient tab
-/// shows).
+/// The seat's response to a schedule or a load record and its ISO 2631-1 rating (what the app's
+/// Transient tab shows).
 #[derive(Clone, Debug)]
 pub struct SeatTransient {
     /// Sample rate, Hz (max(256, 10 × the highest line)).
     pub sample_rate_hz: f64,
+    /// Time of the first sample, s.
+    pub t0_s: f64,
     /// Seat accelerations x, y, z (m/s²); `None` for an axis the model does not move.
     pub axes: [Option<Vec<f64>>; 3],
     /// The rating (`None` with the reason when the record cannot be rated).
     pub rating: Result<Rating, String>,
     /// Modes above the Nyquist frequency (count).
     pub modes_above_nyquist: usize,
-    /// The compiled schedule (speeds and lines, for a Campbell plot).
-    pub history: LoadHistory,
+    /// The compiled schedule (speeds and lines, for a Campbell plot); `None` for a load record.
+    pub history: Option<LoadHistory>,
     /// Occupant and node rated.
     pub occupant: String,
 }
@@ -296,50 +301,319 @@ pub fn seat_transient(
     sys: &SecondOrderSystem,
     schedule: &ScheduleSpec,
 ) -> Result<SeatTransient, AnalysesError> {
-    let bad = |e: String| AnalysesError::InvalidParameter(e);
-    let history =
-        LoadHistory::new(&spec.operation_or_default(), schedule).map_err(|e| bad(e.to_string()))?;
-    let inputs = ScheduleInputs::new(sys, &history)?;
-    let seat = seat_signals(spec, sys)
-        .ok_or_else(|| bad("the scenario has no seat signal to rate".into()))?;
-    let outputs: Vec<Output> = seat.axes.iter().map(|(_, o)| o.clone()).collect();
-    let ss = build_state_space(sys, &inputs.inputs, &outputs)?;
-    let fs = (10.0 * history.max_line_freq_hz()).max(256.0).ceil();
-    let n = (history.duration_s * fs * (1.0 + 1e-12)).floor() as usize + 1;
-    crate::model::budget::check_simulation_size("transient", ss.a.nrows(), ss.b.ncols(), 4, n)
-        .map_err(|e| bad(e.to_string()))?;
-    let disc = discretise_foh(&ss, fs)?;
-    let mut times = Vec::with_capacity(n);
-    let mut data: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-    let live: Vec<(usize, usize)> = seat
-        .axes
+    let mut job = SeatTransientJob::schedule(spec, sys, schedule)?;
+    while job.advance(usize::MAX)? {}
+    Ok(job.finish())
+}
+
+/// A load record and the state-space inputs its columns drive (column `(i, _)` drives
+/// `inputs[i]`).
+#[derive(Clone, Debug)]
+pub struct RecordInputs {
+    /// The inputs.
+    pub inputs: Vec<Input>,
+    /// The record.
+    pub record: LoadRecord,
+}
+
+/// The scenario's inputs resolved on `sys`, with the names a load or PSD column may give each:
+/// the scenario's own name and the state-space signal name (`frf --input` accepts both).
+pub fn scenario_inputs(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+) -> Result<(Vec<Input>, Vec<Vec<String>>), AnalysesError> {
+    let inputs = spec
+        .inputs
         .iter()
         .enumerate()
-        .filter(|(row, _)| !output_is_zero(&ss, *row))
-        .map(|(row, (axis, _))| (row, *axis))
+        .map(|(i, name)| {
+            resolve_input(sys, &format!("inputs[{i}]"), name)
+                .map_err(|e| AnalysesError::InvalidParameter(e.to_string()))
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    let names = spec
+        .inputs
+        .iter()
+        .zip(&inputs)
+        .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
         .collect();
-    simulate(
-        &disc,
-        0.0,
-        n,
-        |t, u| inputs.sample(&history, t, u),
-        |_, t, y| {
-            times.push(t);
-            for &(row, axis) in &live {
-                data[axis].push(y[row]);
+    Ok((inputs, names))
+}
+
+/// A load record in CSV ([`read_load_csv`]) with the scenario's inputs it names.
+pub fn load_record_inputs(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+    text: &str,
+) -> Result<RecordInputs, AnalysesError> {
+    let (inputs, names) = scenario_inputs(spec, sys)?;
+    let record = read_load_csv(text.as_bytes(), &names)
+        .map_err(|e| AnalysesError::InvalidParameter(e.to_string()))?;
+    Ok(RecordInputs { inputs, record })
+}
+
+/// A measured floor acceleration as the prescribed acceleration of base `base` (the scenario's
+/// only base when `None`): its x, y, z axes drive the inputs `<base>/ux`, `<base>/uy`,
+/// `<base>/uz` (m/s²), the scenario's own inputs when it lists them, added otherwise. The
+/// scenario's other inputs stay zero.
+pub fn base_accel_inputs(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+    base: Option<&str>,
+    accel: &AccelRecord,
+) -> Result<RecordInputs, AnalysesError> {
+    let bad = |e: String| AnalysesError::InvalidParameter(e);
+    let names: Vec<&str> = spec.bases.iter().map(|b| b.name.as_str()).collect();
+    let base = match base {
+        Some(b) if names.contains(&b) => b,
+        Some(b) => {
+            return Err(bad(format!(
+                "base '{b}': the scenario has no such base (bases: {})",
+                if names.is_empty() {
+                    "none".to_owned()
+                } else {
+                    names.join(", ")
+                }
+            )));
+        }
+        None => match names.as_slice() {
+            [one] => *one,
+            [] => {
+                return Err(bad(
+                    "the scenario has no base (`bases`) for a floor acceleration to drive".into(),
+                ));
+            }
+            _ => {
+                return Err(bad(format!(
+                    "the scenario has {} bases ({}): name the one the acceleration drives",
+                    names.len(),
+                    names.join(", ")
+                )));
             }
         },
-    )?;
-    let lines: Vec<usize> = (0..times.len()).map(|k| k + 2).collect();
-    let rating = uniform_record(times, &lines, data.clone(), 1, &CsvOptions::default())
+    };
+    let (mut inputs, _) = scenario_inputs(spec, sys)?;
+    let mut columns = [None; 3];
+    for (axis, column) in columns.iter_mut().enumerate() {
+        if accel.axes[axis].is_none() {
+            continue;
+        }
+        let name = format!("{base}/{}", ACCEL_SUFFIX[axis]);
+        let input =
+            resolve_input(sys, "base acceleration", &name).map_err(|e| bad(e.to_string()))?;
+        let k = match inputs
+            .iter()
+            .position(|i| i.signal.name == input.signal.name)
+        {
+            Some(k) => k,
+            None => {
+                inputs.push(input);
+                inputs.len() - 1
+            }
+        };
+        *column = Some(k);
+    }
+    Ok(RecordInputs {
+        inputs,
+        record: accel_as_load_record(accel, columns),
+    })
+}
+
+/// Simulates a load record on the scenario (at the record's mean sample rate, over its span) and
+/// rates the seat signals as [`seat_transient`] does.
+pub fn seat_transient_record(
+    spec: &VehicleSpec,
+    sys: &SecondOrderSystem,
+    rec: &RecordInputs,
+) -> Result<SeatTransient, AnalysesError> {
+    let mut job = SeatTransientJob::record(spec, sys, rec.clone())?;
+    while job.advance(usize::MAX)? {}
+    Ok(job.finish())
+}
+
+/// What drives a [`SeatTransientJob`].
+#[derive(Clone, Debug)]
+enum Source {
+    /// A compiled schedule and its inputs.
+    Schedule(Box<(LoadHistory, ScheduleInputs)>),
+    /// A load record and its inputs, with the interpolation cursor's position.
+    Record(RecordInputs, usize),
+}
+
+/// A seat transient that runs in bounded chunks ([`SeatTransientJob::advance`]): the simulation
+/// and rating of [`seat_transient`] and [`seat_transient_record`] (which run one to the end), for
+/// a caller that must stay responsive or be able to stop (the app: a frame's worth of samples
+/// at a time in the browser, a worker thread natively). The discretisation (one matrix
+/// exponential) happens in the constructor.
+#[derive(Clone, Debug)]
+pub struct SeatTransientJob {
+    source: Source,
+    seat: SeatSignals,
+    /// `(output row, axis)` of the seat axes the model moves.
+    live: Vec<(usize, usize)>,
+    disc: Discretised,
+    state: SimulatorState,
+    fs: f64,
+    t0: f64,
+    n: usize,
+    k: usize,
+    times: Vec<f64>,
+    data: [Vec<f64>; 3],
+    u: Vec<f64>,
+    y: Vec<f64>,
+}
+
+impl SeatTransientJob {
+    /// A schedule's job: sample rate max(256 Hz, 10 × the highest line), its duration.
+    pub fn schedule(
+        spec: &VehicleSpec,
+        sys: &SecondOrderSystem,
+        schedule: &ScheduleSpec,
+    ) -> Result<Self, AnalysesError> {
+        let history = LoadHistory::new(&spec.operation_or_default(), schedule)
+            .map_err(|e| AnalysesError::InvalidParameter(e.to_string()))?;
+        let inputs = ScheduleInputs::new(sys, &history)?;
+        let fs = (10.0 * history.max_line_freq_hz()).max(256.0).ceil();
+        let n = (history.duration_s * fs * (1.0 + 1e-12)).floor() as usize + 1;
+        let list = inputs.inputs.clone();
+        Self::new(
+            spec,
+            sys,
+            &list,
+            (fs, 0.0, n),
+            Source::Schedule(Box::new((history, inputs))),
+        )
+    }
+
+    /// A load record's job: the record's mean sample rate, its span.
+    pub fn record(
+        spec: &VehicleSpec,
+        sys: &SecondOrderSystem,
+        rec: RecordInputs,
+    ) -> Result<Self, AnalysesError> {
+        let t = &rec.record.t_s;
+        let (first, last) = match (t.first(), t.last()) {
+            (Some(a), Some(b)) if t.len() >= 2 && b > a => (*a, *b),
+            _ => {
+                return Err(AnalysesError::InvalidParameter(
+                    "the record needs at least 2 samples".into(),
+                ));
+            }
+        };
+        let timing = ((t.len() - 1) as f64 / (last - first), first, t.len());
+        let inputs = rec.inputs.clone();
+        Self::new(spec, sys, &inputs, timing, Source::Record(rec, 0))
+    }
+
+    fn new(
+        spec: &VehicleSpec,
+        sys: &SecondOrderSystem,
+        inputs: &[Input],
+        (fs, t0, n): (f64, f64, usize),
+        source: Source,
+    ) -> Result<Self, AnalysesError> {
+        let bad = |e: String| AnalysesError::InvalidParameter(e);
+        let seat = seat_signals(spec, sys)
+            .ok_or_else(|| bad("the scenario has no seat signal to rate".into()))?;
+        let outputs: Vec<Output> = seat.axes.iter().map(|(_, o)| o.clone()).collect();
+        let ss = build_state_space(sys, inputs, &outputs)?;
+        crate::model::budget::check_simulation_size("transient", ss.a.nrows(), ss.b.ncols(), 4, n)
+            .map_err(|e| bad(e.to_string()))?;
+        let live: Vec<(usize, usize)> = seat
+            .axes
+            .iter()
+            .enumerate()
+            .filter(|(row, _)| !output_is_zero(&ss, *row))
+            .map(|(row, (axis, _))| (row, *axis))
+            .collect();
+        let disc = discretise_foh(&ss, fs)?;
+        let mut data: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+        for &(_, axis) in &live {
+            data[axis].reserve(n);
+        }
+        Ok(Self {
+            u: vec![0.0; inputs.len()],
+            y: vec![0.0; outputs.len()],
+            source,
+            seat,
+            live,
+            state: Simulator::new(&disc).suspend(),
+            disc,
+            fs,
+            t0,
+            n,
+            k: 0,
+            times: Vec::with_capacity(n),
+            data,
+        })
+    }
+
+    /// Simulates at most `max_samples` more samples; `Ok(true)` while samples remain.
+    pub fn advance(&mut self, max_samples: usize) -> Result<bool, AnalysesError> {
+        let end = self.n.min(self.k.saturating_add(max_samples));
+        let mut sim = Simulator::resume(&self.disc, std::mem::take(&mut self.state));
+        let mut cursor = match &self.source {
+            Source::Record(rec, i) => Some(RecordCursor::starting_at(&rec.record, *i)),
+            Source::Schedule(_) => None,
+        };
+        while self.k < end {
+            let t = sample_time_s(self.t0, self.fs, self.k);
+            self.u.iter_mut().for_each(|v| *v = 0.0);
+            match (&self.source, cursor.as_mut()) {
+                (_, Some(c)) => c.sample(t, &mut self.u),
+                (Source::Schedule(b), None) => b.1.sample(&b.0, t, &mut self.u),
+                (Source::Record(..), None) => {}
+            }
+            sim.push(&self.u, &mut self.y)?;
+            self.times.push(t);
+            for &(row, axis) in &self.live {
+                self.data[axis].push(self.y[row]);
+            }
+            self.k += 1;
+        }
+        let position = cursor.map(|c| c.position());
+        self.state = sim.suspend();
+        if let (Source::Record(_, i), Some(p)) = (&mut self.source, position) {
+            *i = p;
+        }
+        Ok(self.k < self.n)
+    }
+
+    /// Multiply-adds per sample (`n_z² + n_z n_u + n_y (n_z + n_u)`), to size a chunk.
+    pub fn cost_per_sample(&self) -> usize {
+        let (nz, nu, ny) = (self.disc.n_states(), self.u.len(), self.y.len());
+        nz * nz + nz * nu + ny * (nz + nu)
+    }
+
+    /// Fraction of the samples simulated, 0..1.
+    pub fn progress(&self) -> f64 {
+        self.k as f64 / self.n.max(1) as f64
+    }
+
+    /// The result (the samples simulated so far, all of them after the last
+    /// [`SeatTransientJob::advance`]) and its rating.
+    pub fn finish(self) -> SeatTransient {
+        let lines: Vec<usize> = (0..self.times.len()).map(|k| k + 2).collect();
+        let rating = uniform_record(
+            self.times,
+            &lines,
+            self.data.clone(),
+            1,
+            &CsvOptions::default(),
+        )
         .map_err(|e| e.to_string())
         .and_then(|r| rate_record(&r, &RatingOptions::default()).map_err(|e| e.to_string()));
-    Ok(SeatTransient {
-        sample_rate_hz: fs,
-        axes: data.map(|v| (!v.is_empty()).then_some(v)),
-        rating,
-        modes_above_nyquist: disc.above_nyquist.len(),
-        history,
-        occupant: format!("{}/{}", seat.occupant, seat.node),
-    })
+        SeatTransient {
+            sample_rate_hz: self.fs,
+            t0_s: self.t0,
+            axes: self.data.map(|v| (!v.is_empty()).then_some(v)),
+            rating,
+            modes_above_nyquist: self.disc.above_nyquist.len(),
+            history: match self.source {
+                Source::Schedule(b) => Some(b.0),
+                Source::Record(..) => None,
+            },
+            occupant: format!("{}/{}", self.seat.occupant, self.seat.node),
+        }
+    }
 }

@@ -208,6 +208,14 @@ pub fn discretise_foh(ss: &StateSpace, sample_rate_hz: f64) -> Result<Discretise
     })
 }
 
+/// Where a [`Simulator`] is, without the system it runs ([`Simulator::suspend`]).
+#[derive(Clone, Debug, Default)]
+pub struct SimulatorState {
+    z: Vec<f64>,
+    z_next: Vec<f64>,
+    u_prev: Option<Vec<f64>>,
+}
+
 /// Streams a [`Discretised`] system: push `u_k`, get `y_k` (module docs).
 #[derive(Clone, Debug)]
 pub struct Simulator<'a> {
@@ -231,6 +239,30 @@ impl<'a> Simulator<'a> {
     /// The current state `z_k`.
     pub fn state(&self) -> &[f64] {
         &self.z
+    }
+
+    /// Lets go of the system, keeping where the run is (to continue later, e.g. in the next
+    /// frame of a browser that has no threads: [`Simulator::resume`]).
+    pub fn suspend(self) -> SimulatorState {
+        SimulatorState {
+            z: self.z,
+            z_next: self.z_next,
+            u_prev: self.u_prev,
+        }
+    }
+
+    /// Continues a suspended run on the same system (`state` from [`Simulator::suspend`] of a
+    /// simulator of `sys`; a state of another size starts at rest).
+    pub fn resume(sys: &'a Discretised, state: SimulatorState) -> Self {
+        if state.z.len() != sys.n_states {
+            return Self::new(sys);
+        }
+        Self {
+            sys,
+            z: state.z,
+            z_next: state.z_next,
+            u_prev: state.u_prev,
+        }
     }
 
     /// Takes the next input sample `u_k` (length `n_inputs`) and writes `y_k` (length

@@ -6,11 +6,13 @@ use clap::{ArgGroup, Args};
 use serde_json::{Value, json};
 use std::io::Write as _;
 use std::path::{Path, PathBuf};
-use uam_comfort::analyses::load_csv::{LoadRecord, RecordCursor, read_load_csv};
+use uam_comfort::analyses::load_csv::{LoadRecord, RecordCursor, read_accel_file, read_load_csv};
 use uam_comfort::analyses::schedule::{LoadHistory, parse_schedule};
-use uam_comfort::analyses::transient::{ScheduleInputs, SeatSignals, output_is_zero, seat_signals};
+use uam_comfort::analyses::transient::{
+    ScheduleInputs, SeatSignals, base_accel_inputs, output_is_zero, scenario_inputs, seat_signals,
+};
 use uam_comfort::dynamics::SecondOrderSystem;
-use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
+use uam_comfort::dynamics::signals::{resolve_all, resolve_output};
 use uam_comfort::dynamics::state_space::{Input, Output, build_state_space};
 use uam_comfort::dynamics::time_response::{Discretised, discretise_foh, simulate};
 use uam_comfort::iso2631::rating::{Rating, RatingOptions, rate_record};
@@ -23,7 +25,7 @@ const MIN_DEFAULT_FS_HZ: f64 = 256.0;
 const SAMPLES_PER_LINE_PERIOD: f64 = 10.0;
 
 #[derive(Args)]
-#[command(group(ArgGroup::new("excitation").required(true).args(["loads", "schedule", "load_psd"])))]
+#[command(group(ArgGroup::new("excitation").required(true).args(["loads", "schedule", "load_psd", "base_accel"])))]
 pub struct SimulateArgs {
     /// Scenario file (JSON, docs/scenario.md).
     scenario: PathBuf,
@@ -31,6 +33,14 @@ pub struct SimulateArgs {
     /// `frf --input` accepts); a base-acceleration input takes a measured floor acceleration.
     #[arg(long)]
     loads: Option<PathBuf>,
+    /// Measured floor acceleration as the prescribed acceleration of a base: a CSV `t,ax,ay,az`
+    /// (m/s², any subset of axes; the `rate-signal` format) or a universal file (.unv/.uff) with
+    /// dataset-58 time responses at one node. Axis x, y, z drives `<base>/ux`, `uy`, `uz`.
+    #[arg(long)]
+    base_accel: Option<PathBuf>,
+    /// The base `--base-accel` drives (default: the scenario's only base).
+    #[arg(long, requires = "base_accel")]
+    base_node: Option<String>,
     /// Rotor speed schedule and gusts (JSON, docs/time-domain.md).
     #[arg(long)]
     schedule: Option<PathBuf>,
@@ -67,20 +77,13 @@ fn read_file(path: &Path) -> Result<std::io::BufReader<std::fs::File>, UserError
     Ok(std::io::BufReader::new(f))
 }
 
-/// The scenario's inputs resolved on `sys`, with the names a load or PSD column may give each:
-/// the scenario's own name and the state-space signal name (`frf --input` accepts both).
+/// The scenario's inputs with the names a load or PSD column may give each
+/// ([`scenario_inputs`]).
 fn inputs_with_names(
     spec: &VehicleSpec,
     sys: &SecondOrderSystem,
 ) -> Result<(Vec<Input>, Vec<Vec<String>>), UserError> {
-    let inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
-    let names = spec
-        .inputs
-        .iter()
-        .zip(&inputs)
-        .map(|(n, i)| vec![n.clone(), i.signal.name.clone()])
-        .collect();
-    Ok((inputs, names))
+    scenario_inputs(spec, sys).map_err(|e| UserError(e.to_string()))
 }
 
 /// The excitation and the state-space inputs it drives.
@@ -95,10 +98,17 @@ fn excitation(
             .map_err(|e| UserError(format!("{}: {e}", path.display())))?;
         return Ok((Excitation::Record(record), inputs));
     }
-    let path = args
-        .schedule
-        .as_ref()
-        .ok_or_else(|| UserError("give --loads FILE.csv or --schedule FILE.json".into()))?;
+    if let Some(path) = &args.base_accel {
+        let text = crate::scenario::read_text(path)?;
+        let name = path.display().to_string();
+        let accel = read_accel_file(&name, &text).map_err(UserError)?;
+        let rec = base_accel_inputs(spec, sys, args.base_node.as_deref(), &accel)
+            .map_err(|e| UserError(format!("{name}: {e}")))?;
+        return Ok((Excitation::Record(rec.record), rec.inputs));
+    }
+    let path = args.schedule.as_ref().ok_or_else(|| {
+        UserError("give --loads FILE.csv, --base-accel FILE or --schedule FILE.json".into())
+    })?;
     let text = crate::scenario::read_text(path)?;
     let in_file = |e: String| UserError(format!("{}: {e}", path.display()));
     let schedule = parse_schedule(&text).map_err(|e| in_file(e.to_string()))?;
@@ -271,7 +281,8 @@ fn write_seat_csv(path: &Path, kept: &Kept, seat_axes: &[usize]) -> Result<(), U
     w.flush().map_err(fail)
 }
 
-/// `uam-comfort simulate SCENARIO (--loads FILE.csv | --schedule FILE.json) [--output NAMES]
+/// `uam-comfort simulate SCENARIO (--loads FILE.csv | --base-accel FILE [--base-node NAME] |
+/// --schedule FILE.json) [--output NAMES]
 /// [--duration S] [--fs HZ] [--seat-csv FILE] [--json]`
 pub fn simulate_cmd(args: &SimulateArgs) -> Result<String, UserError> {
     let (spec, assembly) = crate::scenario::load(&args.scenario)?;

@@ -9,6 +9,19 @@ use uam_comfort::analyses::transient::{PresetEvent, seat_transient};
 use uam_comfort::app::UamComfortApp;
 use uam_comfort::dynamics::assembly::assemble;
 
+/// Steps the app until a label containing `text` shows (a run goes on a worker thread).
+fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
+    let t0 = std::time::Instant::now();
+    while h.query_by_label_contains(text).is_none() {
+        assert!(
+            t0.elapsed() < std::time::Duration::from_secs(300),
+            "'{text}' never showed"
+        );
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.run_steps(1);
+    }
+}
+
 /// Opening the tab and pressing Run (default event: the rotors stop over 10 s) shows a_v and the
 /// z-axis MTVV and VDV exactly as the core computes them for the paper's UAM (the printed
 /// digits; the same code on the same numbers).
@@ -22,7 +35,7 @@ fn transient_tab_shows_the_core_rating() {
     h.get_by_label("Transient").click();
     h.run_steps(2);
     h.get_by_label("Run").click();
-    h.run_steps(3);
+    wait_for(&mut h, "a_v = ");
     let spec = h.state().session.spec.clone();
     let sys = assemble(&spec).expect("assembles").system;
     let schedule = PresetEvent::LiftRotorsStop.schedule(&spec.operation_or_default());
@@ -37,4 +50,172 @@ fn transient_tab_shows_the_core_rating() {
         z.metrics.a_w,
         z.metrics.mtvv.unwrap()
     ));
+}
+
+/// A file dropped on the window (path and bytes).
+#[derive(Debug)]
+struct Dropped {
+    path: std::path::PathBuf,
+    bytes: Vec<u8>,
+}
+
+impl eframe::egui::DroppedFile for Dropped {
+    fn path(&self) -> &std::path::Path {
+        &self.path
+    }
+    fn bytes(&self) -> Result<Vec<u8>, String> {
+        Ok(self.bytes.clone())
+    }
+}
+
+fn drop_file(h: &mut Harness<'static, UamComfortApp>, name: &str, text: &str) {
+    h.input_mut()
+        .dropped_files
+        .push(std::sync::Arc::new(Dropped {
+            path: name.into(),
+            bytes: text.as_bytes().to_vec(),
+        }));
+    h.run_steps(2);
+}
+
+/// Files dropped on the Transient tab run through the CLI's readers: a load record (CSV
+/// `t,<input>`) gives the core's `seat_transient_record` verdict (a_v and the z line, the printed
+/// digits), a load PSD (CSV `f,<input>`) the core's `seat_random` a_v, and a floor acceleration
+/// on a scenario without a base is refused with the reason, the app still running.
+#[test]
+fn dropped_load_files_run_in_the_transient_tab() {
+    use uam_comfort::analyses::load_csv::read_psd_csv;
+    use uam_comfort::analyses::random_response::seat_random;
+    use uam_comfort::analyses::transient::{
+        load_record_inputs, scenario_inputs, seat_transient_record,
+    };
+    let mut h = Harness::builder()
+        .with_size([1400.0, 850.0])
+        .wgpu()
+        .build_eframe(|cc| UamComfortApp::new(cc));
+    h.run_steps(2);
+    h.get_by_label("Transient").click();
+    h.run_steps(2);
+    let mut loads = String::from("t,wing_left/engine_inner/fz\n");
+    for k in 0..801 {
+        let t = f64::from(k) / 200.0;
+        loads.push_str(&format!(
+            "{t},{}\n",
+            100.0 * (2.0 * std::f64::consts::PI * 8.0 * t).sin()
+        ));
+    }
+    drop_file(&mut h, "hub.csv", &loads);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "load record hub.csv at");
+    let spec = h.state().session.spec.clone();
+    let sys = assemble(&spec).expect("assembles").system;
+    let rec = load_record_inputs(&spec, &sys, &loads).unwrap();
+    let rating = seat_transient_record(&spec, &sys, &rec)
+        .unwrap()
+        .rating
+        .unwrap();
+    h.get_by_label_contains("load record hub.csv at pilot/seat_pad");
+    h.get_by_label_contains(&format!("a_v = {:.3} m/s²", rating.a_v_m_s2));
+    let z = rating.axes.iter().find(|a| a.axis.name() == "z").unwrap();
+    h.get_by_label_contains(&format!("z (Wk): a_w {:.4} m/s²", z.metrics.a_w));
+
+    let mut psd = String::from("f,wing_left/engine_inner/fz\n");
+    for k in 1..=800 {
+        psd.push_str(&format!("{},100\n", f64::from(k) * 0.05));
+    }
+    drop_file(&mut h, "psd.csv", &psd);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "stationary random response");
+    let (inputs, names) = scenario_inputs(&spec, &sys).unwrap();
+    let table = read_psd_csv(psd.as_bytes(), &names).unwrap();
+    let r = seat_random(&spec, &sys, &inputs, &table).unwrap();
+    h.get_by_label_contains(&format!(
+        "stationary random response, a_v = {:.3} m/s²",
+        r.a_v_m_s2
+    ));
+
+    let floor: String = std::iter::once("t,az\n".to_owned())
+        .chain((0..200).map(|k| format!("{},{}\n", f64::from(k) / 100.0, k % 3)))
+        .collect();
+    drop_file(&mut h, "floor.csv", &floor);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "floor.csv: the scenario has no base");
+    h.get_by_label_contains("floor.csv: the scenario has no base");
+}
+
+/// The Calibrate panel's universal-file switch: a dropped `.unv` with dataset-55 test modes
+/// becomes the target rows (five modes of the seat-rig fixture, mapped onto the paper's pilot
+/// seat nodes) instead of opening the import dialog; an incomplete node map is refused naming
+/// the file, line and node.
+#[test]
+fn a_dropped_universal_file_gives_calibration_targets() {
+    use eframe::egui::accesskit::Role;
+    let mut h = Harness::builder()
+        .with_size([1400.0, 850.0])
+        .wgpu()
+        .build_eframe(|cc| UamComfortApp::new(cc));
+    h.run_steps(2);
+    h.get_by_label("Calibrate").click_accesskit();
+    h.run_steps(2);
+    h.get_by_label("Dropped .unv/.uff files give test modes (dataset 55), not a component")
+        .click_accesskit();
+    h.run_steps(2);
+    let gvt = std::fs::read_to_string(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/tests/fixtures/calibration/seat-rig-gvt.unv"
+    ))
+    .unwrap();
+    h.get_by_role_and_label(Role::TextInput, "Node map").focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(Role::TextInput, "Node map")
+        .type_text("pilot/seat=1\npilot/pelvis=2\npilot/viscera=3\npilot/chest=4");
+    h.run_steps(2);
+    drop_file(&mut h, "gvt.unv", &gvt);
+    assert!(!h.state().import.open, "the import dialog must not open");
+    h.get_by_label_contains("gvt.unv:39: dataset 55 mode 1 node 5: file node 5 is not mapped");
+    h.get_by_role_and_label(Role::TextInput, "Node map").focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(Role::TextInput, "Node map")
+        .type_text("\npilot/head=5");
+    h.run_steps(2);
+    h.get_by_label("Re-read gvt.unv with this map")
+        .click_accesskit();
+    h.run_steps(2);
+    h.get_by_label_contains("gvt.unv: 5 test mode(s) as targets");
+    h.get_by_role_and_label(Role::TextInput, "target 5");
+}
+
+/// Run shows a progress bar and Cancel while the worker simulates (the UI keeps running), and
+/// Cancel stops it at once: the note says so, the last result (the gust's) stays on screen, and
+/// Run is enabled again. The cancelled run is a 600 s load record at 1 kHz on the paper's UAM
+/// (6e5 samples), far longer than the few frames between Run and Cancel.
+#[test]
+fn cancel_stops_a_run_and_keeps_the_last_result() {
+    let mut h = Harness::builder()
+        .with_size([1400.0, 850.0])
+        .wgpu()
+        .build_eframe(|cc| UamComfortApp::new(cc));
+    h.run_steps(2);
+    h.get_by_label("Transient").click();
+    h.run_steps(2);
+    // The gust event first: its result must survive the cancelled run.
+    h.get_by_label("lift rotors stop over 10 s").click();
+    h.run_steps(1);
+    h.get_by_label("1 − cos gust at a hub").click();
+    h.run_steps(1);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "1 − cos gust at a hub at pilot/seat_pad");
+    let mut loads = String::from("t,wing_left/engine_inner/fz\n");
+    for k in 0..600_001 {
+        loads.push_str(&format!("{},{}\n", f64::from(k) / 1000.0, (k % 7) as f64));
+    }
+    drop_file(&mut h, "long.csv", &loads);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "simulating…");
+    h.get_by_label("Cancel").click();
+    h.run_steps(2);
+    h.get_by_label_contains("cancelled; the last result is kept");
+    h.get_by_label_contains("1 − cos gust at a hub at pilot/seat_pad");
+    assert!(h.query_by_label_contains("simulating…").is_none());
+    assert!(h.query_by_label("Cancel").is_none());
 }

@@ -125,6 +125,12 @@ pub struct Calibrate {
     free: BTreeMap<String, Bounds>,
     /// Pasted targets file.
     pasted: String,
+    /// Dropped universal files give target modes (dataset 55) instead of a component.
+    uff_targets: bool,
+    /// Node map, one `<component>/<node>=<file node>` per line.
+    node_map: String,
+    /// The last universal file given (name, text), re-read when the node map changes.
+    uff: Option<(String, String)>,
     /// Last message (errors in the error colour).
     message: Option<(bool, String)>,
     running: Option<Job>,
@@ -132,6 +138,11 @@ pub struct Calibrate {
     progress: Option<(usize, f64)>,
     /// The last result.
     pub outcome: Option<Outcome>,
+}
+
+/// Whether a file name is a universal file (`.unv`, `.uff`).
+pub fn is_uff(name: &str) -> bool {
+    crate::import::inspect::Format::of_name(name) == Some(crate::import::inspect::Format::Uff)
 }
 
 /// Whether `text` is a targets file (`modes` and `parameters`, no `components`).
@@ -304,6 +315,53 @@ impl Calibrate {
                 msg
             }
         }
+    }
+
+    /// Whether dropped universal files are for the panel (its "test modes" switch).
+    pub fn takes_uff(&self) -> bool {
+        self.uff_targets
+    }
+
+    /// Reads a universal file's dataset-55 modes as the targets with the panel's node map
+    /// ([`crate::analyses::calibration::uff_targets`]): the typed rows are replaced, the ticked
+    /// parameters kept; the file is kept so that a corrected node map can re-read it. Returns
+    /// the status.
+    pub fn load_uff(&mut self, name: &str, text: &str) -> String {
+        self.uff = Some((name.to_owned(), text.to_owned()));
+        let (is_error, msg) = match self.read_uff(name, text) {
+            Ok(modes) => {
+                let n = modes.len();
+                self.rows = modes
+                    .into_iter()
+                    .map(|m| TargetRow {
+                        freq_text: m.frequency_hz.to_string(),
+                        target: m,
+                    })
+                    .collect();
+                (
+                    false,
+                    format!("{name}: {n} test mode(s) as targets (see Calibrate)"),
+                )
+            }
+            Err(e) => (true, e),
+        };
+        self.message = Some((is_error, msg.clone()));
+        msg
+    }
+
+    fn read_uff(&self, name: &str, text: &str) -> Result<Vec<ModeTarget>, String> {
+        use crate::analyses::calibration::uff_targets::{parse_node_map_entry, targets_from_uff};
+        let map = self
+            .node_map
+            .lines()
+            .enumerate()
+            .filter(|(_, l)| !l.trim().is_empty())
+            .map(|(i, l)| {
+                parse_node_map_entry(l).map_err(|e| format!("node map line {}: {e}", i + 1))
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        let uff = crate::import::uff::read_uff_str(name, text).map_err(|e| e.to_string())?;
+        targets_from_uff(&uff, &map).map_err(|e| e.to_string())
     }
 
     /// Whether a calibration is running.
@@ -525,6 +583,7 @@ impl Calibrate {
                 self.free.clear();
             }
         });
+        self.uff_ui(ui);
         ui.collapsing("Paste a targets file", |ui| {
             ui.add(
                 egui::TextEdit::multiline(&mut self.pasted)
@@ -536,6 +595,34 @@ impl Calibrate {
                 self.load("pasted targets", &text);
             }
         });
+    }
+
+    /// Test modes from a universal file: the switch that routes dropped `.unv`/`.uff` files
+    /// here, the node map, and re-reading the file with a corrected map.
+    fn uff_ui(&mut self, ui: &mut egui::Ui) {
+        ui.checkbox(
+            &mut self.uff_targets,
+            "Dropped .unv/.uff files give test modes (dataset 55), not a component",
+        );
+        if !self.uff_targets {
+            return;
+        }
+        ui.small(
+            "Node map: one <component>/<node>=<file node> per line (every node of the file's \
+             modes). A mode with damping ratio ζ > 0 is a damped target f_n√(1−ζ²), else undamped.",
+        );
+        let label = ui.label("Node map").id;
+        ui.add(
+            egui::TextEdit::multiline(&mut self.node_map)
+                .desired_rows(3)
+                .hint_text("pilot/seat=1\npilot/head=5"),
+        )
+        .labelled_by(label);
+        if let Some((name, text)) = self.uff.clone()
+            && ui.button(format!("Re-read {name} with this map")).clicked()
+        {
+            self.load_uff(&name, &text);
+        }
     }
 
     fn parameters_ui(&mut self, ui: &mut egui::Ui, spec: &VehicleSpec) {

@@ -339,7 +339,11 @@ impl UamComfortApp {
             self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
             return;
         }
-        if import::is_import_file(name) {
+        if self.tab == Tab::Transient && transient::accepts(name) {
+            self.status = transient::queue_file(name, text);
+        } else if self.calibrate.takes_uff() && calibrate::is_uff(name) {
+            self.status = self.calibrate.load_uff(name, text);
+        } else if import::is_import_file(name) {
             self.import.add_file(name, text);
         } else if calibrate::is_targets(text) {
             self.status = self.calibrate.load(name, text);

@@ -1,8 +1,24 @@
-//! The Transient tab: a preset event (lift rotors stopping, spin-up, gust) simulated on the
-//! current scenario by the core (`analyses::transient::seat_transient`, exact first-order hold),
-//! the seat acceleration with its 1 s running r.m.s. (weighted), the ISO 2631-1 verdicts (a_w,
-//! MTVV, VDV, flags) and a Campbell-style plot of the schedule's lines over the coupled modes.
-//! State lives in egui's temporary memory, so the app state type is untouched.
+//! The Transient tab: a preset event (lift rotors stopping, spin-up, gust) or a dropped or
+//! picked file simulated on the current scenario by the core (`analyses::transient`, exact
+//! first-order hold), the seat acceleration with its 1 s running r.m.s. (weighted), the
+//! ISO 2631-1 verdicts (a_w, MTVV, VDV, flags) and, for a schedule, a Campbell-style plot of its
+//! lines over the coupled modes.
+//!
+//! Files (dropped on the window or picked while this tab is shown; the readers of
+//! `uam-comfort simulate`):
+//! - a load record, CSV `t,<input>,…` (`--loads`);
+//! - a floor acceleration, CSV `t,ax,ay,az` or a universal file's dataset 58 (`--base-accel`),
+//!   driving the scenario's only base;
+//! - a load PSD, CSV `f,<input>,…` (`--load-psd`): the seat's response PSD and its weighted
+//!   r.m.s., no time history.
+//!
+//! Run never freezes the UI: natively the run goes on a worker thread; in the browser (no
+//! threads) the core's [`SeatTransientJob`] advances about [`FRAME_BUDGET`] multiply-adds per
+//! frame (the discretisation, one matrix exponential, takes one frame). A progress bar and
+//! Cancel show meanwhile, and the last result stays on screen until the new one replaces it.
+//!
+//! State lives in egui's temporary memory, so the app state type is untouched; a file arrives
+//! through [`queue_file`] (the app's file routing) and is taken up at the next frame.
 
 use std::sync::Arc;
 
@@ -10,7 +26,12 @@ use eframe::egui;
 use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
 
 use super::session::Results;
-use crate::analyses::transient::{PresetEvent, SeatTransient, seat_transient};
+use crate::analyses::load_csv::{read_accel_file, read_psd_csv};
+use crate::analyses::random_response::{SeatRandom, seat_random};
+use crate::analyses::transient::{
+    PresetEvent, SeatTransient, SeatTransientJob, base_accel_inputs, load_record_inputs,
+    scenario_inputs,
+};
 use crate::iso2631::Weighting;
 use crate::iso2631::digital_filter::WeightingFilter;
 use crate::iso2631::metrics::RUNNING_RMS_TAU_S;
@@ -18,14 +39,153 @@ use crate::iso2631::metrics::RUNNING_RMS_TAU_S;
 /// Most points drawn per curve.
 const MAX_PLOT_POINTS: usize = 4000;
 
-#[derive(Clone, Default)]
-struct TransientState {
-    event: usize,
-    result: Option<Arc<Result<Computed, String>>>,
+/// What a dropped or picked file is.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum FileKind {
+    /// CSV `t,<input>,…`.
+    Loads,
+    /// CSV `t,ax,ay,az` or a universal file (dataset 58).
+    FloorAccel,
+    /// CSV `f,<input>,…`.
+    LoadPsd,
 }
 
-struct Computed {
-    event: PresetEvent,
+impl FileKind {
+    fn label(self) -> &'static str {
+        match self {
+            FileKind::Loads => "load record",
+            FileKind::FloorAccel => "floor acceleration",
+            FileKind::LoadPsd => "load PSD",
+        }
+    }
+
+    /// The kind of a file by its name and header: a universal file is a floor acceleration; a
+    /// CSV whose first column is `f` a PSD, whose other columns are all `ax`/`ay`/`az` a floor
+    /// acceleration, else a load record (the reader names a wrong column).
+    fn of(name: &str, text: &str) -> Self {
+        use crate::import::inspect::Format;
+        if Format::of_name(name) == Some(Format::Uff) {
+            return FileKind::FloorAccel;
+        }
+        let header = text
+            .lines()
+            .map(str::trim)
+            .find(|l| !l.is_empty() && !l.starts_with('#'))
+            .unwrap_or("");
+        let fields: Vec<String> = header
+            .split([',', ';', '\t'])
+            .map(|f| f.trim().to_ascii_lowercase())
+            .collect();
+        match fields.first().map(String::as_str) {
+            Some("f" | "freq_hz") => FileKind::LoadPsd,
+            _ if fields.len() > 1
+                && fields[1..]
+                    .iter()
+                    .all(|f| matches!(f.as_str(), "ax" | "ay" | "az")) =>
+            {
+                FileKind::FloorAccel
+            }
+            _ => FileKind::Loads,
+        }
+    }
+}
+
+/// A file given to the tab.
+struct LoadedFile {
+    name: String,
+    text: String,
+    kind: FileKind,
+}
+
+thread_local! {
+    /// Files routed to the tab, taken up at its next frame.
+    static PENDING: std::cell::RefCell<Vec<(String, String)>> =
+        const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// Whether the tab reads a file of this name (a CSV or a universal file).
+pub fn accepts(name: &str) -> bool {
+    let lower = name.to_ascii_lowercase();
+    [".csv", ".unv", ".uff"].iter().any(|e| lower.ends_with(e))
+}
+
+/// Hands a file to the tab (taken up at its next frame); returns the status line.
+pub fn queue_file(name: &str, text: &str) -> String {
+    let kind = FileKind::of(name, text);
+    PENDING.with(|p| p.borrow_mut().push((name.to_owned(), text.to_owned())));
+    format!("{name}: {} for the Transient tab (press Run)", kind.label())
+}
+
+#[derive(Clone, Default)]
+struct TransientState {
+    /// 0..3: a preset event; 3: the loaded file.
+    event: usize,
+    file: Option<Arc<LoadedFile>>,
+    /// The last result (kept on screen while a new run goes on or after a cancel).
+    result: Option<Arc<Result<Computed, String>>>,
+    /// The run in progress.
+    running: Option<Arc<Running>>,
+    /// Shown under the buttons (a cancelled run).
+    note: Option<String>,
+}
+
+/// What Run was pressed for.
+#[derive(Clone)]
+enum Request {
+    Event(PresetEvent),
+    File(Arc<LoadedFile>),
+}
+
+/// A run's shared state: progress, the cancel flag, the result.
+#[derive(Default)]
+struct Shared {
+    progress: f64,
+    cancel: bool,
+    done: Option<Result<Computed, String>>,
+}
+
+/// A run in progress: natively on a worker thread; in the browser (no threads) stepped in
+/// chunks of about [`FRAME_BUDGET`] multiply-adds per frame.
+struct Running {
+    shared: std::sync::Mutex<Shared>,
+    #[cfg(target_arch = "wasm32")]
+    web: std::sync::Mutex<WebJob>,
+}
+
+#[cfg(target_arch = "wasm32")]
+enum WebJob {
+    Pending(
+        Box<(
+            crate::model::VehicleSpec,
+            crate::dynamics::SecondOrderSystem,
+            Request,
+        )>,
+    ),
+    Stepping(String, Box<SeatTransientJob>),
+    Finished,
+}
+
+/// Multiply-adds per frame of a run stepped on the UI thread (≈ 10–20 ms in WebAssembly).
+const FRAME_BUDGET: usize = 20_000_000;
+
+/// A job ready to step, or a result at once (a PSD needs no time stepping).
+enum Prepared {
+    Job(String, Box<SeatTransientJob>),
+    Done(Computed),
+}
+
+/// Index of the loaded file among the sources.
+const FILE_SOURCE: usize = PresetEvent::ALL.len();
+
+enum Computed {
+    /// A time history.
+    Transient(TransientRun),
+    /// A load PSD's response.
+    Random(String, SeatRandom),
+}
+
+struct TransientRun {
+    label: String,
     run: SeatTransient,
     /// 1 s running r.m.s. of the Wk-weighted z acceleration (rectangular window).
     running_rms_z: Vec<f64>,
@@ -52,60 +212,310 @@ fn running_rms(x: &[f64], fs: f64, w: Weighting) -> Vec<f64> {
         .collect()
 }
 
-fn compute(results: &Results, event: PresetEvent) -> Result<Computed, String> {
-    let schedule = event.schedule(&results.spec.operation_or_default());
-    let run =
-        seat_transient(&results.spec, &results.system, &schedule).map_err(|e| e.to_string())?;
+fn with_running_rms(label: String, run: SeatTransient) -> Computed {
     let running_rms_z = run.axes[2]
         .as_deref()
         .map(|z| running_rms(z, run.sample_rate_hz, Weighting::Wk))
         .unwrap_or_default();
-    Ok(Computed {
-        event,
+    Computed::Transient(TransientRun {
+        label,
         run,
         running_rms_z,
     })
+}
+
+/// Builds the job of `req` on the scenario (reads the file, discretises the state space).
+fn prepare(
+    spec: &crate::model::VehicleSpec,
+    sys: &crate::dynamics::SecondOrderSystem,
+    req: &Request,
+) -> Result<Prepared, String> {
+    let f = match req {
+        Request::Event(event) => {
+            let schedule = event.schedule(&spec.operation_or_default());
+            let job =
+                SeatTransientJob::schedule(spec, sys, &schedule).map_err(|e| e.to_string())?;
+            return Ok(Prepared::Job(event.label().to_owned(), Box::new(job)));
+        }
+        Request::File(f) => f,
+    };
+    let in_file = |e: String| format!("{}: {e}", f.name);
+    let label = format!("{} {}", f.kind.label(), f.name);
+    let rec = match f.kind {
+        FileKind::Loads => {
+            load_record_inputs(spec, sys, &f.text).map_err(|e| in_file(e.to_string()))?
+        }
+        FileKind::FloorAccel => {
+            let accel = read_accel_file(&f.name, &f.text)?;
+            base_accel_inputs(spec, sys, None, &accel).map_err(|e| in_file(e.to_string()))?
+        }
+        FileKind::LoadPsd => {
+            let (inputs, names) = scenario_inputs(spec, sys).map_err(|e| in_file(e.to_string()))?;
+            let table =
+                read_psd_csv(f.text.as_bytes(), &names).map_err(|e| in_file(e.to_string()))?;
+            let r = seat_random(spec, sys, &inputs, &table).map_err(|e| in_file(e.to_string()))?;
+            return Ok(Prepared::Done(Computed::Random(label, r)));
+        }
+    };
+    let job = SeatTransientJob::record(spec, sys, rec).map_err(|e| in_file(e.to_string()))?;
+    Ok(Prepared::Job(label, Box::new(job)))
+}
+
+/// Samples per chunk of `job` within [`FRAME_BUDGET`].
+fn chunk(job: &SeatTransientJob) -> usize {
+    (FRAME_BUDGET / job.cost_per_sample().max(1)).max(16)
+}
+
+/// Advances `job` by one chunk: `Ok(job)` to go on, `Err(result)` at the end.
+fn step(
+    label: &str,
+    mut job: Box<SeatTransientJob>,
+    shared: &std::sync::Mutex<Shared>,
+) -> Result<Box<SeatTransientJob>, Result<Computed, String>> {
+    let n = chunk(&job);
+    match job.advance(n) {
+        Ok(true) => {
+            if let Ok(mut s) = shared.lock() {
+                s.progress = job.progress();
+            }
+            Ok(job)
+        }
+        Ok(false) => Err(Ok(with_running_rms(label.to_owned(), job.finish()))),
+        Err(e) => Err(Err(e.to_string())),
+    }
+}
+
+/// Starts a run of `req` on the scenario of `results`.
+fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
+    let running = Arc::new(Running {
+        shared: std::sync::Mutex::new(Shared::default()),
+        #[cfg(target_arch = "wasm32")]
+        web: std::sync::Mutex::new(WebJob::Pending(Box::new((
+            results.spec.clone(),
+            results.system.clone(),
+            req,
+        )))),
+    });
+    #[cfg(not(target_arch = "wasm32"))]
+    {
+        let (spec, sys) = (results.spec.clone(), results.system.clone());
+        let run = Arc::clone(&running);
+        let ctx = ctx.clone();
+        std::thread::spawn(move || {
+            let cancelled = || run.shared.lock().map_or(true, |s| s.cancel);
+            let done = match prepare(&spec, &sys, &req) {
+                Err(e) => Err(e),
+                Ok(Prepared::Done(c)) => Ok(c),
+                Ok(Prepared::Job(label, first)) => {
+                    let mut job = first;
+                    loop {
+                        if cancelled() {
+                            return;
+                        }
+                        match step(&label, job, &run.shared) {
+                            Ok(j) => job = j,
+                            Err(r) => break r,
+                        }
+                        ctx.request_repaint();
+                    }
+                }
+            };
+            if let Ok(mut s) = run.shared.lock() {
+                s.done = Some(done);
+            }
+            ctx.request_repaint();
+        });
+    }
+    #[cfg(target_arch = "wasm32")]
+    let _ = ctx;
+    running
+}
+
+/// Browser: one frame's work on the run (build the job, or one chunk).
+#[cfg(target_arch = "wasm32")]
+fn web_step(run: &Running) {
+    let Ok(mut web) = run.web.lock() else {
+        return;
+    };
+    let next = match std::mem::replace(&mut *web, WebJob::Finished) {
+        WebJob::Pending(b) => {
+            let (spec, sys, req) = *b;
+            match prepare(&spec, &sys, &req) {
+                Ok(Prepared::Job(label, job)) => WebJob::Stepping(label, job),
+                Ok(Prepared::Done(c)) => {
+                    finish_with(run, Ok(c));
+                    WebJob::Finished
+                }
+                Err(e) => {
+                    finish_with(run, Err(e));
+                    WebJob::Finished
+                }
+            }
+        }
+        WebJob::Stepping(label, job) => match step(&label, job, &run.shared) {
+            Ok(j) => WebJob::Stepping(label, j),
+            Err(r) => {
+                finish_with(run, r);
+                WebJob::Finished
+            }
+        },
+        WebJob::Finished => WebJob::Finished,
+    };
+    *web = next;
+}
+
+#[cfg(target_arch = "wasm32")]
+fn finish_with(run: &Running, r: Result<Computed, String>) {
+    if let Ok(mut s) = run.shared.lock() {
+        s.done = Some(r);
+    }
+}
+
+/// Progress bar and Cancel of the run in progress; takes up its result when it is done.
+fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
+    let Some(run) = state.running.clone() else {
+        return;
+    };
+    #[cfg(target_arch = "wasm32")]
+    web_step(&run);
+    let (progress, done) = match run.shared.lock() {
+        Ok(mut s) => (s.progress, s.done.take()),
+        Err(_) => (0.0, Some(Err("the run failed".to_owned()))),
+    };
+    if let Some(r) = done {
+        state.result = Some(Arc::new(r));
+        state.running = None;
+        return;
+    }
+    ui.horizontal(|ui| {
+        ui.add(
+            egui::ProgressBar::new(progress as f32)
+                .desired_width(240.0)
+                .text(format!("simulating… {:.0} %", 100.0 * progress)),
+        );
+        if ui.button("Cancel").clicked() {
+            if let Ok(mut s) = run.shared.lock() {
+                s.cancel = true;
+            }
+            state.running = None;
+            state.note = Some("cancelled; the last result is kept".to_owned());
+        }
+    });
+    ui.ctx().request_repaint();
+}
+
+fn source_label(state: &TransientState, i: usize) -> String {
+    match (PresetEvent::ALL.get(i), &state.file) {
+        (Some(e), _) => e.label().to_owned(),
+        (None, Some(f)) => format!("{}: {}", f.kind.label(), f.name),
+        (None, None) => "no file".to_owned(),
+    }
+}
+
+/// Takes up the files routed to the tab (the last one wins) and selects it.
+fn take_pending(state: &mut TransientState) {
+    if let Some((name, text)) = PENDING.with(|p| p.borrow_mut().drain(..).last()) {
+        let kind = FileKind::of(&name, &text);
+        state.file = Some(Arc::new(LoadedFile { name, text, kind }));
+        state.event = FILE_SOURCE;
+    }
 }
 
 /// The Transient tab.
 pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
     let id = egui::Id::unique("transient_tab_state");
     let mut state: TransientState = ui.data_mut(|d| d.get_temp(id).unwrap_or_default());
+    take_pending(&mut state);
+    let n_sources = FILE_SOURCE + usize::from(state.file.is_some());
+    state.event = state.event.min(n_sources - 1);
     ui.horizontal(|ui| {
         ui.label("Event:");
         egui::ComboBox::from_id_salt("transient_event")
-            .selected_text(PresetEvent::ALL[state.event.min(2)].label())
+            .selected_text(source_label(&state, state.event))
             .show_ui(ui, |ui| {
-                for (i, e) in PresetEvent::ALL.iter().enumerate() {
-                    ui.selectable_value(&mut state.event, i, e.label());
+                for i in 0..n_sources {
+                    let label = source_label(&state, i);
+                    ui.selectable_value(&mut state.event, i, label);
                 }
             });
-        if ui.button("Run").clicked()
+        let idle = state.running.is_none();
+        if ui.add_enabled(idle, egui::Button::new("Run")).clicked()
             && let Some(r) = results
         {
-            let event = PresetEvent::ALL[state.event.min(2)];
-            state.result = Some(Arc::new(compute(r, event)));
+            let req = match (PresetEvent::ALL.get(state.event), &state.file) {
+                (Some(event), _) => Some(Request::Event(*event)),
+                (None, Some(f)) => Some(Request::File(Arc::clone(f))),
+                (None, None) => None,
+            };
+            if let Some(req) = req {
+                state.running = Some(start(r, req, ui.ctx()));
+                state.note = None;
+            }
+        }
+        if ui.button("Open a load file…").clicked()
+            && let Err(e) = super::platform::request_open_file()
+        {
+            state.result = Some(Arc::new(Err(format!(
+                "{e}; here: a load record (t,<input>…), a floor acceleration (t,ax,ay,az or .unv) \
+                 or a load PSD (f,<input>…)"
+            ))));
         }
     });
-    ui.label("Exact first-order-hold simulation of the scenario as it was when Run was pressed; the CLI runs any schedule or load record (`uam-comfort simulate`).");
+    ui.label("Exact first-order-hold simulation of the scenario as it was when Run was pressed. Drop a load record (CSV t,<input>…), a floor acceleration (CSV t,ax,ay,az or a .unv dataset 58) or a load PSD (CSV f,<input>…) here; the CLI runs the same (`uam-comfort simulate`).");
+    running_ui(ui, &mut state);
+    if let Some(n) = &state.note {
+        ui.label(n);
+    }
     match state.result.as_deref() {
+        None if state.running.is_some() => {}
         None => {
             ui.label("Pick an event and press Run.");
         }
         Some(Err(e)) => {
             ui.colored_label(egui::Color32::from_rgb(200, 60, 60), e);
         }
-        Some(Ok(c)) => show(ui, c, results),
+        Some(Ok(Computed::Transient(c))) => show(ui, c, results),
+        Some(Ok(Computed::Random(label, r))) => random_ui(ui, label, r),
     }
     ui.data_mut(|d| d.insert_temp(id, state));
 }
 
-fn verdict_ui(ui: &mut egui::Ui, c: &Computed) {
+/// A load PSD's result: weighted r.m.s. per axis, a_v, and the seat PSDs.
+fn random_ui(ui: &mut egui::Ui, label: &str, r: &SeatRandom) {
+    ui.label(format!(
+        "{label} at {}: stationary random response, a_v = {:.3} m/s² (weighted r.m.s. from the response PSD Σ|H|²S)",
+        r.occupant, r.a_v_m_s2
+    ));
+    for (i, psd) in r.psd.iter().enumerate() {
+        if psd.is_some() {
+            ui.monospace(format!(
+                "{}: a_w {:.4} m/s²",
+                ["x", "y", "z"][i],
+                r.a_w_m_s2[i]
+            ));
+        }
+    }
+    Plot::new("transient_psd")
+        .height((ui.available_height() - 16.0).max(100.0))
+        .legend(Legend::default())
+        .x_axis_label("frequency, Hz")
+        .y_axis_label("(m/s²)²/Hz")
+        .show(ui, |p| {
+            for (i, psd) in r.psd.iter().enumerate() {
+                if let Some(v) = psd {
+                    let pts: PlotPoints = r.freq_hz.iter().zip(v).map(|(f, s)| [*f, *s]).collect();
+                    p.line(Line::new(format!("seat a{} PSD", ["x", "y", "z"][i]), pts));
+                }
+            }
+        });
+}
+
+fn verdict_ui(ui: &mut egui::Ui, c: &TransientRun) {
     match &c.run.rating {
         Ok(r) => {
             ui.label(format!(
                 "{} at {}: {:.1} s at {} Hz — a_v = {:.3} m/s² ({}, paper: {}){}",
-                c.event.label(),
+                c.label,
                 c.run.occupant,
                 r.duration_s,
                 c.run.sample_rate_hz,
@@ -146,19 +556,23 @@ fn verdict_ui(ui: &mut egui::Ui, c: &Computed) {
     }
 }
 
-fn decimated(v: &[f64], fs: f64) -> PlotPoints<'static> {
+fn decimated(v: &[f64], fs: f64, t0: f64) -> PlotPoints<'static> {
     let step = (v.len() / MAX_PLOT_POINTS).max(1);
     v.iter()
         .enumerate()
         .step_by(step)
-        .map(|(k, x)| [k as f64 / fs, *x])
+        .map(|(k, x)| [t0 + k as f64 / fs, *x])
         .collect()
 }
 
-fn show(ui: &mut egui::Ui, c: &Computed, results: Option<&Results>) {
+fn show(ui: &mut egui::Ui, c: &TransientRun, results: Option<&Results>) {
     verdict_ui(ui, c);
-    let fs = c.run.sample_rate_hz;
-    let h = (ui.available_height() - 16.0) / 2.0;
+    let (fs, t0) = (c.run.sample_rate_hz, c.run.t0_s);
+    let h = if c.run.history.is_some() {
+        (ui.available_height() - 16.0) / 2.0
+    } else {
+        ui.available_height() - 16.0
+    };
     Plot::new("transient_seat")
         .height(h)
         .legend(Legend::default())
@@ -169,23 +583,32 @@ fn show(ui: &mut egui::Ui, c: &Computed, results: Option<&Results>) {
                 if let Some(v) = a {
                     p.line(Line::new(
                         format!("a{}", ["x", "y", "z"][i]),
-                        decimated(v, fs),
+                        decimated(v, fs, t0),
                     ));
                 }
             }
             if !c.running_rms_z.is_empty() {
                 p.line(
-                    Line::new("1 s running r.m.s., Wk z", decimated(&c.running_rms_z, fs))
-                        .width(2.0),
+                    Line::new(
+                        "1 s running r.m.s., Wk z",
+                        decimated(&c.running_rms_z, fs, t0),
+                    )
+                    .width(2.0),
                 );
             }
         });
-    campbell_ui(ui, c, results, h);
+    if let Some(hist) = &c.run.history {
+        campbell_ui(ui, hist, results, h);
+    }
 }
 
 /// The schedule's lines `h · f(t)` against time over the coupled modes.
-fn campbell_ui(ui: &mut egui::Ui, c: &Computed, results: Option<&Results>, h: f32) {
-    let hist = &c.run.history;
+fn campbell_ui(
+    ui: &mut egui::Ui,
+    hist: &crate::analyses::schedule::LoadHistory,
+    results: Option<&Results>,
+    h: f32,
+) {
     let f_max = hist.max_line_freq_hz().max(1.0) * 1.2;
     Plot::new("transient_campbell")
         .height(h)

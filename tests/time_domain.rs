@@ -171,10 +171,10 @@ fn sdof(m: f64, fn_hz: f64, zeta: f64) -> StateSpace {
     StateSpace {
         a: Mat::from_fn(2, 2, |i, j| [[0.0, 1.0], [-k / m, -c / m]][i][j]),
         b: Mat::from_fn(2, 1, |i, _| [0.0, 1.0 / m][i]),
-        c: Mat::from_fn(1, 2, |_, j| [1.0, 0.0][j]),
-        d: Mat::zeros(1, 1),
+        c: Mat::from_fn(2, 2, |i, j| if i == j { 1.0 } else { 0.0 }),
+        d: Mat::zeros(2, 1),
         inputs: vec![sig("f")],
-        outputs: vec![sig("x")],
+        outputs: vec![sig("x"), sig("v")],
         states: vec!["x".into(), "v".into()],
         layout: StateLayout {
             n_massive: 1,
@@ -234,6 +234,173 @@ fn sweep_through_resonance_matches_solve_ivp() {
     // Slower sweep: higher peak, shorter lag (and both below the steady resonance).
     assert!(ratios[0].0 < 1.0 && ratios[1].0 < ratios[0].0);
     assert!(ratios[0].1 > 0.0 && ratios[1].1 > 0.0);
+}
+
+/// Fresnel integrals `(C(x), S(x)) = ∫₀ˣ (cos, sin)(π t²/2) dt`: the power series for
+/// |x| ≤ 1.5, else the continued fraction of the complementary error function by the modified
+/// Lentz method (Press et al., *Numerical Recipes*, 3rd ed., 2007, §6.8.1, `frenel`).
+fn fresnel(x: f64) -> (f64, f64) {
+    let ax = x.abs();
+    let (c, s) = if ax <= 1.5 {
+        // t_k = (π/2)^k x^(2k+1) / k!; C takes the even k, S the odd, each / (2k + 1).
+        let (mut c, mut s, mut t) = (0.0, 0.0, ax);
+        for k in 0..60_usize {
+            let term = t / (2 * k + 1) as f64;
+            let sign = if (k / 2) % 2 == 0 { 1.0 } else { -1.0 };
+            if k % 2 == 0 {
+                c += sign * term;
+            } else {
+                s += sign * term;
+            }
+            t *= 0.5 * PI * ax * ax / (k + 1) as f64;
+            if term < 1e-18 {
+                break;
+            }
+        }
+        (c, s)
+    } else {
+        let pix2 = PI * ax * ax;
+        let one = Complex64::new(1.0, 0.0);
+        let mut b = Complex64::new(1.0, -pix2);
+        let mut cc = Complex64::new(1e300, 0.0);
+        let mut d = one / b;
+        let mut h = d;
+        let mut n = -1.0;
+        for _ in 2..200 {
+            n += 2.0;
+            let a = -n * (n + 1.0);
+            b += 4.0;
+            d = one / (a * d + b);
+            cc = b + a / cc;
+            let del = cc * d;
+            h *= del;
+            if (del.re - 1.0).abs() + del.im.abs() < 1e-16 {
+                break;
+            }
+        }
+        h *= Complex64::new(ax, -ax);
+        let cs = Complex64::new(0.5, 0.5)
+            * (one - Complex64::new((0.5 * pix2).cos(), (0.5 * pix2).sin()) * h);
+        (cs.re, cs.im)
+    };
+    if x < 0.0 { (-c, -s) } else { (c, s) }
+}
+
+/// `F(u) = C(u) + i S(u)`.
+fn fresnel_c(u: f64) -> Complex64 {
+    let (c, s) = fresnel(u);
+    Complex64::new(c, s)
+}
+
+/// The undamped SDOF `m ẍ + k x = cos φ(t)`, `φ = 2π(f₀t + r t²/2)`, from rest, in closed form.
+/// With `w = ẋ + iω x` (ω = 2πf_n): `ẇ = iωw + f/m`, so `w(t) = e^{iωt}/m ∫₀ᵗ e^{−iωτ} cos φ dτ`,
+/// and each half of `cos φ = (e^{iφ} + e^{−iφ})/2` has a quadratic phase: completing the square,
+/// `∫₀ᵗ e^{i(πrτ² + Bτ)} dτ = e^{−iπr b²} (F(√(2r)(t + b)) − F(√(2r) b)) / √(2r)` with
+/// `b = B/(2πr)`. The resonant half (`B = 2πf₀ − ω`, `b = −t_res`, `t_res = (f_n − f₀)/r`) and
+/// the non-resonant half (the conjugate of `B = 2πf₀ + ω`). Returns `w(t)`.
+fn undamped_sweep_w(m: f64, fn_hz: f64, f0: f64, r: f64, t: f64) -> Complex64 {
+    let w_n = 2.0 * PI * fn_hz;
+    let q = (2.0 * r).sqrt();
+    let quad = |big_b: f64| {
+        let b = big_b / (2.0 * PI * r);
+        Complex64::from_polar(1.0, -PI * r * b * b) * (fresnel_c(q * (t + b)) - fresnel_c(q * b))
+            / q
+    };
+    let resonant = quad(2.0 * PI * f0 - w_n);
+    let non_resonant = quad(2.0 * PI * f0 + w_n).conj();
+    Complex64::from_polar(1.0, w_n * t) * 0.5 * (resonant + non_resonant) / m
+}
+
+/// Passage through resonance of an undamped SDOF under a linear sweep (Lewis, "Vibration during
+/// acceleration through a critical speed", Trans. ASME 54, 1932: the undamped response in
+/// Fresnel integrals). f_n = 20 Hz, m = 1 kg, unit force from f₀ = 5 Hz at r = 0.5 and 2 Hz/s,
+/// 4 kHz.
+///
+/// 1. The simulated `x` and `ẋ` against the closed form ([`undamped_sweep_w`]) at every 10th
+///    sample, to 2e-4 of the peak: the first-order hold's sinc² gain 1 − (πf/fs)²/3 is off by
+///    9e-5 at 21 Hz, the error scipy's `lsim` of the same hold also shows against this closed
+///    form (8.4e-5). The Fresnel integrals against scipy.special.fresnel to 1e-13.
+/// 2. The asymptotic laws (sweep from far below): the envelope
+///    `2m|w|√(2r) → |F(u) + (1 + i)/2|`, `u = √(2r)(t − t_res)`, whose maximum is
+///    A* = 1.655562 at u* = 1.217198 (the Cornu-spiral maximum; 1.1707 × the amplitude long after
+///    the passage, √2). So the peak amplitude is `A*/(2mω√(2r))` ∝ r^(−1/2) and it comes
+///    `u*/√(2r)` after the instant of resonance (lag in frequency `u*√(r/2)` ∝ r^(1/2)). The
+///    simulated envelope's peak must match within the neglected terms' bound
+///    `δ = 1/(π|u₀|)` (start at u₀ instead of −∞: the Fresnel tail) `+ 2√(2r)/B`
+///    (non-resonant half, first-derivative test with |phase′| ≥ B = 2π(f₀ + f_n)), and its time
+///    within `√(4δ/κ)/√(2r) + 1/fs` (κ = 3.2199 = −G″(u*), curvature at the maximum).
+#[test]
+fn undamped_sweep_matches_the_fresnel_closed_form_and_its_asymptotic_laws() {
+    for (x, c, s) in [
+        (0.5, 0.4923442258714464, 0.06473243285999929),
+        (1.2, 0.7154377229230735, 0.6234009185462498),
+        (1.5, 0.44526117603982157, 0.697504960082093),
+        (2.0, 0.48825340607534073, 0.34341567836369824),
+        (11.3, 0.4867570702041185, 0.4751385106891873),
+        (30.0, 0.4999962473706099, 0.4893896744421938),
+        (-3.0, -0.6057207892976857, -0.496312998967375),
+    ] {
+        let (fc, fs_) = fresnel(x);
+        assert!(
+            (fc - c).abs() < 1e-13 && (fs_ - s).abs() < 1e-13,
+            "{x}: {fc} {fs_}"
+        );
+    }
+    let (m, fn_hz, f0, fs) = (1.0, 20.0, 5.0, 4000.0);
+    let w_n = 2.0 * PI * fn_hz;
+    let (a_star, u_star, kappa) = (1.655562091679506, 1.2171982511544799, 3.2199142649957935);
+    let ss = sdof(m, fn_hz, 0.0);
+    let mut laws = Vec::new();
+    for r in [0.5, 2.0] {
+        let t_res = (fn_hz - f0) / r;
+        let q = (2.0 * r).sqrt();
+        let dur = t_res + 3.0 / q;
+        let n = (dur * fs) as usize + 1;
+        let y = run(&ss, fs, n, &|t, u| {
+            u[0] = (2.0 * PI * (f0 * t + 0.5 * r * t * t)).cos();
+        });
+        let peak = y.iter().map(|v| v[0].abs()).fold(0.0, f64::max);
+        let mut worst = 0.0_f64;
+        for (k, v) in y.iter().enumerate().step_by(10) {
+            let w = undamped_sweep_w(m, fn_hz, f0, r, k as f64 / fs);
+            let ex = (v[0] - w.im / w_n).abs().max((v[1] - w.re).abs() / w_n);
+            worst = worst.max(ex / peak);
+        }
+        eprintln!("undamped sweep {r} Hz/s: closed-form error {worst:.2e} of the peak");
+        assert!(worst < 2e-4, "rate {r}: {worst:e}");
+        // The envelope in the Fresnel variable: G(u) = 2 m |w| √(2r).
+        let (k_max, g_max) = y
+            .iter()
+            .enumerate()
+            .map(|(k, v)| (k, 2.0 * m * Complex64::new(v[1], w_n * v[0]).norm() * q))
+            .fold((0, 0.0), |a, b| if b.1 > a.1 { b } else { a });
+        let u0 = -q * t_res;
+        let delta = 1.0 / (PI * u0.abs()) + 2.0 * q / (2.0 * PI * (f0 + fn_hz));
+        let lag_s = k_max as f64 / fs - t_res;
+        let lag_tol = (4.0 * delta / kappa).sqrt() / q + 1.0 / fs;
+        eprintln!(
+            "rate {r}: envelope peak {g_max:.5} (A* {a_star:.5}, bound {delta:.4}), lag {lag_s:.4} s \
+             (u*/√(2r) = {:.4} s, bound {lag_tol:.4}), peak x {peak:.4e} vs A*/(2mω√(2r)) = {:.4e}",
+            u_star / q,
+            a_star / (2.0 * m * w_n * q)
+        );
+        assert!(
+            (g_max - a_star).abs() <= delta,
+            "rate {r}: {g_max} vs {a_star}"
+        );
+        assert!(
+            (lag_s - u_star / q).abs() <= lag_tol,
+            "rate {r}: lag {lag_s}"
+        );
+        laws.push((g_max / (2.0 * m * w_n * q), lag_s));
+    }
+    // Four times the rate: half the peak amplitude and half the lag in time (the r^(−1/2) laws),
+    // within the bounds above.
+    let amp_ratio = laws[1].0 / laws[0].0;
+    let lag_ratio = laws[1].1 / laws[0].1;
+    eprintln!("x4 rate: amplitude x{amp_ratio:.4}, lag x{lag_ratio:.4} (asymptotic 0.5, 0.5)");
+    assert!((amp_ratio - 0.5).abs() < 0.05, "{amp_ratio}");
+    assert!((lag_ratio - 0.5).abs() < 0.15, "{lag_ratio}");
 }
 
 /// At constant speed a schedule's hub loads are the frequency-domain load lines of the same

@@ -302,7 +302,7 @@ fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
         let run = Arc::clone(&running);
         let ctx = ctx.clone();
         std::thread::spawn(move || {
-            let cancelled = || run.shared.lock().map_or(true, |s| s.cancel);
+            let cancelled = || run.shared.lock().map(|s| s.cancel).unwrap_or(true);
             let done = match prepare(&spec, &sys, &req) {
                 Err(e) => Err(e),
                 Ok(Prepared::Done(c)) => Ok(c),

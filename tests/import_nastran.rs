@@ -175,7 +175,7 @@ fn weight_generator_against_the_hand_sum() {
     assert_eq!(w.mo[0][0], 1.06150206e3);
     assert_eq!(w.mo[3][5], -1.28556249e3);
     assert_eq!(w.inertia_printed[0][2], 1.563392062e2);
-    let got = weight_generator_properties("stick.f06", w, [0.0; 3]).unwrap();
+    let got = weight_generator_properties("stick.f06", w, [0.0; 3], 1.0).unwrap();
     let want = stick_by_hand();
     let d = properties_difference(&want, &got);
     assert!(d < 1e-7, "{d:e}: {got:?} vs {want:?}");
@@ -279,8 +279,8 @@ fn stick_imports_as_a_free_free_modal_component() {
         .collect();
     let fit = fit_rigid_modes(&xs, &shapes, false).unwrap();
     let from_modes = properties_of_rigid_mass(&fit.rigid_mass, fit.reference_m, 1e-6).unwrap();
-    let wg =
-        weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
+    let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3], 1.0)
+        .unwrap();
     let d = properties_difference(&wg, &from_modes);
     assert!(d < 1e-6 && fit.residual < 1e-6, "{d:e} {}", fit.residual);
     // without the bulk data: the print file's echo gives the same component
@@ -443,4 +443,132 @@ fn streaming_reader_equals_the_string_reader() {
         r.finish().unwrap(),
         read_f06_str("stick.f06", STICK_F06).unwrap()
     );
+}
+
+/// `PARAM,WTMASS`: NASTRAN-95 ran the stick deck with every mass input divided by 0.00259 and
+/// `PARAM,WTMASS,0.00259` (`fixtures/nastran/gen_wtmass.py`). Independent facts from that run:
+/// its eigenvalues equal the unscaled deck's (NASTRAN multiplies the mass matrix by WTMASS)
+/// and its weight generator prints the unscaled input mass (4.098e5). The import must apply
+/// WTMASS to the weight generator only, so both runs give one component: mass, CG and inertia
+/// to 2e-6 (the 7-digit inputs round by up to 5e-7, the printed digits by 5e-7 more), elastic
+/// frequencies to 2e-6, shapes to 1e-5 of their largest value up to sign (each run's
+/// eigensolver picks its own sign); with the bulk data echo alone (no .dat) the same.
+#[test]
+fn wtmass_is_applied_to_the_weight_generator_only() {
+    let run = |f06: &str, pch: &str, dat: &str, bulk: bool| {
+        let f = read_f06_str("x.f06", f06).unwrap();
+        let p = read_pch_str("x.pch", pch).unwrap();
+        let b = read_bulk_str("x.dat", dat).unwrap();
+        from_nastran(&f, Some(&p), bulk.then_some(&b), &stick_request()).unwrap()
+    };
+    let si = run(STICK_F06, STICK_PCH, STICK_DAT, true);
+    let wt_f06 = include_str!("fixtures/nastran/stick_wtmass.f06");
+    let wt_pch = include_str!("fixtures/nastran/stick_wtmass.pch");
+    let wt_dat = include_str!("fixtures/nastran/stick_wtmass.dat");
+    // what NASTRAN printed: the weight generator unscaled
+    let printed = read_f06_str("x.f06", wt_f06).unwrap();
+    let w = printed.weight.as_ref().unwrap();
+    assert!(
+        (w.mass[0] * 0.00259 - 1061.50206).abs() < 2e-6 * 1061.5,
+        "{}",
+        w.mass[0]
+    );
+    for (label, imp) in [
+        ("with the .dat", run(wt_f06, wt_pch, wt_dat, true)),
+        ("echo only", run(wt_f06, wt_pch, wt_dat, false)),
+    ] {
+        assert!(
+            imp.notes
+                .iter()
+                .any(|n| n.contains("WTMASS = 0.00259 applied")),
+            "{label}: {:?}",
+            imp.notes
+        );
+        let (ComponentSpec::Modal(a), ComponentSpec::Modal(b)) =
+            (&si.entry.model, &imp.entry.model)
+        else {
+            panic!()
+        };
+        let scale = a.inertia_kg_m2[2][2];
+        assert!(
+            (a.mass_kg - b.mass_kg).abs() < 2e-6 * a.mass_kg,
+            "{label}: {} vs {}",
+            a.mass_kg,
+            b.mass_kg
+        );
+        for i in 0..3 {
+            assert!(
+                (a.cg_m[i] - b.cg_m[i]).abs() < 2e-6 * 4.0,
+                "{label}: cg {:?} vs {:?}",
+                a.cg_m,
+                b.cg_m
+            );
+            for j in 0..3 {
+                let d = (a.inertia_kg_m2[i][j] - b.inertia_kg_m2[i][j]).abs();
+                assert!(
+                    d < 2e-6 * scale,
+                    "{label}: I[{i}][{j}] {} vs {}",
+                    a.inertia_kg_m2[i][j],
+                    b.inertia_kg_m2[i][j]
+                );
+            }
+        }
+        assert_eq!(a.modes.len(), b.modes.len());
+        for (ma, mb) in a.modes.iter().zip(&b.modes) {
+            assert!(
+                (ma.freq_hz - mb.freq_hz).abs() < 2e-6 * ma.freq_hz,
+                "{label}: {} vs {} Hz",
+                ma.freq_hz,
+                mb.freq_hz
+            );
+            assert_eq!(mb.modal_mass_kg, 1.0);
+            let big = ma
+                .shape
+                .values()
+                .flatten()
+                .fold(0.0f64, |m, x| m.max(x.abs()));
+            let dot: f64 = ma
+                .shape
+                .iter()
+                .map(|(n, u)| u.iter().zip(&mb.shape[n]).map(|(x, y)| x * y).sum::<f64>())
+                .sum();
+            let sign = dot.signum();
+            for (n, u) in &ma.shape {
+                for k in 0..6 {
+                    let d = (u[k] - sign * mb.shape[n][k]).abs();
+                    assert!(
+                        d < 1e-5 * big,
+                        "{label}: {} Hz mode at {n}[{k}]: {} vs {}",
+                        ma.freq_hz,
+                        u[k],
+                        mb.shape[n][k]
+                    );
+                }
+            }
+        }
+    }
+}
+
+/// `inspect` of the WTMASS run (its print file alone, and with its bulk data): the mass is the
+/// weight generator's times WTMASS, the unscaled deck's 1061.50206 kg to 2e-6.
+#[test]
+fn inspect_applies_wtmass() {
+    use uam_comfort::import::inspect::{FileContent, inventory};
+    let f06 = read_f06_str("x.f06", include_str!("fixtures/nastran/stick_wtmass.f06")).unwrap();
+    let dat = read_bulk_str("x.dat", include_str!("fixtures/nastran/stick_wtmass.dat")).unwrap();
+    for files in [
+        vec![FileContent::F06(Box::new(f06.clone()))],
+        vec![
+            FileContent::F06(Box::new(f06.clone())),
+            FileContent::Bulk(Box::new(dat)),
+        ],
+    ] {
+        let inv = inventory(&files).unwrap();
+        let (m, _) = inv.mass.unwrap();
+        assert!(
+            (m.mass_kg - 1061.50206).abs() < 2e-6 * 1061.5,
+            "{}",
+            m.mass_kg
+        );
+    }
 }

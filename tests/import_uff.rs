@@ -72,8 +72,8 @@ fn rigid_mass_from_rigid_modes_equals_the_weight_generator() {
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
     let (props, residual) = rigid_mass_of_uff(&u).unwrap().unwrap();
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
-    let wg =
-        weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3]).unwrap();
+    let wg = weight_generator_properties("stick.f06", f.weight.as_ref().unwrap(), [0.0; 3], 1.0)
+        .unwrap();
     let d = properties_difference(&wg, &props);
     eprintln!(
         "(Q Qᵀ)⁻¹ vs weight generator: {d:.2e} (fit residual {residual:.1e}); m = {} vs {}",

@@ -105,13 +105,53 @@ struct Model<'a> {
     what_grid: &'static str,
 }
 
+/// `PARAM,WTMASS` of the run: from the bulk data file and the print file's bulk data echo
+/// (both given: they must agree), 1 when neither sets it; finite and > 0.
+///
+/// NASTRAN multiplies the assembled mass matrix by WTMASS before the eigensolution (MSC
+/// Nastran Quick Reference Guide, "PARAM, WTMASS"; NASTRAN-95 User's Manual §2.4, "PARAM"), so
+/// the eigenvalues, generalised masses and mass-normalised shapes it prints are those of the
+/// scaled mass; the grid-point weight generator prints the unscaled input masses (verified
+/// with NASTRAN-95: `tests/fixtures/nastran/stick_wtmass.dat` prints 4.098e5 for the
+/// 1061.5 × 1/0.00259 input and reproduces the unscaled deck's eigenvalues).
+pub fn wtmass(f06: Option<&F06>, bulk: Option<&BulkData>) -> Result<f64, ImportError> {
+    let echo = f06.and_then(|f| f.echo.as_ref()).and_then(|e| e.wtmass);
+    let given = bulk.and_then(|b| b.wtmass);
+    let file = f06.map(|f| f.file.as_str()).unwrap_or("bulk data");
+    if let (Some(a), Some(b)) = (given, echo)
+        && (a - b).abs() > 1e-6 * a.abs()
+    {
+        return Err(ImportError::new(
+            file,
+            0,
+            "PARAM,WTMASS",
+            format!(
+                "{b} in the print file's bulk data echo, {a} in the bulk data file: files of different runs?"
+            ),
+        ));
+    }
+    let w = given.or(echo).unwrap_or(1.0);
+    if !(w.is_finite() && w > 0.0) {
+        return Err(ImportError::new(
+            file,
+            0,
+            "PARAM,WTMASS",
+            format!("{w} is not a positive mass scale"),
+        ));
+    }
+    Ok(w)
+}
+
 /// Mass properties of the weight generator: from `MO` about the reference point
 /// (`reference_m`), checked against the printed CG table and `I(S)` (whose off-diagonals are
 /// the negative of the tensor's) to 1e-5, and refused when the mass is directional (`S ≠ 1`).
+/// The weight generator prints the unscaled input masses: mass and inertia are multiplied by
+/// `wtmass` ([`wtmass`]), the CG is unchanged.
 pub fn weight_generator_properties(
     file: &str,
     w: &WeightGenerator,
     reference_m: [f64; 3],
+    wtmass: f64,
 ) -> Result<MassProperties, ImportError> {
     let e = |reason: String| ImportError::new(file, w.line, "GRID POINT WEIGHT GENERATOR", reason);
     let m = w.mass[0];
@@ -152,7 +192,11 @@ pub fn weight_generator_properties(
             from_mo.mass_kg, from_mo.cg_m
         )));
     }
-    Ok(tables)
+    Ok(MassProperties {
+        mass_kg: tables.mass_kg * wtmass,
+        cg_m: tables.cg_m,
+        inertia_kg_m2: tables.inertia_kg_m2.map(|row| row.map(|x| x * wtmass)),
+    })
 }
 
 fn check_request(file: &str, req: &Request) -> Result<(), ImportError> {
@@ -580,6 +624,7 @@ pub fn from_nastran(
             })
         })
         .collect();
+    let wtmass = wtmass(Some(f06), bulk)?;
     let hint = match &f06.weight {
         Some(w) => {
             let reference = if w.reference_grid == 0 {
@@ -587,7 +632,9 @@ pub fn from_nastran(
             } else {
                 geometry.basic_position(w.reference_grid)?
             };
-            Some(weight_generator_properties(&f06.file, w, reference)?)
+            Some(weight_generator_properties(
+                &f06.file, w, reference, wtmass,
+            )?)
         }
         None => None,
     };
@@ -602,9 +649,9 @@ pub fn from_nastran(
             what_grid: "grid",
         },
     )?;
-    if let Some(w) = geometry.wtmass.filter(|&w| w != 1.0) {
+    if wtmass != 1.0 {
         imported.notes.push(format!(
-            "PARAM,WTMASS = {w}: the masses printed are taken as they are"
+            "PARAM,WTMASS = {wtmass} applied: the weight generator's masses and inertias (printed unscaled) multiplied by it; eigenvalues, generalised masses and shapes include it already"
         ));
     }
     imported

@@ -6,7 +6,7 @@
 
 use std::collections::BTreeSet;
 
-use super::component::{RIGID_BELOW_HZ, rigid_mass_of_uff, weight_generator_properties};
+use super::component::{RIGID_BELOW_HZ, rigid_mass_of_uff, weight_generator_properties, wtmass};
 use super::nastran::bdf::BulkData;
 use super::nastran::f06::F06;
 use super::nastran::pch::Punch;
@@ -146,9 +146,13 @@ pub fn inventory(files: &[FileContent]) -> Result<Inventory, ImportError> {
                 (g, Some(b)) => b.basic_position(g).ok(),
                 _ => None,
             };
+            let bulk = files.iter().find_map(|x| match x {
+                FileContent::Bulk(b) => Some(b),
+                _ => None,
+            });
             if let Some(r) = reference {
                 inv.mass = Some((
-                    weight_generator_properties(&f.file, w, r)?,
+                    weight_generator_properties(&f.file, w, r, wtmass(Some(f), bulk)?)?,
                     "grid point weight generator",
                 ));
             }

@@ -350,6 +350,9 @@ pub fn reduce_component(
             check_seat(s).map_err(|e| comp_err(name, e))?;
             build_lumped(&seat_network(s)).map_err(|e| comp_err(name, e))
         }
+        ComponentSpec::Superelement(s) => {
+            super::superelement::build_superelement(s).map_err(|e| comp_err(name, e))
+        }
     }
 }
 

@@ -189,6 +189,7 @@ pub fn is_free(spec: &VehicleSpec) -> bool {
                 ElementSpec::Rigid { .. } => true,
             }),
             ComponentSpec::Seat(_) => true,
+            ComponentSpec::Superelement(s) => super::superelement::is_free_free(s),
         })
 }
 

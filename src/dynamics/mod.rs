@@ -37,6 +37,7 @@ pub mod signals;
 pub mod sparse;
 pub mod sparse_cb;
 pub mod state_space;
+pub mod superelement;
 pub mod symmetry;
 pub mod synthetic;
 pub mod time_response;

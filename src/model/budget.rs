@@ -140,6 +140,7 @@ fn component_nodes(spec: &ComponentSpec) -> usize {
         ComponentSpec::Modal(m) => m.nodes.len(),
         ComponentSpec::Lumped(l) => l.nodes.len(),
         ComponentSpec::Seat(_) => 8,
+        ComponentSpec::Superelement(s) => s.nodes.len(),
     }
 }
 
@@ -182,6 +183,7 @@ fn component_size(spec: &ComponentSpec) -> (usize, usize) {
         }
         // A seat network: at most 8 nodes of 6 DOFs (floor, seat, pad and the occupant's masses).
         ComponentSpec::Seat(_) => (48, 48),
+        ComponentSpec::Superelement(s) => (s.stiffness.len(), s.stiffness.len()),
     }
 }
 
@@ -238,6 +240,12 @@ pub fn check_list_sizes(spec: &VehicleSpec) -> Result<(), ScenarioError> {
                 list(format!("{p}.elements"), "elements", l.elements.len())?;
             }
             ComponentSpec::Seat(_) => {}
+            ComponentSpec::Superelement(s) => {
+                let p = format!("components[{i}].superelement");
+                list(format!("{p}.nodes"), "nodes", s.nodes.len())?;
+                list(format!("{p}.stiffness"), "matrix rows", s.stiffness.len())?;
+                list(format!("{p}.mass"), "matrix rows", s.mass.len())?;
+            }
         }
     }
     Ok(())

@@ -439,3 +439,29 @@ impl SeatSpec {
         }
     }
 }
+
+/// A Craig-Bampton superelement: reduced stiffness and mass matrices in the coordinates
+/// `[x_b; q]` — the six physical DOFs `[ux, uy, uz, rx, ry, rz]` of each boundary node, in the
+/// order of `nodes` (node `i` owns coordinates `6i … 6i + 5`), then the generalized
+/// (fixed-interface modal) coordinates `q`. `K_r = Tᵀ K T`, `M_r = Tᵀ M T` with
+/// `T = [I 0; Ψ Φ]` (Craig & Bampton, AIAA J. 6(7), 1968), as `uam-comfort import matrices`
+/// writes them; any exact reduction to the boundary DOFs plus generalized coordinates (a
+/// NASTRAN superelement's `KAA`/`MAA`) has this form. Free-free or constrained: the matrices
+/// say which.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SuperelementSpec {
+    /// Boundary nodes, six coordinates each, at least one.
+    pub nodes: Vec<ModalNodeSpec>,
+    /// Reduced stiffness `K_r`, `n × n` rows (`n = 6 n_b + n_q`), symmetric, N/m, N/rad, N m/rad
+    /// (generalized coordinates: as the reduction scaled them, mass-normalised fixed-interface
+    /// modes give `K_qq = diag(ω²)`).
+    pub stiffness: Vec<Vec<f64>>,
+    /// Reduced mass `M_r`, `n × n` rows, symmetric, kg, kg m, kg m² (`M_qq = I` for
+    /// mass-normalised fixed-interface modes).
+    pub mass: Vec<Vec<f64>>,
+    /// Damping: Rayleigh on `(K_r, M_r)`, or modal ζ on the generalized coordinates
+    /// (`c_jj = 2 ζ √(k_jj m_jj)`, i.e. `2 ζ ω_j` for mass-normalised fixed-interface modes).
+    #[serde(default)]
+    pub damping: DampingSpec,
+}

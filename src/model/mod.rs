@@ -12,7 +12,7 @@ pub mod validate;
 
 use serde::{Deserialize, Serialize};
 
-use components::{BeamSpec, LumpedSpec, ModalSpec, SeatSpec, Vec3};
+use components::{BeamSpec, LumpedSpec, ModalSpec, SeatSpec, SuperelementSpec, Vec3};
 use operation::OperationSpec;
 
 /// Current scenario format version. Version 1 files (rotors as `operation.engines`) are read and
@@ -42,6 +42,9 @@ pub enum ComponentSpec {
     Lumped(LumpedSpec),
     /// Seat + cushion + occupant.
     Seat(SeatSpec),
+    /// Reduced matrices on boundary nodes plus generalized coordinates (an imported FE
+    /// component, Craig-Bampton reduced).
+    Superelement(SuperelementSpec),
 }
 
 /// A connection between nodes of different components (node references `"<component>/<node>"`).

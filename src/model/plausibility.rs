@@ -21,10 +21,14 @@
 //!   stiffness grows as `1/L³`, so a 1e-12 m segment makes `K` overflow the arithmetic.
 //! - **A person.** An occupant's total mass between [`MIN_OCCUPANT_KG`] and
 //!   [`MAX_OCCUPANT_KG`] (a 5e-324 kg occupant was rated "comfortable").
+//! - **An indefinite superelement.** Its reduced stiffness and mass are congruence transforms
+//!   `Tᵀ K T`, `Tᵀ M T` of positive semi-definite FE matrices, so they are positive
+//!   semi-definite too (Sylvester's law of inertia): an eigenvalue below `−1e-9 λ_max` is an
+//!   error (a negative stiffness makes the assembly unstable, a negative mass unphysical).
 //! - **Subnormal numbers.** A non-zero value below `f64::MIN_POSITIVE` (2.2e-308) anywhere in
 //!   the scenario is a typo, never a physical quantity in SI units.
 
-use super::components::{BeamSpec, ElementSpec, ModalSpec, OccupantSpec};
+use super::components::{BeamSpec, ElementSpec, ModalSpec, OccupantSpec, SuperelementSpec};
 use super::validate::{ScenarioError, fmt_num};
 use super::{ComponentSpec, VehicleSpec};
 
@@ -243,6 +247,58 @@ fn modal(m: &ModalSpec, p: &str) -> Result<(), ScenarioError> {
     Ok(())
 }
 
+/// Lowest accepted eigenvalue of a superelement matrix, relative to its largest (round-off of
+/// a reduction of a semi-definite matrix stays far above it).
+pub const DEFINITENESS_TOL: f64 = 1e-9;
+
+/// A superelement's `K` and `M` positive semi-definite (see the module docs). The shapes are
+/// [`super::validate`]'s; a matrix of another shape is left to it.
+fn superelement(s: &SuperelementSpec, p: &str) -> Result<(), ScenarioError> {
+    for (field, rows) in [("stiffness", &s.stiffness), ("mass", &s.mass)] {
+        let n = rows.len();
+        if rows.iter().any(|r| r.len() != n) || n == 0 {
+            continue;
+        }
+        let a = faer::Mat::from_fn(n, n, |i, j| 0.5 * (rows[i][j] + rows[j][i]));
+        let Ok(evd) = a.self_adjoint_eigen(faer::Side::Lower) else {
+            return err(
+                format!("{p}.{field}"),
+                "the symmetric eigensolver did not converge on this matrix",
+            );
+        };
+        let lambda: Vec<f64> = (0..n).map(|i| evd.S()[i]).collect();
+        let max = lambda.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        if let Some((k, &low)) = lambda
+            .iter()
+            .enumerate()
+            .min_by(|a, b| a.1.total_cmp(b.1))
+            .filter(|(_, l)| **l < -DEFINITENESS_TOL * max)
+        {
+            let u = evd.U();
+            let worst = (0..n)
+                .max_by(|&i, &j| u[(i, k)].abs().total_cmp(&u[(j, k)].abs()))
+                .unwrap_or(0);
+            return err(
+                format!("{p}.{field}"),
+                format!(
+                    "not positive semi-definite: eigenvalue {low:.3e} (largest {max:.3e}), mostly coordinate {worst} ({}); reduced FE matrices never are",
+                    coordinate_name(s, worst)
+                ),
+            );
+        }
+    }
+    Ok(())
+}
+
+/// `"<node>/<dof>"` or `"generalized coordinate k"` for coordinate `j` of a superelement.
+fn coordinate_name(s: &SuperelementSpec, j: usize) -> String {
+    const DOFS: [&str; 6] = ["ux", "uy", "uz", "rx", "ry", "rz"];
+    match s.nodes.get(j / 6) {
+        Some(n) => format!("{}/{}", n.name, DOFS[j % 6]),
+        None => format!("generalized coordinate {}", j + 1 - 6 * s.nodes.len()),
+    }
+}
+
 fn beam(b: &BeamSpec, p: &str) -> Result<(), ScenarioError> {
     for (i, w) in b.stations.windows(2).enumerate() {
         let d: f64 = (0..3)
@@ -326,6 +382,9 @@ pub fn check_plausibility(spec: &VehicleSpec) -> Result<(), ScenarioError> {
     for (i, c) in spec.components.iter().enumerate() {
         match &c.model {
             ComponentSpec::Modal(m) => modal(m, &format!("components[{i}].modal"))?,
+            ComponentSpec::Superelement(s) => {
+                superelement(s, &format!("components[{i}].superelement"))?;
+            }
             ComponentSpec::Beam(b) => beam(b, &format!("components[{i}].beam"))?,
             ComponentSpec::Lumped(l) => {
                 let p = format!("components[{i}].lumped");

@@ -20,7 +20,7 @@ use std::collections::{BTreeMap, BTreeSet};
 
 use super::components::{
     BeamSpec, DampingSpec, ElementSpec, LumpedSpec, ModalSpec, OccupantSpec, ReductionSpec,
-    SeatSpec,
+    SeatSpec, SuperelementSpec,
 };
 use super::operation::OperationSpec;
 use super::{ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec};
@@ -435,6 +435,7 @@ pub fn component_node_names(spec: &ComponentSpec) -> BTreeSet<String> {
         ComponentSpec::Modal(m) => m.nodes.iter().map(|n| n.name.clone()).collect(),
         ComponentSpec::Lumped(l) => l.nodes.iter().map(|n| n.name.clone()).collect(),
         ComponentSpec::Seat(s) => seat_node_names(s).into_iter().map(str::to_owned).collect(),
+        ComponentSpec::Superelement(s) => s.nodes.iter().map(|n| n.name.clone()).collect(),
     }
 }
 
@@ -444,6 +445,7 @@ fn kind(spec: &ComponentSpec) -> &'static str {
         ComponentSpec::Modal(_) => "modal",
         ComponentSpec::Lumped(_) => "lumped",
         ComponentSpec::Seat(_) => "seat",
+        ComponentSpec::Superelement(_) => "superelement",
     }
 }
 
@@ -645,6 +647,87 @@ fn modal(m: &ModalSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioErr
                     mode.freq_hz
                 ),
             });
+        }
+    }
+    Ok(())
+}
+
+/// Relative asymmetry `|a_ij − a_ji| ≤ SYMMETRY_TOL max|a|` accepted in a superelement's
+/// matrices (a reduction's round-off is ~1e-16 of the largest entry; the assembler uses
+/// `(A + Aᵀ)/2`).
+pub const SYMMETRY_TOL: f64 = 1e-9;
+
+/// A superelement: nodes unique and finite, `K` and `M` square of one size `n ≥ 6 n_b`, every
+/// entry finite and plausible, both symmetric to [`SYMMETRY_TOL`], the damping.
+fn superelement(s: &SuperelementSpec, p: &str, w: &mut Vec<Warning>) -> Result<(), ScenarioError> {
+    if s.nodes.is_empty() {
+        return err(
+            format!("{p}.nodes"),
+            "a superelement needs at least one boundary node",
+        );
+    }
+    let names: Vec<&str> = s.nodes.iter().map(|n| n.name.as_str()).collect();
+    for (k, n) in s.nodes.iter().enumerate() {
+        unique_name(&names, k, &format!("{p}.nodes[{k}].name"))?;
+        finite_vec(&n.position_m, &format!("{p}.nodes[{k}].position_m"))?;
+    }
+    let n = s.stiffness.len();
+    let nb = 6 * s.nodes.len();
+    if n < nb {
+        return err(
+            format!("{p}.stiffness"),
+            format!(
+                "{n} rows, but {} boundary nodes need at least {nb} (six coordinates each, then the generalized coordinates)",
+                s.nodes.len()
+            ),
+        );
+    }
+    for (field, a) in [("stiffness", &s.stiffness), ("mass", &s.mass)] {
+        square_symmetric(a, n, &format!("{p}.{field}"))?;
+    }
+    damping(&s.damping, p, w)
+}
+
+/// `a` is `n × n`, finite, plausible and symmetric to [`SYMMETRY_TOL`]; errors name the entry.
+fn square_symmetric(a: &[Vec<f64>], n: usize, p: &str) -> Result<(), ScenarioError> {
+    if a.len() != n {
+        return err(
+            p,
+            format!(
+                "{} rows, the stiffness has {n} (one size for both)",
+                a.len()
+            ),
+        );
+    }
+    let mut max = 0.0f64;
+    for (i, row) in a.iter().enumerate() {
+        if row.len() != n {
+            return err(
+                format!("{p}[{i}]"),
+                format!(
+                    "{} values, a row of this {n} × {n} matrix needs {n}",
+                    row.len()
+                ),
+            );
+        }
+        for (j, &x) in row.iter().enumerate() {
+            finite(x, &format!("{p}[{i}][{j}]"))?;
+            max = max.max(x.abs());
+        }
+    }
+    for i in 0..n {
+        for j in 0..i {
+            let (x, y) = (a[i][j], a[j][i]);
+            if (x - y).abs() > SYMMETRY_TOL * max {
+                return err(
+                    format!("{p}[{i}][{j}]"),
+                    format!(
+                        "{} but [{j}][{i}] is {}: the matrix must be symmetric (to {SYMMETRY_TOL:e} of its largest entry)",
+                        fmt_num(x),
+                        fmt_num(y)
+                    ),
+                );
+            }
         }
     }
     Ok(())
@@ -925,6 +1008,7 @@ fn components(
             ComponentSpec::Modal(m) => modal(m, &p, w)?,
             ComponentSpec::Lumped(l) => lumped(l, &p)?,
             ComponentSpec::Seat(s) => validate_seat(s, &p)?,
+            ComponentSpec::Superelement(s) => superelement(s, &p, w)?,
         }
     }
     Ok(())

@@ -420,6 +420,7 @@ pub fn component_mass(model: &ComponentSpec) -> f64 {
         }
         ComponentSpec::Lumped(l) => l.nodes.iter().map(|n| n.mass_kg).sum(),
         ComponentSpec::Modal(m) => m.mass_kg,
+        ComponentSpec::Superelement(s) => crate::dynamics::superelement::rigid_mass_properties(s).0,
         ComponentSpec::Seat(s) => {
             s.seat_mass_kg
                 + match &s.occupant {

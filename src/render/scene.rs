@@ -465,7 +465,7 @@ impl Scene {
                 .filter(|&i| nodes[i as usize].component == name)
                 .collect();
             match &comp.model {
-                ComponentSpec::Modal(_) => {
+                ComponentSpec::Modal(_) | ComponentSpec::Superelement(_) => {
                     let pts: Vec<_> = own.iter().map(|&i| pos(i)).collect();
                     for (i, j) in spanning_tree(&pts) {
                         b.stick(pts[i], pts[j], own[i], own[j], stick_r);

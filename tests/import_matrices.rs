@@ -15,7 +15,8 @@ use uam_comfort::import::matrix_files::{
     GridDof, read_dof_map, read_grid_positions, read_matrix_market, read_op4,
 };
 use uam_comfort::model::components::{
-    BeamSpec, DofSet, LumpedNodeSpec, LumpedSpec, SectionSpec, StationSpec,
+    BeamSpec, DofSet, LumpedNodeSpec, LumpedSpec, ModalNodeSpec, SeatSpec, SectionSpec,
+    StationSpec, SuperelementSpec,
 };
 use uam_comfort::model::{ComponentEntry, ComponentSpec, ConnectionSpec, VehicleSpec};
 
@@ -190,31 +191,125 @@ fn imported_component_keeps_the_mass_properties() {
     // (round-off, 1e-12).
     let c = imported_beam(8);
     assert!(c.free);
-    let ComponentSpec::Modal(ms) = &c.entry.model else {
-        panic!("expected a modal component")
+    let ComponentSpec::Superelement(se) = &c.entry.model else {
+        panic!("expected a superelement component")
     };
-    assert!(
-        (ms.mass_kg - 20.0).abs() < 1e-12 * 20.0,
-        "mass {}",
-        ms.mass_kg
-    );
-    assert!((ms.cg_m[1] - 1.0).abs() < 1e-12 && ms.cg_m[0].abs() < 1e-12);
+    let (mass_kg, cg_m, inertia_kg_m2) = c.mass_properties;
+    assert!((mass_kg - 20.0).abs() < 1e-12 * 20.0, "mass {mass_kg}");
+    assert!((cg_m[1] - 1.0).abs() < 1e-12 && cg_m[0].abs() < 1e-12);
     // roll inertia about the CG (axis x): m L²/12 = 6.667 kg m² plus nothing else (ρJ is about y)
-    assert!((ms.inertia_kg_m2[0][0] - 20.0 * 4.0 / 12.0).abs() < 1e-9);
-    assert!((ms.inertia_kg_m2[1][1] - 0.2 * 2.0).abs() < 1e-9);
-    // 12 boundary DOFs + 8 modes − 6 rigid = 14 elastic modes, less those that do not move
-    // the boundary
-    assert_eq!(ms.modes.len() + c.decoupled_modes, 14);
+    assert!((inertia_kg_m2[0][0] - 20.0 * 4.0 / 12.0).abs() < 1e-9);
+    assert!((inertia_kg_m2[1][1] - 0.2 * 2.0).abs() < 1e-9);
+    // 12 boundary DOFs + 8 fixed-interface modes, the nodes at their grids
+    assert_eq!(se.stiffness.len(), 20);
+    assert_eq!(se.nodes[1].position_m, [0.0, 2.0, 0.0]);
+}
+
+/// The 5 kg mass (0.1 kg m² rotary inertia) on a diagonal 6-DOF spring from the beam's tip.
+const MASS_KG: f64 = 5.0;
+const MASS_INERTIA: f64 = 0.1;
+const SPRING: [f64; 6] = [1.0e5, 1.0e5, 1.0e5, 1.0e3, 1.0e3, 1.0e3];
+
+/// A scenario of `beam` (a component entry with node `tip`) and the mass on its spring.
+fn beam_with_mass(beam: &ComponentEntry) -> VehicleSpec {
+    let i = MASS_INERTIA;
+    let lumped = LumpedSpec {
+        nodes: vec![LumpedNodeSpec {
+            name: "m".into(),
+            position_m: [0.0, 2.0, 0.0],
+            dofs: DofSet::All,
+            mass_kg: MASS_KG,
+            inertia_kg_m2: [[i, 0.0, 0.0], [0.0, i, 0.0], [0.0, 0.0, i]],
+            carrier: None,
+            part: None,
+        }],
+        elements: vec![],
+    };
+    VehicleSpec {
+        version: uam_comfort::model::SCENARIO_VERSION,
+        title: String::new(),
+        components: vec![
+            beam.clone(),
+            ComponentEntry {
+                name: "mass".into(),
+                model: ComponentSpec::Lumped(lumped),
+            },
+        ],
+        connections: vec![ConnectionSpec::Spring {
+            a: "beam/tip".into(),
+            b: "mass/m".into(),
+            stiffness: SPRING,
+            damping: [0.0; 6],
+        }],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+        operation: None,
+        migrated_from: None,
+    }
+}
+
+/// Undamped eigenvalues of the scenario through the validator and the assembler.
+fn scenario_eigenvalues(spec: &VehicleSpec) -> Vec<f64> {
+    let json = serde_json::to_string(spec).unwrap();
+    let (_, asm, _) = uam_comfort::dynamics::diagnostics::load_and_assemble(&json).unwrap();
+    let sys = &asm.system;
+    sym_generalized_eig(sys.stiffness.as_ref(), sys.mass.as_ref())
+        .unwrap()
+        .0
+}
+
+/// Eigenvalues of `(k, m)` with the mass on its spring coupled by hand to the six coordinates
+/// from `tip` (the tip grid's T1..R3; the spring is along the vehicle axes, the mass at the
+/// tip, so no rigid offset enters).
+fn hand_coupled(k: &faer::Mat<f64>, m: &faer::Mat<f64>, tip: usize) -> Vec<f64> {
+    let nr = m.nrows();
+    let n = nr + 6;
+    let mut kk = faer::Mat::<f64>::zeros(n, n);
+    let mut mm = faer::Mat::<f64>::zeros(n, n);
+    for i in 0..nr {
+        for j in 0..nr {
+            kk[(i, j)] = k[(i, j)];
+            mm[(i, j)] = m[(i, j)];
+        }
+    }
+    for a in 0..6 {
+        let (t, q) = (tip + a, nr + a);
+        kk[(t, t)] += SPRING[a];
+        kk[(q, q)] += SPRING[a];
+        kk[(t, q)] -= SPRING[a];
+        kk[(q, t)] -= SPRING[a];
+        mm[(q, q)] += if a < 3 { MASS_KG } else { MASS_INERTIA };
+    }
+    sym_generalized_eig(kk.as_ref(), mm.as_ref()).unwrap().0
+}
+
+/// Largest relative difference of two ascending spectra, entry by entry; zero eigenvalues
+/// (rigid-body, |λ| below 1e-6 of the largest) relative to the largest.
+fn spectra_difference(a: &[f64], b: &[f64]) -> f64 {
+    assert_eq!(a.len(), b.len());
+    let scale = b.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    a.iter()
+        .zip(b)
+        .map(|(x, y)| {
+            let reference = if y.abs() < 1e-6 * scale {
+                scale
+            } else {
+                y.abs()
+            };
+            (x - y).abs() / reference
+        })
+        .fold(0.0, f64::max)
 }
 
 #[test]
 fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
     // Second method: the dense Craig-Bampton of the same matrices (the beam clamped at grid
     // 101, i.e. K and M with its rows removed, as after NASTRAN SPCs) with the same boundary
-    // (grid 111) and 8 modes, coupled by hand to a 5 kg mass on a 6-DOF spring at the tip; the
-    // scenario path (sparse reduction → modal component → assembly) must give the same
-    // frequencies to 1e-8 (both are exact changes of coordinates of one reduced model; the
-    // dense and Lanczos fixed-interface modes agree to ~1e-12).
+    // (grid 111) and 8 modes, coupled by hand to the mass on its spring; the scenario path
+    // (sparse reduction → superelement → validation → assembly) must give the same
+    // frequencies to 1e-8 (one reduced model both ways; the dense and Lanczos fixed-interface
+    // modes agree to ~1e-12).
     let free: Vec<usize> = (6..66).collect();
     let k = op4("beam_k_sparse.op4").submatrix(&free, &free);
     let m = op4("beam_m_sparse.op4").submatrix(&free, &free);
@@ -232,50 +327,7 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
     })
     .unwrap();
     assert!(!c.free);
-    let (mass_kg, inertia, ks) = (5.0, 0.1, [1.0e5, 1.0e5, 1.0e5, 1.0e3, 1.0e3, 1.0e3]);
-    let lumped = LumpedSpec {
-        nodes: vec![LumpedNodeSpec {
-            name: "m".into(),
-            position_m: [0.0, 2.0, 0.0],
-            dofs: DofSet::All,
-            mass_kg,
-            inertia_kg_m2: [
-                [inertia, 0.0, 0.0],
-                [0.0, inertia, 0.0],
-                [0.0, 0.0, inertia],
-            ],
-            carrier: None,
-            part: None,
-        }],
-        elements: vec![],
-    };
-    let spec = VehicleSpec {
-        version: uam_comfort::model::SCENARIO_VERSION,
-        title: String::new(),
-        components: vec![
-            c.entry.clone(),
-            ComponentEntry {
-                name: "mass".into(),
-                model: ComponentSpec::Lumped(lumped),
-            },
-        ],
-        connections: vec![ConnectionSpec::Spring {
-            a: "beam/tip".into(),
-            b: "mass/m".into(),
-            stiffness: ks,
-            damping: [0.0; 6],
-        }],
-        bases: vec![],
-        inputs: vec![],
-        outputs: vec![],
-        operation: None,
-        migrated_from: None,
-    };
-    let json = serde_json::to_string(&spec).unwrap();
-    let (_, asm, _) = uam_comfort::dynamics::diagnostics::load_and_assemble(&json).unwrap();
-    let sys = &asm.system;
-    let (ls, _) = sym_generalized_eig(sys.stiffness.as_ref(), sys.mass.as_ref()).unwrap();
-    // dense path
+    let ls = scenario_eigenvalues(&beam_with_mass(&c.entry));
     let (kd, md) = (k.to_dense(), m.to_dense());
     let bd: Vec<usize> = (54..60).collect();
     let sel = ModeSelection {
@@ -283,36 +335,203 @@ fn imported_component_in_a_scenario_gives_the_dense_coupled_modes() {
         cutoff_hz: None,
     };
     let r = craig_bampton("beam", md.as_ref(), kd.as_ref(), &bd, &sel).unwrap();
-    let nr = r.mass.nrows();
-    let n = nr + 6;
-    let mut kk = faer::Mat::<f64>::zeros(n, n);
-    let mut mm = faer::Mat::<f64>::zeros(n, n);
-    for i in 0..nr {
-        for j in 0..nr {
-            kk[(i, j)] = r.stiffness[(i, j)];
-            mm[(i, j)] = r.mass[(i, j)];
-        }
-    }
-    for a in 0..6 {
-        let (t, q) = (a, nr + a); // tip DOF a in x_b, the mass's DOF a
-        kk[(t, t)] += ks[a];
-        kk[(q, q)] += ks[a];
-        kk[(t, q)] -= ks[a];
-        kk[(q, t)] -= ks[a];
-        mm[(q, q)] += if a < 3 { mass_kg } else { inertia };
-    }
-    let (ld, _) = sym_generalized_eig(kk.as_ref(), mm.as_ref()).unwrap();
-    // modes that do not move the boundary are left out of the component (decoupled; also
-    // eigenvalues of the dense model): every scenario eigenvalue is a dense one
-    assert_eq!(ls.len() + c.decoupled_modes, ld.len());
-    for (i, l) in ls.iter().enumerate() {
-        let e = ld
-            .iter()
-            .map(|d| ((l - d) / d).abs())
-            .fold(f64::INFINITY, f64::min);
+    let ld = hand_coupled(&r.stiffness, &r.mass, 0);
+    let e = spectra_difference(&ls, &ld);
+    assert!(e < 1e-8, "constrained: {e:.1e}\n{ls:?}\n{ld:?}");
+}
+
+#[test]
+fn free_free_component_in_a_scenario_gives_the_dense_coupled_modes() {
+    // The free-free beam (boundary grids 101 and 111, 8 fixed-interface modes), whose
+    // fixed-interface modes with net momentum move the boundary only rigidly: as a
+    // superelement it validates and assembles exactly. Second method: the dense
+    // Craig-Bampton of the same matrices coupled by hand, every coupled eigenvalue to 1e-8
+    // (the six rigid-body ones relative to the largest). Third, the unreduced model: the
+    // full 66-DOF matrices with the mass coupled by hand (a dense solve); with 30 of the 54
+    // fixed-interface modes the lowest six elastic coupled modes agree to the Craig-Bampton
+    // truncation error (measured 2.2e-7 worst, asserted 1e-6), and every reduced eigenvalue
+    // lies above its unreduced one (Rayleigh-Ritz: a reduction only stiffens).
+    let c = imported_beam(8);
+    assert!(c.free);
+    let ls = scenario_eigenvalues(&beam_with_mass(&c.entry));
+    let k = op4("beam_k_sparse.op4").to_dense();
+    let m = op4("beam_m_sparse.op4").to_dense();
+    let mut bd: Vec<usize> = (0..6).collect();
+    bd.extend(60..66);
+    let sel = ModeSelection {
+        max_modes: Some(8),
+        cutoff_hz: None,
+    };
+    let r = craig_bampton("beam", m.as_ref(), k.as_ref(), &bd, &sel).unwrap();
+    let ld = hand_coupled(&r.stiffness, &r.mass, 6);
+    let e = spectra_difference(&ls, &ld);
+    assert!(e < 1e-8, "free-free, dense CB: {e:.1e}\n{ls:?}\n{ld:?}");
+    // against the unreduced model
+    let full = hand_coupled(&k, &m, 60);
+    let c30 = imported_beam(30);
+    let l30 = scenario_eigenvalues(&beam_with_mass(&c30.entry));
+    let mut worst = 0.0f64;
+    for i in 6..12 {
+        let d = (l30[i] - full[i]) / full[i];
         assert!(
-            e < 1e-8,
-            "coupled mode {i}: {l} not among the dense ones ({e:.1e})"
+            d > -1e-9,
+            "mode {i}: reduced {} below unreduced {}",
+            l30[i],
+            full[i]
         );
+        worst = worst.max(d);
     }
+    assert!(worst < 1e-6, "30 modes vs unreduced: {worst:.1e}");
+    eprintln!("free-free, 30 modes vs the unreduced model, modes 7-12: {worst:.2e}");
+}
+
+/// The beam as a superelement of its full matrices: every grid a node, no generalized
+/// coordinates (the unreduced model, assembled directly).
+fn unreduced_beam() -> ComponentEntry {
+    let k = op4("beam_k_sparse.op4").to_dense();
+    let m = op4("beam_m_sparse.op4").to_dense();
+    let pos = read_grid_positions("beam_grids.csv", &text("beam_grids.csv")).unwrap();
+    let rows = |a: &faer::Mat<f64>| -> Vec<Vec<f64>> {
+        (0..66)
+            .map(|i| (0..66).map(|j| a[(i, j)]).collect())
+            .collect()
+    };
+    let nodes = pos
+        .iter()
+        .map(|(g, p)| ModalNodeSpec {
+            name: if *g == 111 {
+                "tip".into()
+            } else {
+                format!("g{g}")
+            },
+            position_m: *p,
+        })
+        .collect();
+    ComponentEntry {
+        name: "beam".into(),
+        model: ComponentSpec::Superelement(SuperelementSpec {
+            nodes,
+            stiffness: rows(&k),
+            mass: rows(&m),
+            damping: Default::default(),
+        }),
+    }
+}
+
+#[test]
+fn free_free_component_with_a_seat_gives_the_unreduced_coupled_modes() {
+    // The paper's seat with its Wan-Schimmels occupant rigidly on the tip of the free-free
+    // beam: the imported superelement (2 boundary grids, 30 fixed-interface modes) against
+    // the unreduced beam assembled directly (its full 66 × 66 matrices, every grid a node).
+    // Craig-Bampton is a Rayleigh-Ritz reduction of the coupled model: the seat modes and the
+    // lowest beam modes agree to the truncation error (measured 2.3e-9 for the lowest 12
+    // elastic eigenvalues, asserted 1e-6) and never fall below the unreduced ones.
+    let scenario = |beam: &ComponentEntry| VehicleSpec {
+        version: uam_comfort::model::SCENARIO_VERSION,
+        title: String::new(),
+        components: vec![
+            beam.clone(),
+            ComponentEntry {
+                name: "seat".into(),
+                model: ComponentSpec::Seat(SeatSpec::paper_default([0.0, 2.0, 0.0])),
+            },
+        ],
+        connections: vec![ConnectionSpec::Rigid {
+            master: "beam/tip".into(),
+            slave: "seat/floor".into(),
+        }],
+        bases: vec![],
+        inputs: vec![],
+        outputs: vec![],
+        operation: None,
+        migrated_from: None,
+    };
+    let reduced = scenario_eigenvalues(&scenario(&imported_beam(30).entry));
+    let full = scenario_eigenvalues(&scenario(&unreduced_beam()));
+    let mut worst = 0.0f64;
+    for i in 6..18 {
+        let d = (reduced[i] - full[i]) / full[i];
+        assert!(
+            d > -1e-9,
+            "mode {i}: reduced {} below unreduced {}",
+            reduced[i],
+            full[i]
+        );
+        worst = worst.max(d);
+    }
+    eprintln!("seat on the free-free beam, 30 modes vs unreduced, elastic 1-12: {worst:.2e}");
+    assert!(worst < 1e-6, "{worst:.1e}");
+}
+
+/// The user's path: `import matrices … --json` (scipy MatrixMarket files of the free-free
+/// beam), the entry pasted into the paper scenario as its airframe (the boundary grids named
+/// as the paper's attachment nodes), then `uam-comfort report` on it.
+#[test]
+fn import_matrices_entry_goes_into_the_paper_scenario_and_reports() {
+    let f = |n: &str| format!("{}/{DIR}/{n}", env!("CARGO_MANIFEST_DIR"));
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
+        .args([
+            "import",
+            "matrices",
+            "--k",
+            &f("beam_k.mtx"),
+            "--m",
+            &f("beam_m.mtx"),
+        ])
+        .args([
+            "--dofs",
+            &f("beam_dofs.csv"),
+            "--grids",
+            &f("beam_grids.csv"),
+        ])
+        .args([
+            "--boundary",
+            "wing_attach_left=101",
+            "--boundary",
+            "wing_attach_right=111",
+        ])
+        .args([
+            "--boundary",
+            "pilot_floor=106",
+            "--modes",
+            "12",
+            "--name",
+            "airframe",
+            "--json",
+        ])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let entry: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(entry["kind"], "superelement");
+    let paper = std::fs::read_to_string(format!(
+        "{}/assets/scenarios/paper-uam.json",
+        env!("CARGO_MANIFEST_DIR")
+    ))
+    .unwrap();
+    let mut scenario: serde_json::Value = serde_json::from_str(&paper).unwrap();
+    let comps = scenario["components"].as_array_mut().unwrap();
+    *comps.iter_mut().find(|c| c["name"] == "airframe").unwrap() = entry;
+    let dir = std::env::temp_dir().join(format!("uam-import-matrices-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("paper-with-matrices.json");
+    std::fs::write(&path, serde_json::to_string(&scenario).unwrap()).unwrap();
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
+        .args(["report", path.to_str().unwrap(), "--json"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let r: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert!(
+        r["conditions"].as_array().is_some_and(|c| !c.is_empty()),
+        "{r}"
+    );
 }

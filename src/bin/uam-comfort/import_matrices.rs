@@ -9,7 +9,7 @@ use crate::UserError;
 use uam_comfort::dynamics::sparse::SparseMatrix;
 use uam_comfort::import::matrix_component::{MatrixComponentRequest, matrix_component};
 use uam_comfort::import::matrix_files::{
-    self, GridDof, NamedMatrix, check_matrix, read_dof_map, read_grid_positions,
+    self, GridDof, check_matrix, read_dof_map, read_grid_positions,
 };
 use uam_comfort::model::budget::MAX_MATRIX_FILE_BYTES;
 
@@ -60,30 +60,12 @@ fn read(path: &Path) -> Result<String, UserError> {
         .map_err(|e| UserError(format!("{}: cannot read: {e}", path.display())))
 }
 
-/// A matrix file: MatrixMarket if it starts with the banner, else OP4 ASCII.
+/// The stiffness (`letter` K) or mass (M) of a matrix file (MatrixMarket or OP4 ASCII).
 fn read_matrix(path: &Path, letter: char) -> Result<SparseMatrix, UserError> {
     let text = read(path)?;
     let file = path.display().to_string();
-    if text.trim_start().starts_with("%%MatrixMarket") {
-        return Ok(matrix_files::read_matrix_market(&file, &text)?.matrix);
-    }
-    let mut all = matrix_files::read_op4(&file, &text)?;
-    if all.len() == 1 {
-        return Ok(all.remove(0).matrix);
-    }
-    let names: Vec<String> = all.iter().map(|m| m.name.clone()).collect();
-    let mut hits: Vec<NamedMatrix> = all
-        .into_iter()
-        .filter(|m| m.name.to_ascii_uppercase().starts_with(letter))
-        .collect();
-    if hits.len() == 1 {
-        return Ok(hits.remove(0).matrix);
-    }
-    Err(UserError(format!(
-        "{file}: holds {} matrices ({}); exactly one name must start with {letter}",
-        names.len(),
-        names.join(", ")
-    )))
+    let all = matrix_files::read_matrix_file(&file, &text)?;
+    Ok(matrix_files::pick_matrix(&file, all, letter)?.matrix)
 }
 
 fn parse_boundary(items: &[String]) -> Result<Vec<(String, u64)>, UserError> {
@@ -167,5 +149,9 @@ pub fn import_matrices(args: &MatricesArgs) -> Result<String, UserError> {
     if let Some(f) = r.reduction.report.first_dropped_hz {
         out.push_str(&format!("  first dropped: {f:.4} Hz\n"));
     }
+    let (mass_kg, cg_m, inertia) = c.mass_properties;
+    out.push_str(&format!(
+        "  rigid-body mass of the boundary motion: {mass_kg:.6e} kg, cg {cg_m:?} m, inertia about the cg {inertia:?} kg m²\n"
+    ));
     Ok(out.trim_end().to_string())
 }

@@ -287,3 +287,212 @@ fn a_dropped_universal_file_replaces_the_airframe() {
     assert_eq!(h.state().session.spec, spec);
     assert_eq!(h.state().session.error, None);
 }
+
+/// Mass properties typed in the dialog override the files' (as the CLI's `--mass-kg`,
+/// `--cg-m`, `--inertia-kg-m2`): the applied airframe is exactly `from_nastran`'s with the same
+/// override in its request (the same code on the same input), and differs from the
+/// weight generator's.
+#[test]
+fn typed_mass_properties_override_the_files() {
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    let (f06, pch, bdf) = (
+        fixture("stick.f06"),
+        fixture("stick.pch"),
+        fixture("stick.dat"),
+    );
+    drop_files(
+        &mut h,
+        &[
+            ("stick.f06", f06.clone()),
+            ("stick.pch", pch.clone()),
+            ("stick.dat", bdf.clone()),
+        ],
+    );
+    h.get_by_label("override the mass properties").click();
+    h.run_steps(2);
+    let typed: [(&str, &str); 6] = [
+        ("mass, kg", "1200"),
+        ("CG x, m", "3.9"),
+        ("CG z, m", "0.25"),
+        ("Ixx, kg m²", "2500"),
+        ("Iyy, kg m²", "6000"),
+        ("Izz, kg m²", "8000"),
+    ];
+    for (label, value) in typed {
+        h.get_by_role_and_label(Role::TextInput, label).focus();
+        h.run_steps(1);
+        h.get_by_role_and_label(Role::TextInput, label)
+            .type_text(value);
+        h.run_steps(1);
+    }
+    type_mapping(&mut h);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.error, None);
+    let mut req = request();
+    req.mass = Some(uam_comfort::import::MassProperties {
+        mass_kg: 1200.0,
+        cg_m: [3.9, 0.0, 0.25],
+        inertia_kg_m2: [[2500.0, 0.0, 0.0], [0.0, 6000.0, 0.0], [0.0, 0.0, 8000.0]],
+    });
+    let want = from_nastran(
+        &read_f06_str("stick.f06", &f06).unwrap(),
+        Some(&read_pch_str("stick.pch", &pch).unwrap()),
+        Some(&read_bulk_str("stick.dat", &bdf).unwrap()),
+        &req,
+    )
+    .unwrap();
+    let mut spec = paper;
+    let slot = spec
+        .components
+        .iter_mut()
+        .find(|c| c.name == "airframe")
+        .unwrap();
+    *slot = want.entry;
+    assert_eq!(
+        h.state().session.spec,
+        spec,
+        "the core's import with the override"
+    );
+    let uam_comfort::model::ComponentSpec::Modal(m) = &spec.components[0].model else {
+        panic!("modal airframe")
+    };
+    assert_eq!(m.mass_kg, 1200.0);
+}
+
+/// A mass override that is not a number is refused with the field named; the model is kept.
+#[test]
+fn a_bad_mass_override_is_refused_naming_the_field() {
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    drop_files(&mut h, &[("stick.unv", fixture_in("uff", "stick.unv"))]);
+    h.get_by_label("override the mass properties").click();
+    h.run_steps(2);
+    h.get_by_role_and_label(Role::TextInput, "mass, kg").focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(Role::TextInput, "mass, kg")
+        .type_text("12OO");
+    h.run_steps(1);
+    type_mapping(&mut h);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    let e = h.state().import.error.clone().unwrap_or_default();
+    assert!(e.contains("mass override mass, kg: '12OO'"), "{e}");
+    assert_eq!(h.state().session.spec, paper);
+}
+
+/// "Add a new component" offers the node names of any component of the scenario ("node names
+/// of"): choosing the left wing lists its beam nodes to map.
+#[test]
+fn add_offers_the_node_names_of_every_component() {
+    let mut h = harness();
+    drop_files(&mut h, &[("stick.unv", fixture_in("uff", "stick.unv"))]);
+    h.get_by_label("add a new component").click();
+    h.run_steps(2);
+    assert!(
+        h.query_by_role_and_label(Role::TextInput, "pilot_floor")
+            .is_some(),
+        "the airframe's names by default"
+    );
+    h.get_by_role_and_label(Role::ComboBox, "node names of")
+        .click();
+    h.run_steps(2);
+    let items = h.query_all_by_label("wing_left").collect::<Vec<_>>();
+    items.last().expect("the wing in the list").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.names_from.as_deref(), Some("wing_left"));
+    assert!(
+        h.query_by_role_and_label(Role::TextInput, "engine_inner")
+            .is_some(),
+        "the wing's nodes offered"
+    );
+    assert!(
+        h.query_by_role_and_label(Role::TextInput, "pilot_floor")
+            .is_none()
+    );
+}
+
+/// FE matrices dropped together (scipy MatrixMarket K and M of the free-free beam, its DOF
+/// map and grid CSVs): the dialog lists them, the typed grids become the boundary of the
+/// sparse Craig-Bampton reduction, and the airframe is replaced by exactly the superelement
+/// the core's `matrix_component` makes of the same files, grids and mode count; the scenario
+/// computes.
+#[test]
+fn dropped_matrix_files_replace_the_airframe_by_a_superelement() {
+    use uam_comfort::import::matrix_component::{MatrixComponentRequest, matrix_component};
+    use uam_comfort::import::matrix_files::{
+        read_dof_map, read_grid_positions, read_matrix_market,
+    };
+    let mut h = harness();
+    let paper = h.state().session.spec.clone();
+    let m = |n: &str| fixture_in("matrices", n);
+    let (k, mm, dofs, grids) = (
+        m("beam_k.mtx"),
+        m("beam_m.mtx"),
+        m("beam_dofs.csv"),
+        m("beam_grids.csv"),
+    );
+    drop_files(
+        &mut h,
+        &[
+            ("beam_k.mtx", k.clone()),
+            ("beam_m.mtx", mm.clone()),
+            ("beam_dofs.csv", dofs.clone()),
+            ("beam_grids.csv", grids.clone()),
+        ],
+    );
+    assert!(h.state().import.open);
+    assert!(
+        h.query_by_label_contains("beam_k.mtx: stiffness 66 × 66")
+            .is_some()
+    );
+    assert!(
+        h.query_by_label_contains("DOF map, 66 rows, 11 grids")
+            .is_some()
+    );
+    let boundary: [(&str, u64); 3] = [
+        ("pilot_floor", 106),
+        ("wing_attach_left", 101),
+        ("wing_attach_right", 111),
+    ];
+    for (node, grid) in boundary {
+        h.get_by_role_and_label(Role::TextInput, node).focus();
+        h.run_steps(1);
+        h.get_by_role_and_label(Role::TextInput, node)
+            .type_text(&grid.to_string());
+        h.run_steps(1);
+    }
+    h.get_by_role_and_label(Role::TextInput, "fixed-interface modes")
+        .focus();
+    h.run_steps(1);
+    h.get_by_role_and_label(Role::TextInput, "fixed-interface modes")
+        .type_text("12");
+    h.run_steps(1);
+    h.get_by_label("Apply import").click();
+    h.run_steps(3);
+    assert_eq!(h.state().import.error, None);
+    assert_eq!(h.state().session.error, None, "the scenario computes");
+    let names: Vec<(String, u64)> = boundary
+        .iter()
+        .map(|(n, g)| ((*n).to_owned(), *g))
+        .collect();
+    let want = matrix_component(&MatrixComponentRequest {
+        name: "airframe",
+        stiffness: &read_matrix_market("beam_k.mtx", &k).unwrap().matrix,
+        mass: &read_matrix_market("beam_m.mtx", &mm).unwrap().matrix,
+        dofs: &read_dof_map("beam_dofs.csv", &dofs).unwrap(),
+        boundary: &names,
+        positions_m: &read_grid_positions("beam_grids.csv", &grids).unwrap(),
+        modes: 12,
+    })
+    .unwrap();
+    let mut spec = paper;
+    let slot = spec
+        .components
+        .iter_mut()
+        .find(|c| c.name == "airframe")
+        .unwrap();
+    *slot = want.entry;
+    assert_eq!(h.state().session.spec, spec, "the core's superelement");
+}

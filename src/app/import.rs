@@ -1,10 +1,13 @@
 //! The import dialog: files of another program dropped on the app (NASTRAN `.f06`, `.pch`,
-//! `.bdf`/`.dat`, universal files `.unv`/`.uff`) are read with the core's readers
+//! `.bdf`/`.dat`, universal files `.unv`/`.uff`, FE matrices `.mtx`/`.op4` with their DOF map
+//! and grid CSVs: [`super::import_matrices`]) are read with the core's readers
 //! ([`crate::import`]); files dropped together (or while the dialog is open) are read together.
 //! The dialog shows what they hold (grids, modes with frequency and generalised mass, mass
 //! properties and their source), maps file grids to the attachment node names of a component
-//! of the scenario, and replaces that modal component or adds a new one through the session's
-//! undo history. Nothing is applied unless the conversion succeeds and the resulting scenario
+//! of the scenario (for a new component, the node names of any component: the one it takes the
+//! place of), optionally overrides the mass properties (as the CLI's `--mass-kg`, `--cg-m`,
+//! `--inertia-kg-m2`), and replaces that modal component or adds a new one through the
+//! session's undo history. Nothing is applied unless the conversion succeeds and the resulting scenario
 //! validates and computes; otherwise the current model is kept and the reader's
 //! `file:line: field: reason` is shown.
 
@@ -13,7 +16,9 @@ use std::collections::{BTreeMap, BTreeSet};
 use eframe::egui;
 
 use super::UamComfortApp;
+use super::import_matrices::{self, MatrixFiles};
 use super::platform;
+use crate::import::MassProperties;
 use crate::import::component::{
     Imported, MassSource, NodeRequest, Request, from_nastran, from_uff,
 };
@@ -52,13 +57,77 @@ pub struct ImportDialog {
     pub target: Option<Target>,
     /// Grid ID typed for each node name.
     pub node_grids: BTreeMap<String, String>,
+    /// For a new component: the scenario component whose node names are offered (default the
+    /// first modal one).
+    pub names_from: Option<String>,
+    /// Mass properties typed to override the files'.
+    pub mass_override: MassOverride,
+    /// FE matrix files (reduced to a superelement on "Apply").
+    pub matrices: MatrixFiles,
     /// Why the last "Apply" was refused.
     pub error: Option<String>,
 }
 
+/// Mass properties typed in the dialog (text as typed, parsed on "Apply").
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct MassOverride {
+    /// Whether the typed values replace the files' mass properties.
+    pub on: bool,
+    /// Mass, kg.
+    pub mass_kg: String,
+    /// CG x, y, z, m.
+    pub cg_m: [String; 3],
+    /// Inertia about the CG, kg m²: Ixx, Iyy, Izz, Ixy, Ixz, Iyz (tensor convention, products
+    /// with their sign in the tensor).
+    pub inertia_kg_m2: [String; 6],
+}
+
+/// Labels of the inertia fields, in [`MassOverride::inertia_kg_m2`] order.
+pub const INERTIA_LABELS: [&str; 6] = ["Ixx", "Iyy", "Izz", "Ixy", "Ixz", "Iyz"];
+const CG_LABELS: [&str; 3] = ["CG x", "CG y", "CG z"];
+
+impl MassOverride {
+    /// The typed mass properties (`None` when off): mass finite and > 0, CG and inertia
+    /// finite (an empty field is 0), the tensor positive definite with the principal moments
+    /// obeying the triangle inequality (the checks the scenario validator makes later).
+    pub fn properties(&self) -> Result<Option<MassProperties>, String> {
+        if !self.on {
+            return Ok(None);
+        }
+        let number = |label: &str, text: &str| -> Result<f64, String> {
+            let t = text.trim();
+            if t.is_empty() {
+                return Ok(0.0);
+            }
+            t.parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| format!("mass override {label}: '{t}' is not a finite number"))
+        };
+        let mass_kg = number("mass, kg", &self.mass_kg)?;
+        if mass_kg <= 0.0 {
+            return Err("mass override mass, kg: must be > 0".to_owned());
+        }
+        let mut cg_m = [0.0; 3];
+        for (k, x) in cg_m.iter_mut().enumerate() {
+            *x = number(CG_LABELS[k], &self.cg_m[k])?;
+        }
+        let mut v = [0.0; 6];
+        for (k, x) in v.iter_mut().enumerate() {
+            *x = number(INERTIA_LABELS[k], &self.inertia_kg_m2[k])?;
+        }
+        let inertia_kg_m2 = [[v[0], v[3], v[4]], [v[3], v[1], v[5]], [v[4], v[5], v[2]]];
+        Ok(Some(MassProperties {
+            mass_kg,
+            cg_m,
+            inertia_kg_m2,
+        }))
+    }
+}
+
 /// Whether a file name is one the import dialog reads (by extension).
 pub fn is_import_file(name: &str) -> bool {
-    Format::of_name(name).is_some()
+    Format::of_name(name).is_some() || import_matrices::is_matrix_name(name)
 }
 
 fn read(name: &str, text: &str) -> Result<FileContent, String> {
@@ -97,6 +166,15 @@ fn format_of(c: &FileContent) -> Format {
 }
 
 impl ImportDialog {
+    /// Whether a CSV belongs to the import: a DOF map or grid file by its header, or any CSV
+    /// while the open dialog holds a matrix file.
+    pub fn takes_csv(&self, name: &str, text: &str) -> bool {
+        import_matrices::is_companion_csv(name, text)
+            || (self.open
+                && self.matrices.has_matrix()
+                && name.to_ascii_lowercase().ends_with(".csv"))
+    }
+
     /// Reads one dropped file into the dialog (a new batch when the dialog was closed; a file
     /// of a format already present, read or refused, replaces that one).
     pub fn add_file(&mut self, name: &str, text: &str) {
@@ -105,10 +183,17 @@ impl ImportDialog {
                 open: true,
                 node_grids: std::mem::take(&mut self.node_grids),
                 target: self.target.take(),
+                names_from: self.names_from.take(),
+                mass_override: std::mem::take(&mut self.mass_override),
                 ..Self::default()
             };
         }
         self.error = None;
+        if import_matrices::is_matrix_name(name) || name.to_ascii_lowercase().ends_with(".csv") {
+            self.matrices.add(name, text);
+            self.refresh_grids();
+            return;
+        }
         let Some(f) = Format::of_name(name) else {
             return;
         };
@@ -119,9 +204,15 @@ impl ImportDialog {
             Err(e) => self.read_errors.push((f, e)),
         }
         let contents: Vec<FileContent> = self.files.iter().map(|(_, c)| c.clone()).collect();
-        self.grids = contents.iter().flat_map(grids_of).collect();
+        self.refresh_grids();
         self.inventory =
             (!contents.is_empty()).then(|| inventory(&contents).map_err(|e| e.to_string()));
+    }
+
+    /// The grid IDs of every file held.
+    fn refresh_grids(&mut self) {
+        self.grids = self.files.iter().flat_map(|(_, c)| grids_of(c)).collect();
+        self.grids.extend(self.matrices.grid_ids());
     }
 
     fn content(&self, f: Format) -> Option<&FileContent> {
@@ -156,7 +247,7 @@ impl ImportDialog {
         Ok(Request {
             name: name.to_owned(),
             nodes,
-            mass: None,
+            mass: self.mass_override.properties()?,
         })
     }
 
@@ -197,14 +288,19 @@ impl ImportDialog {
         let name = match &target {
             Target::Replace(n) | Target::Add(n) => n.trim().to_owned(),
         };
-        let imported = self.convert(&self.request(&name)?)?;
+        let req = self.request(&name)?;
+        let imported = if self.matrices.is_empty() {
+            self.convert(&req)?
+        } else {
+            self.reduce_matrices(&req)?
+        };
         let mut out = spec.clone();
         match &target {
             Target::Replace(_) => {
                 let slot = out
                     .components
                     .iter_mut()
-                    .find(|c| c.name == name && matches!(c.model, ComponentSpec::Modal(_)))
+                    .find(|c| c.name == name && replaceable(&c.model))
                     .ok_or_else(|| format!("no modal component '{name}' to replace"))?;
                 *slot = imported.entry.clone();
             }
@@ -221,6 +317,31 @@ impl ImportDialog {
         crate::model::validate::validate(&out).map_err(|e| e.to_string())?;
         Ok((out, imported))
     }
+
+    /// The matrix files reduced to a superelement whose nodes are the mapped grids.
+    fn reduce_matrices(&self, req: &Request) -> Result<Imported, String> {
+        let boundary: Vec<(String, u64)> =
+            req.nodes.iter().map(|n| (n.name.clone(), n.id)).collect();
+        let c = self.matrices.component(&req.name, &boundary)?;
+        let r = &c.reduction.reduction.report;
+        let (mass_kg, _, _) = c.mass_properties;
+        Ok(Imported {
+            entry: c.entry,
+            rigid_modes: Vec::new(),
+            mass_source: MassSource::None,
+            notes: vec![format!(
+                "superelement of {} boundary DOFs + {} fixed-interface modes ({}, rigid-body mass {mass_kg:.6e} kg)",
+                r.boundary_dofs,
+                r.kept_modes,
+                if c.free { "free-free" } else { "constrained" }
+            )],
+        })
+    }
+}
+
+/// The component kinds an import can replace (the imported ones: modal, superelement).
+fn replaceable(c: &ComponentSpec) -> bool {
+    matches!(c, ComponentSpec::Modal(_) | ComponentSpec::Superelement(_))
 }
 
 /// `text` in glyphs the app's font has: the superscripts of the core's messages spelled out
@@ -241,11 +362,12 @@ pub fn displayable(text: &str) -> String {
         .collect()
 }
 
-/// Modal components of the scenario, with their node names.
-fn modal_components(spec: &VehicleSpec) -> Vec<(String, Vec<String>)> {
+/// Components of the scenario with their node names: the modal ones (which "replace" can
+/// take) and all of them (whose node names "add" offers).
+fn components_with_nodes(spec: &VehicleSpec, modal_only: bool) -> Vec<(String, Vec<String>)> {
     spec.components
         .iter()
-        .filter(|c| matches!(c.model, ComponentSpec::Modal(_)))
+        .filter(|c| !modal_only || replaceable(&c.model))
         .map(|c| {
             (
                 c.name.clone(),
@@ -253,6 +375,83 @@ fn modal_components(spec: &VehicleSpec) -> Vec<(String, Vec<String>)> {
             )
         })
         .collect()
+}
+
+/// The node names the dialog offers: the replaced component's, or for a new component those
+/// of the component chosen in "node names of" (default the first modal one, else the first).
+fn offered_names(
+    d: &mut ImportDialog,
+    modal: &[(String, Vec<String>)],
+    all: &[(String, Vec<String>)],
+) -> Vec<String> {
+    let find = |list: &[(String, Vec<String>)], n: &str| {
+        list.iter().find(|(m, _)| m == n).map(|(_, v)| v.clone())
+    };
+    match &d.target {
+        Some(Target::Replace(n)) => find(modal, n).unwrap_or_default(),
+        _ => {
+            let stale = d
+                .names_from
+                .as_deref()
+                .is_some_and(|n| find(all, n).is_none());
+            if d.names_from.is_none() || stale {
+                d.names_from = modal.first().or(all.first()).map(|(n, _)| n.clone());
+            }
+            d.names_from
+                .as_deref()
+                .and_then(|n| find(all, n))
+                .unwrap_or_default()
+        }
+    }
+}
+
+/// For a new component: which scenario component's node names to map.
+fn names_from_ui(ui: &mut egui::Ui, d: &mut ImportDialog, all: &[(String, Vec<String>)]) {
+    if !matches!(d.target, Some(Target::Add(_))) {
+        return;
+    }
+    ui.horizontal(|ui| {
+        let l = ui.label("node names of").id;
+        egui::ComboBox::from_id_salt("import_names_from")
+            .selected_text(d.names_from.clone().unwrap_or_default())
+            .show_ui(ui, |ui| {
+                for (n, _) in all {
+                    ui.selectable_value(&mut d.names_from, Some(n.clone()), n);
+                }
+            })
+            .response
+            .labelled_by(l);
+    });
+}
+
+/// The mass-property override: a checkbox, then mass, CG and inertia fields.
+fn mass_override_ui(ui: &mut egui::Ui, m: &mut MassOverride) {
+    ui.checkbox(&mut m.on, "override the mass properties");
+    if !m.on {
+        return;
+    }
+    egui::Grid::new("import_mass_override").show(ui, |ui| {
+        let l = ui.label("mass, kg").id;
+        ui.add(egui::TextEdit::singleline(&mut m.mass_kg).desired_width(90.0))
+            .labelled_by(l);
+        ui.end_row();
+        for (k, label) in CG_LABELS.iter().enumerate() {
+            let l = ui.label(format!("{label}, m")).id;
+            ui.add(egui::TextEdit::singleline(&mut m.cg_m[k]).desired_width(90.0))
+                .labelled_by(l);
+            if k == 2 {
+                ui.end_row();
+            }
+        }
+        for (k, label) in INERTIA_LABELS.iter().enumerate() {
+            let l = ui.label(format!("{label}, kg m²")).id;
+            ui.add(egui::TextEdit::singleline(&mut m.inertia_kg_m2[k]).desired_width(90.0))
+                .labelled_by(l);
+            if k % 3 == 2 {
+                ui.end_row();
+            }
+        }
+    });
 }
 
 fn mass_source(s: &MassSource) -> String {
@@ -280,11 +479,22 @@ fn apply(app: &mut UamComfortApp) {
                 return;
             }
             let files: Vec<&str> = app.import.files.iter().map(|(n, _)| n.as_str()).collect();
+            let mut files = files;
+            files.extend(
+                [&app.import.matrices.stiffness, &app.import.matrices.mass]
+                    .into_iter()
+                    .flatten()
+                    .map(|(n, _)| n.as_str()),
+            );
+            let source = if matches!(imported.entry.model, ComponentSpec::Superelement(_)) {
+                "the reduced matrices".to_owned()
+            } else {
+                mass_source(&imported.mass_source)
+            };
             app.status = format!(
-                "imported '{}' from {} (mass from {}); Undo restores the previous model",
+                "imported '{}' from {} (mass from {source}); Undo restores the previous model",
                 imported.entry.name,
                 files.join(" + "),
-                mass_source(&imported.mass_source),
             );
             for n in &imported.notes {
                 app.status += &displayable(&format!("; note: {n}"));
@@ -295,9 +505,29 @@ fn apply(app: &mut UamComfortApp) {
     }
 }
 
-fn contents_ui(ui: &mut egui::Ui, d: &ImportDialog) {
+fn contents_ui(ui: &mut egui::Ui, d: &mut ImportDialog) {
     for (name, c) in &d.files {
         ui.label(displayable(&format!("{name}: {}", format_of(c).name())));
+    }
+    for line in d.matrices.summary() {
+        ui.label(displayable(&line));
+    }
+    for e in &d.matrices.errors {
+        ui.colored_label(
+            ui.visuals().error_fg_color,
+            displayable(&format!("not read: {e}")),
+        );
+    }
+    if d.matrices.has_matrix() {
+        ui.horizontal(|ui| {
+            let l = ui.label("fixed-interface modes").id;
+            ui.add(
+                egui::TextEdit::singleline(&mut d.matrices.modes)
+                    .desired_width(60.0)
+                    .hint_text(import_matrices::DEFAULT_MODES.to_string()),
+            )
+            .labelled_by(l);
+        });
     }
     for (_, e) in &d.read_errors {
         ui.colored_label(
@@ -426,7 +656,8 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
     if !app.import.open {
         return;
     }
-    let modal = modal_components(&app.session.spec);
+    let modal = components_with_nodes(&app.session.spec, true);
+    let all = components_with_nodes(&app.session.spec, false);
     let mut open = true;
     let mut apply_now = false;
     egui::Window::new("Import")
@@ -437,14 +668,9 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
             contents_ui(ui, d);
             ui.separator();
             target_ui(ui, d, &modal);
-            let names: Vec<String> = match &d.target {
-                Some(Target::Replace(n)) => modal
-                    .iter()
-                    .find(|(m, _)| m == n)
-                    .map(|(_, v)| v.clone())
-                    .unwrap_or_default(),
-                _ => modal.first().map(|(_, v)| v.clone()).unwrap_or_default(),
-            };
+            names_from_ui(ui, d, &all);
+            let names = offered_names(d, &modal, &all);
+            mass_override_ui(ui, &mut d.mass_override);
             // The buttons and the refusal above the (scrolling) node list: always in view.
             ui.horizontal(|ui| {
                 apply_now = ui.button("Apply import").clicked();

@@ -12,6 +12,7 @@ pub mod edit;
 pub mod help;
 pub mod hook;
 pub mod import;
+pub mod import_matrices;
 pub mod panels;
 pub mod platform;
 pub mod png;
@@ -339,7 +340,7 @@ impl UamComfortApp {
             self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
             return;
         }
-        if import::is_import_file(name) {
+        if import::is_import_file(name) || self.import.takes_csv(name, text) {
             self.import.add_file(name, text);
         } else if calibrate::is_targets(text) {
             self.status = self.calibrate.load(name, text);

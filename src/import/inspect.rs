@@ -147,7 +147,7 @@ pub fn inventory(files: &[FileContent]) -> Result<Inventory, ImportError> {
                 _ => None,
             };
             let bulk = files.iter().find_map(|x| match x {
-                FileContent::Bulk(b) => Some(b),
+                FileContent::Bulk(b) => Some(b.as_ref()),
                 _ => None,
             });
             if let Some(r) = reference {

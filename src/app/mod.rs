@@ -12,6 +12,7 @@ pub mod edit;
 pub mod help;
 pub mod hook;
 pub mod import;
+pub mod import_matrices;
 pub mod panels;
 pub mod platform;
 pub mod png;
@@ -343,7 +344,7 @@ impl UamComfortApp {
             self.status = transient::queue_file(name, text);
         } else if self.calibrate.takes_uff() && calibrate::is_uff(name) {
             self.status = self.calibrate.load_uff(name, text);
-        } else if import::is_import_file(name) {
+        } else if import::is_import_file(name) || self.import.takes_csv(name, text) {
             self.import.add_file(name, text);
         } else if calibrate::is_targets(text) {
             self.status = self.calibrate.load(name, text);

@@ -273,6 +273,26 @@ fn fmt_tick(t: f64) -> String {
     }
 }
 
+/// A log-log frequency-response figure over the paper's band, 0.5–80 Hz.
+fn frequency_figure(title: &str, y_label: &str, y: (f64, f64)) -> Plot {
+    let mut p = Plot::new(title, "frequency (Hz)", y_label, (0.5, 80.0), y);
+    p.log_x = true;
+    p.log_y = true;
+    p
+}
+
+/// The desync figure of Figs. 11-12: one marker column per engine and sign of δ, δ = 2 % (cases
+/// 1-4) and 5 % (cases 5-8), acceleration 0–0.6 m/s².
+fn desync_figure(title: &str) -> Plot {
+    Plot::new(
+        title,
+        "case: engine 1-4 at δ = 2 % (left) and 5 % (right)",
+        "m/s²",
+        (0.5, 8.5),
+        (0.0, 0.6),
+    )
+}
+
 fn mark_modes(p: &mut Plot, ours: &[CoupledMode], upto_hz: f64) {
     for m in ours.iter().filter(|m| m.frequency_hz <= upto_hz) {
         p.vline(m.frequency_hz, "#888", "", 0);
@@ -294,15 +314,11 @@ fn calibrated_fig7(dir: &Path) -> Res<()> {
     let freqs = log_grid(0.5, 80.0, 400)?;
     let r = seat_response(&study, CRUISE, &freqs, &modes)?.remove(0);
     let c = seat_response(&cal_study, CRUISE, &freqs, &cal_modes)?.remove(0);
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 7 analogue, calibrated preset: a_v at the seat pad, cruise, 4 × 160 N in phase",
-        "frequency (Hz)",
         "weighted RMS acceleration a_v (m/s²)",
-        (0.5, 80.0),
         (1e-4, 2.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     p.line(
         &freqs,
         &r.a_v_m_s2,
@@ -336,15 +352,11 @@ fn calibrated_figs_8_to_12(dir: &Path) -> Res<()> {
     // Fig. 8: seat pad vs floor.
     let a = seat_vs_floor(&study, CRUISE, &freqs)?.remove(0);
     let c = seat_vs_floor(&cal_study, CRUISE, &freqs)?.remove(0);
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 8 analogue, calibrated preset: Wk-weighted z, seat pad vs floor, cruise",
-        "frequency (Hz)",
         "Wk-weighted peak acceleration (m/s²)",
-        (0.5, 80.0),
         (1e-6, 5.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     p.line(
         &freqs,
         &a.floor_weighted_z_m_s2,
@@ -381,15 +393,11 @@ fn calibrated_figs_8_to_12(dir: &Path) -> Res<()> {
     // Fig. 10: cruise vs transition.
     let modes = coupled_modes(&sys)?;
     let cal_modes = coupled_modes(&cal)?;
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 10 analogue, calibrated preset: a_v, cruise (10°) vs transition (45°), 160 N",
-        "frequency (Hz)",
         "a_v (m/s² RMS)",
-        (0.5, 80.0),
         (1e-4, 2.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     println!("\n## Calibrated Fig. 10: peak a_v (m/s²) and its frequency");
     for (flight, name, color) in [
         (CRUISE, "cruise", COLORS[0]),
@@ -426,12 +434,8 @@ fn calibrated_figs_8_to_12(dir: &Path) -> Res<()> {
     println!(
         "\n## Calibrated Figs. 11-12 (cruise): a_v and MTVV (m/s²), uncalibrated | calibrated"
     );
-    let mut p = Plot::new(
+    let mut p = desync_figure(
         "Figs. 11-12 analogue, calibrated preset: one engine at 10 Hz (1 ± δ), cruise",
-        "case: engine 1-4 at δ = 2 % (left) and 5 % (right)",
-        "m/s²",
-        (0.5, 8.5),
-        (0.0, 0.6),
     );
     let mut syncs = (0.0, 0.0);
     for (block, delta) in [0.02, 0.05].iter().enumerate() {
@@ -502,15 +506,11 @@ fn main() -> Res<()> {
 
     // Fig. 7: weighted seat-pad response per axis, cruise; our modes grey, Table 5 red.
     let r = seat_response(&study, CRUISE, &freqs, &modes)?.remove(0);
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 7 analogue: weighted seat-pad acceleration, cruise, 4 × 160 N in phase",
-        "frequency (Hz)",
         "weighted peak acceleration (m/s²)",
-        (0.5, 80.0),
         (1e-5, 2.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     for (i, name) in ["Wd·|a_x|", "Wd·|a_y|", "Wk·|a_z|"].iter().enumerate() {
         p.line(&freqs, &r.weighted_m_s2[i], COLORS[i], false, name);
     }
@@ -542,15 +542,11 @@ fn main() -> Res<()> {
     let a = seat_vs_floor(&study, CRUISE, &freqs)?.remove(0);
     let b = seat_vs_floor(&rigid_study, CRUISE, &freqs)?.remove(0);
     let c = seat_vs_floor(&replace_study, CRUISE, &freqs)?.remove(0);
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 8 analogue: Wk-weighted z, seat pad vs floor at the seat, cruise",
-        "frequency (Hz)",
         "Wk-weighted peak acceleration (m/s²)",
-        (0.5, 80.0),
         (1e-6, 5.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     p.line(
         &freqs,
         &a.floor_weighted_z_m_s2,
@@ -599,15 +595,11 @@ fn main() -> Res<()> {
 
     // Fig. 10: cruise vs transition a_v.
     let t = seat_response(&study, TRANSITION, &freqs, &modes)?.remove(0);
-    let mut p = Plot::new(
+    let mut p = frequency_figure(
         "Fig. 10 analogue: comfort value a_v, cruise (10°) vs transition (45°), 160 N",
-        "frequency (Hz)",
         "a_v (m/s² RMS)",
-        (0.5, 80.0),
         (1e-4, 2.0),
     );
-    p.log_x = true;
-    p.log_y = true;
     p.line(&freqs, &r.a_v_m_s2, COLORS[0], false, "cruise");
     p.line(&freqs, &t.a_v_m_s2, COLORS[1], false, "transition");
     p.hline(LIMIT_M_S2, "#d62728", "0.03 g");
@@ -615,12 +607,8 @@ fn main() -> Res<()> {
 
     // Figs. 11-12: desync per engine, δ = 2 %, 5 %.
     println!("\n## Figs. 11-12 (cruise): a_v and beating MTVV (m/s²)");
-    let mut p = Plot::new(
+    let mut p = desync_figure(
         "Figs. 11-12 analogue: one engine at 10 Hz (1 ± δ), others at 10 Hz (cruise)",
-        "case: engine 1-4 at δ = 2 % (left) and 5 % (right)",
-        "m/s²",
-        (0.5, 8.5),
-        (0.0, 0.6),
     );
     let mut sync = 0.0;
     for (block, delta) in [0.02, 0.05].iter().enumerate() {

@@ -3,6 +3,8 @@
 
 #![allow(clippy::unwrap_used)]
 
+mod common;
+
 use serde_json::{Value, json};
 use uam_comfort::analyses::calibration::targets::{
     ModeTarget, ParameterSpec, TargetKind, Targets, parse,
@@ -87,6 +89,32 @@ fn free(paths: &[&str]) -> Vec<ParameterSpec> {
         .collect()
 }
 
+/// The frequency of `mode` (undamped, damped) that a target of `kind` names: the damped one for
+/// a damped target, the undamped one otherwise.
+fn frequency_of(mode: (f64, Option<f64>), kind: TargetKind) -> f64 {
+    if kind == TargetKind::Damped {
+        mode.1.unwrap()
+    } else {
+        mode.0
+    }
+}
+
+/// Targets at the frequencies of `modes` picked by `kinds` (mode index, kind), with `params`
+/// free ([`free`]).
+fn targets_of(
+    modes: &[(f64, Option<f64>)],
+    kinds: &[(usize, TargetKind)],
+    params: &[&str],
+) -> Targets {
+    Targets {
+        modes: kinds
+            .iter()
+            .map(|&(k, kind)| target(frequency_of(modes[k], kind), kind))
+            .collect(),
+        parameters: free(params),
+    }
+}
+
 fn target(f: f64, kind: TargetKind) -> ModeTarget {
     ModeTarget {
         frequency_hz: f,
@@ -105,23 +133,8 @@ fn target(f: f64, kind: TargetKind) -> ModeTarget {
 fn recovers(base: &Value, changes: &[(&str, f64)], kinds: &[(usize, TargetKind)]) {
     let truth = with(base, changes);
     let modes = modes_of(&truth);
-    let targets = Targets {
-        modes: kinds
-            .iter()
-            .map(|&(k, kind)| {
-                let (f, fd) = modes[k];
-                target(
-                    if kind == TargetKind::Damped {
-                        fd.unwrap()
-                    } else {
-                        f
-                    },
-                    kind,
-                )
-            })
-            .collect(),
-        parameters: free(&changes.iter().map(|c| c.0).collect::<Vec<_>>()),
-    };
+    let params: Vec<&str> = changes.iter().map(|c| c.0).collect();
+    let targets = targets_of(&modes, kinds, &params);
     let res = calibrate(base, &targets, &CalibrationOptions::default()).unwrap();
     assert_eq!(res.status, Status::Converged, "{:?}", res.identifiability);
     for (p, (name, _)) in res.parameters.iter().zip(changes) {
@@ -193,24 +206,8 @@ fn beam_recovers_known_section_stiffness_changes() {
 /// relative, round-off ~1e-11): agree to 1e-6 of the largest derivative.
 fn sensitivities_match_differences(base: &Value, params: &[&str], kinds: &[(usize, TargetKind)]) {
     let modes = modes_of(base);
-    let targets = Targets {
-        modes: kinds
-            .iter()
-            .map(|&(k, kind)| {
-                let (f, fd) = modes[k];
-                // exact: the seat rig's damped frequencies lie 0.3 % apart (9.085, 9.113 Hz)
-                target(
-                    if kind == TargetKind::Damped {
-                        fd.unwrap()
-                    } else {
-                        f
-                    },
-                    kind,
-                )
-            })
-            .collect(),
-        parameters: free(params),
-    };
+    // exact: the seat rig's damped frequencies lie 0.3 % apart (9.085, 9.113 Hz)
+    let targets = targets_of(&modes, kinds, params);
     let (_, jac) = frequencies_and_sensitivities(base, &targets).unwrap();
     let h: f64 = 1e-5;
     for (j, p) in params.iter().enumerate() {
@@ -222,13 +219,7 @@ fn sensitivities_match_differences(base: &Value, params: &[&str], kinds: &[(usiz
             .fold(0.0f64, f64::max)
             .max(1e-12);
         for (t, &(k, kind)) in kinds.iter().enumerate() {
-            let pick = |m: &[(f64, Option<f64>)]| {
-                if kind == TargetKind::Damped {
-                    m[k].1.unwrap()
-                } else {
-                    m[k].0
-                }
-            };
+            let pick = |m: &[(f64, Option<f64>)]| frequency_of(m[k], kind);
             let fd = (pick(&fp) - pick(&fm)) / (2.0 * h);
             let err = (jac[t][j] - fd).abs() / scale;
             assert!(
@@ -417,18 +408,6 @@ fn bad_targets_are_refused_with_the_field_path() {
     );
 }
 
-fn run_cli(args: &[&str]) -> (i32, String, String) {
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_uam-comfort"))
-        .args(args)
-        .output()
-        .unwrap();
-    (
-        out.status.code().unwrap_or(-1),
-        String::from_utf8_lossy(&out.stdout).into_owned(),
-        String::from_utf8_lossy(&out.stderr).into_owned(),
-    )
-}
-
 /// The CLI contract: `calibrate SCENARIO --targets T.json [--json]` and its JSON keys; the seat
 /// stiffness that puts the first mode of the rig at a frequency computed from a 10 % stiffer
 /// seat comes back as 1.1 × 22 600 N/m (to 1e-6).
@@ -452,7 +431,7 @@ fn cli_calibrates_the_seat_rig_and_refuses_bad_targets_with_exit_2() {
         env!("CARGO_MANIFEST_DIR"),
         "/assets/scenarios/seat-rig.json"
     );
-    let (code, out, err) = run_cli(&[
+    let (code, out, err) = common::run(&[
         "calibrate",
         scenario,
         "--targets",
@@ -489,7 +468,7 @@ fn cli_calibrates_the_seat_rig_and_refuses_bad_targets_with_exit_2() {
         r#"{"modes": [{"frequency_hz": 2}], "parameters": [{"path": "components[0].seat.cushion", "min": 1, "max": 2}]}"#,
     )
     .unwrap();
-    let (code, _, err) = run_cli(&["calibrate", scenario, "--targets", t.to_str().unwrap()]);
+    let (code, _, err) = common::run(&["calibrate", scenario, "--targets", t.to_str().unwrap()]);
     assert_eq!(code, 2);
     assert!(
         err.contains("t.json: parameters[0].path: 'components[0].seat.cushion'"),

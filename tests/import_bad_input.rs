@@ -3,17 +3,14 @@
 //! non-normalised shape, a universal-file record of the wrong length).
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use uam_comfort::import::component::{NodeRequest, Request, from_nastran, from_uff};
+mod common;
+
+use common::import::{CANT_PCH, REC58, STICK_F06, STICK_PCH, STICK_UNV, request};
+use uam_comfort::import::component::{from_nastran, from_uff};
 use uam_comfort::import::nastran::bdf::read_bulk_str;
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
 use uam_comfort::import::uff::read_uff_str;
-
-const STICK_F06: &str = include_str!("fixtures/nastran/stick.f06");
-const STICK_PCH: &str = include_str!("fixtures/nastran/stick.pch");
-const CANT_PCH: &str = include_str!("fixtures/nastran/cantilever.pch");
-const STICK_UNV: &str = include_str!("fixtures/uff/stick.unv");
-const REC58: &str = include_str!("fixtures/uff/record58.unv");
 
 fn lines_without(text: &str, drop: impl Fn(usize) -> bool) -> String {
     text.lines()
@@ -21,20 +18,6 @@ fn lines_without(text: &str, drop: impl Fn(usize) -> bool) -> String {
         .filter(|(i, _)| !drop(i + 1))
         .map(|(_, l)| format!("{l}\n"))
         .collect()
-}
-
-fn req(nodes: &[(&str, u64)]) -> Request {
-    Request {
-        name: "airframe".into(),
-        nodes: nodes
-            .iter()
-            .map(|(n, g)| NodeRequest {
-                name: (*n).into(),
-                id: *g,
-            })
-            .collect(),
-        mass: None,
-    }
 }
 
 /// The punch cut after a grid card (its `-CONT-` card lost) and cut in the middle of a mode.
@@ -58,12 +41,12 @@ fn punch_modes_not_in_the_print_file() {
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let renumbered = STICK_PCH.replace("MODE =    14", "MODE =    15");
     let p = read_pch_str("stick.pch", &renumbered).unwrap();
-    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)]))
+    let e = from_nastran(&f, Some(&p), None, &request(&[("a", 1)]))
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("stick.pch:359: $EIGENVALUE MODE = 15: mode 15 is in the punch file but not among the print file's modes with vectors (14 modes, 1 to 14)"), "{e}");
     let other = read_pch_str("cantilever.pch", CANT_PCH).unwrap();
-    let e = from_nastran(&f, Some(&other), None, &req(&[("a", 1)]))
+    let e = from_nastran(&f, Some(&other), None, &request(&[("a", 1)]))
         .unwrap_err()
         .to_string();
     assert!(e.starts_with("cantilever.pch:8: $EIGENVALUE MODE = 1: λ = 2.003164e3 here, -2.874635e-6 in the print file"), "{e}");
@@ -74,7 +57,7 @@ fn punch_modes_not_in_the_print_file() {
 fn named_grid_not_in_the_file() {
     let f = read_f06_str("stick.f06", STICK_F06).unwrap();
     let p = read_pch_str("stick.pch", STICK_PCH).unwrap();
-    let e = from_nastran(&f, Some(&p), None, &req(&[("hub", 999)]))
+    let e = from_nastran(&f, Some(&p), None, &request(&[("hub", 999)]))
         .unwrap_err()
         .to_string();
     assert_eq!(
@@ -82,7 +65,9 @@ fn named_grid_not_in_the_file() {
         "stick.pch: --node hub=999: grid 999 is not in the mode shapes (10 grids, 1 to 22)"
     );
     let u = read_uff_str("stick.unv", STICK_UNV).unwrap();
-    let e = from_uff(&u, &req(&[("hub", 7)])).unwrap_err().to_string();
+    let e = from_uff(&u, &request(&[("hub", 7)]))
+        .unwrap_err()
+        .to_string();
     assert_eq!(
         e,
         "stick.unv: --node hub=7: node 7 is not in the mode shapes (10 grids, 1 to 22)"
@@ -131,7 +116,7 @@ fn nan_and_non_normalised_shapes() {
     // weight generator alone
     let mut f_no_vectors = f.clone();
     f_no_vectors.vectors.clear();
-    let e = from_nastran(&f_no_vectors, Some(&p), None, &req(&[("a", 1)]))
+    let e = from_nastran(&f_no_vectors, Some(&p), None, &request(&[("a", 1)]))
         .unwrap_err()
         .to_string();
     assert!(
@@ -139,7 +124,7 @@ fn nan_and_non_normalised_shapes() {
         "{e}"
     );
     assert!(e.contains("the shapes are not mass-normalised"), "{e}");
-    let e = from_nastran(&f, Some(&p), None, &req(&[("a", 1)]))
+    let e = from_nastran(&f, Some(&p), None, &request(&[("a", 1)]))
         .unwrap_err()
         .to_string();
     assert!(
@@ -154,7 +139,7 @@ fn nan_and_non_normalised_shapes() {
         1,
     );
     let u = read_uff_str("stick.unv", &no_mass).unwrap();
-    let e = from_uff(&u, &req(&[("a", 1)])).unwrap_err().to_string();
+    let e = from_uff(&u, &request(&[("a", 1)])).unwrap_err().to_string();
     assert!(
         e.starts_with("stick.unv:")
             && e.contains("mode 7 generalized mass: 0: the shape's scaling is unknown"),

@@ -4,14 +4,16 @@
 //! against this crate's own beam element.
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+mod common;
+
 use std::collections::BTreeMap;
+
+use common::import::{CANT_F06, CANT_PCH, STICK_DAT, STICK_F06, STICK_PCH, stick_request};
 
 use uam_comfort::dynamics::beam::build_beam;
 use uam_comfort::dynamics::linalg::undamped_frequencies_hz;
 use uam_comfort::import::MassProperties;
-use uam_comfort::import::component::{
-    MassSource, NodeRequest, Request, from_nastran, weight_generator_properties,
-};
+use uam_comfort::import::component::{MassSource, from_nastran, weight_generator_properties};
 use uam_comfort::import::nastran::bdf::read_bulk_str;
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
@@ -20,12 +22,6 @@ use uam_comfort::import::rigid::{
 };
 use uam_comfort::model::ComponentSpec;
 use uam_comfort::model::components::*;
-
-const STICK_F06: &str = include_str!("fixtures/nastran/stick.f06");
-const STICK_PCH: &str = include_str!("fixtures/nastran/stick.pch");
-const STICK_DAT: &str = include_str!("fixtures/nastran/stick.dat");
-const CANT_F06: &str = include_str!("fixtures/nastran/cantilever.f06");
-const CANT_PCH: &str = include_str!("fixtures/nastran/cantilever.pch");
 
 /// The stick deck's mass by hand: CONM2 masses and inertias (grid 10's with a 0.2 m z offset)
 /// plus each CBAR's ρAL lumped half at each end (NASTRAN-95 lumped bar mass), summed about the
@@ -215,26 +211,6 @@ fn punch_matches_the_print_file() {
                 m.mode
             );
         }
-    }
-}
-
-fn stick_request() -> Request {
-    Request {
-        name: "airframe".into(),
-        nodes: [
-            ("nose", 1),
-            ("wing_root", 10),
-            ("tip_left", 12),
-            ("tip_right", 22),
-            ("tail", 5),
-        ]
-        .iter()
-        .map(|(n, g)| NodeRequest {
-            name: (*n).into(),
-            id: *g,
-        })
-        .collect(),
-        mass: None,
     }
 }
 

@@ -6,7 +6,6 @@
 use faer::Mat;
 use uam_comfort::analyses::seat_response::coupled_modes;
 use uam_comfort::dynamics::assembly::{assemble, rigid_body_coordinates};
-use uam_comfort::dynamics::linalg::skew;
 use uam_comfort::model::components::{ModalNodeSpec, ModalSpec, ReductionSpec};
 use uam_comfort::model::{
     ComponentEntry, ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec,
@@ -16,8 +15,9 @@ use uam_comfort::presets::{self, PaperOptions, bo105};
 /// 6 × 6 rigid-body mass matrix about `p` of a body of mass m, CG c, inertia about the CG I:
 /// `[m 1, −m[d]×; m[d]×, I − m[d]×²]`, d = c − p (the parallel-axis theorem in matrix form).
 fn rigid_mass(m: f64, c: [f64; 3], i_cg: [[f64; 3]; 3], p: [f64; 3]) -> Mat<f64> {
-    let d = [c[0] - p[0], c[1] - p[1], c[2] - p[2]];
-    let s = skew(d);
+    let d = nalgebra::Vector3::new(c[0] - p[0], c[1] - p[1], c[2] - p[2]);
+    // [d]×, the cross-product matrix: [d]× v = d × v.
+    let s = d.cross_matrix();
     Mat::from_fn(6, 6, |r, k| match (r < 3, k < 3) {
         (true, true) => {
             if r == k {
@@ -26,10 +26,10 @@ fn rigid_mass(m: f64, c: [f64; 3], i_cg: [[f64; 3]; 3], p: [f64; 3]) -> Mat<f64>
                 0.0
             }
         }
-        (true, false) => -m * s[r][k - 3],
-        (false, true) => m * s[r - 3][k],
+        (true, false) => -m * s[(r, k - 3)],
+        (false, true) => m * s[(r - 3, k)],
         (false, false) => {
-            let s2: f64 = (0..3).map(|j| s[r - 3][j] * s[j][k - 3]).sum();
+            let s2: f64 = (0..3).map(|j| s[(r - 3, j)] * s[(j, k - 3)]).sum();
             i_cg[r - 3][k - 3] - m * s2
         }
     })

@@ -70,7 +70,7 @@ mod vehicle {
         let aspect = w as f32 / h as f32;
         let mut cam = OrbitCamera::default();
         cam.set_preset(ViewPreset::Side);
-        let pts: Vec<[f32; 3]> = scene.vertices.iter().map(|v| v.base).collect();
+        let pts: Vec<_> = scene.vertices.iter().map(|v| v.base).collect();
         cam.fit_points(&scene.bounds.unwrap(), &pts, aspect, 1.05);
         let mut renderer = VehicleRenderer::new(
             &device,
@@ -112,7 +112,9 @@ mod vehicle {
         // Where the camera says: projected bounds of every vertex.
         let mut pb = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
         for v in &undeformed {
-            let q = cam.project_px(v.position, w as f32, h as f32).unwrap();
+            let q = cam
+                .project_px(&v.position.into(), w as f32, h as f32)
+                .unwrap();
             pb = [
                 pb[0].min(q[0]),
                 pb[1].min(q[1]),
@@ -178,7 +180,7 @@ mod vehicle {
             return;
         };
         let cam = OrbitCamera {
-            target: [0.0; 3],
+            target: nalgebra::Point3::origin(),
             distance_m: 10.0,
             yaw_rad: 0.0,
             pitch_rad: 0.0,

@@ -11,7 +11,8 @@
 //!
 //! Beyond the paper: [`speed_sweep`] (comfort vs rotor speed, Campbell-like), [`phases`] (relative
 //! rotor phases), [`harmonics`] (N_b/rev blade passage), [`seat_map`] (seat locations),
-//! [`loads`] (1P loads from the flight condition).
+//! [`loads`] (1P loads from the flight condition), [`spectrum`] (the amplitude spectrum of a
+//! measured record), [`operating`] (the loads of the operating deflection shape).
 //!
 //! All responses are steady-state sinusoidal: complex peak accelerations (m/s²).
 
@@ -20,6 +21,7 @@ pub mod desync;
 pub mod harmonics;
 pub mod load_csv;
 pub mod loads;
+pub mod operating;
 pub mod phases;
 pub mod random_response;
 pub mod report;
@@ -28,6 +30,7 @@ pub mod schedule;
 pub mod seat_map;
 pub mod seat_response;
 pub mod seat_vs_floor;
+pub mod spectrum;
 pub mod speed_sweep;
 pub mod transient;
 

@@ -98,11 +98,15 @@ fn attachment_nodes(
 
 /// The node of `nodes` nearest to `p`, with its distance.
 pub fn nearest_node(nodes: &[(String, Vec3)], p: Vec3) -> Option<(String, f64)> {
-    let dist =
-        |q: Vec3| ((q[0] - p[0]).powi(2) + (q[1] - p[1]).powi(2) + (q[2] - p[2]).powi(2)).sqrt();
+    let p = nalgebra::Point3::from(p);
     nodes
         .iter()
-        .map(|(n, q)| (n.clone(), dist(*q)))
+        .map(|(n, q)| {
+            (
+                n.clone(),
+                nalgebra::distance(&nalgebra::Point3::from(*q), &p),
+            )
+        })
         .min_by(|a, b| a.1.total_cmp(&b.1))
 }
 

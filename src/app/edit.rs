@@ -556,16 +556,6 @@ pub fn without_seat(spec: &VehicleSpec, name: &str) -> VehicleSpec {
     out
 }
 
-fn seat_spec<'s>(spec: &'s VehicleSpec, name: &str) -> Option<&'s SeatSpec> {
-    spec.components
-        .iter()
-        .find(|c| c.name == name)
-        .and_then(|c| match &c.model {
-            ComponentSpec::Seat(s) => Some(s),
-            _ => None,
-        })
-}
-
 /// The seats panel: every seat with the node it is attached to (move it by picking another),
 /// duplicate, remove; add a seat at a chosen node. Edits go through [`gate`].
 pub fn seats_ui(
@@ -586,7 +576,10 @@ pub fn seats_ui(
             let current = at.clone().unwrap_or_else(|| "(not attached)".to_owned());
             if let Some(node) = node_pick_ui(ui, cx, &format!("{id}_node"), &current, &nodes) {
                 let p = position_of(positions, &node)
-                    .or(seat_spec(spec, name).map(|s| s.floor_position_m))
+                    .or(spec
+                        .component(name)
+                        .and_then(ComponentSpec::as_seat)
+                        .map(|s| s.floor_position_m))
                     .unwrap_or([0.0; 3]);
                 match move_seat(spec, name, &node, p) {
                     Ok(moved) => candidate = Some((moved, format!("{id}_node"))),
@@ -600,10 +593,19 @@ pub fn seats_ui(
             if d.clicked()
                 && let Some(node) = at
             {
-                let p = seat_spec(spec, name).map_or([0.0; 3], |s| s.floor_position_m);
+                let p = spec
+                    .component(name)
+                    .and_then(ComponentSpec::as_seat)
+                    .map_or([0.0; 3], |s| s.floor_position_m);
                 let new = unique_name(&format!("{name}_copy"), &taken);
                 candidate = Some((
-                    with_new_seat(spec, seat_spec(spec, name), &new, node, p),
+                    with_new_seat(
+                        spec,
+                        spec.component(name).and_then(ComponentSpec::as_seat),
+                        &new,
+                        node,
+                        p,
+                    ),
                     "seats".into(),
                 ));
             }
@@ -627,7 +629,9 @@ pub fn seats_ui(
         if add.clicked() {
             let p = position_of(positions, new_seat_node).unwrap_or([0.0; 3]);
             let name = unique_name("seat", &taken);
-            let template = all.first().and_then(|(s, _)| seat_spec(spec, s));
+            let template = all
+                .first()
+                .and_then(|(s, _)| spec.component(s).and_then(ComponentSpec::as_seat));
             candidate = Some((
                 with_new_seat(spec, template, &name, new_seat_node, p),
                 "seats".into(),

@@ -455,114 +455,112 @@ impl UamComfortApp {
     }
 
     fn top_bar(&mut self, ui: &mut egui::Ui) {
-        let now = platform::now_ms;
         ui.horizontal_wrapped(|ui| {
             ui.strong("uam-comfort");
-            let current = self.session.origin.clone();
-            let combo = egui::ComboBox::new("preset", "preset")
-                .selected_text(current.clone())
-                .width(260.0)
-                .show_ui(ui, |ui| {
-                    for (name, _) in PRESETS {
-                        let r = ui.selectable_label(current == name, name);
-                        self.widget_rects.push((format!("preset_{name}"), r.rect));
-                        if r.clicked() {
-                            self.open_preset(name);
-                        }
-                    }
-                });
-            self.rect("preset_combo", combo.response.rect);
-            let open = ui
-                .button("Open…")
-                .on_hover_text("a .json scenario or a .csv record (or drop a file on the page)");
-            self.rect("open", open.rect);
-            if open.clicked()
-                && let Err(e) = platform::request_open_file()
-            {
-                self.status = e;
-            }
-            let save = ui.button("Save");
-            self.rect("save", save.rect);
-            if save.clicked() {
-                self.session.commit();
-                self.status = match serde_json::to_string_pretty(&self.session.spec) {
-                    Ok(json) => platform::save_text("scenario.json", "application/json", &json)
-                        .unwrap_or_else(|e| e),
-                    Err(e) => format!("save: {e}"),
-                };
-            }
-            let share = ui
-                .button("Share link")
-                .on_hover_text("puts the scenario in the page's URL (#s=…)");
-            self.rect("share", share.rect);
-            if share.clicked() {
-                self.session.commit();
-                match serde_json::to_string(&self.session.spec) {
-                    Ok(json) => {
-                        let link = platform::set_location_hash(&share::encode_fragment(&json));
-                        ui.ctx().copy_text(link.clone());
-                        self.status = format!("share link copied ({} characters)", link.len());
-                        self.share_link = Some(link);
-                    }
-                    Err(e) => self.status = format!("share: {e}"),
-                }
-            }
-            let (u, r) = self.session.history_depth();
-            let undo = ui.add_enabled(u > 0 || self.session_dirty(), egui::Button::new("Undo"));
-            self.rect("undo", undo.rect);
-            if undo.clicked() && self.session.undo(&now) {
-                self.field_errors.clear();
-                self.drafts.clear();
-                self.texts.clear();
-            }
-            let redo = ui.add_enabled(r > 0, egui::Button::new("Redo"));
-            self.rect("redo", redo.rect);
-            if redo.clicked() {
-                self.session.redo(&now);
-            }
+            self.file_buttons(ui);
+            self.history_buttons(ui);
             ui.separator();
-            let csv = ui
-                .button("Export CSV")
-                .on_hover_text("the data behind the current plot");
-            self.rect("export_csv", csv.rect);
-            if csv.clicked() {
-                let name = format!("{}.csv", self.tab.name());
-                self.status = platform::save_text(&name, "text/csv", &self.plot_data.to_csv())
-                    .unwrap_or_else(|e| e);
-            }
-            let png = ui.button("Export PNG");
-            self.rect("export_png", png.rect);
-            if png.clicked() {
-                let slot = self.screenshot.clone();
-                let ctx = ui.ctx().clone();
-                ui.ctx().request_screenshot(move |image| {
-                    if let Ok(mut s) = slot.lock() {
-                        *s = Some(image);
-                    }
-                    ctx.request_repaint();
-                });
-                self.status = "PNG export: waiting for the frame…".to_owned();
-            }
+            self.export_buttons(ui);
             ui.separator();
-            ui.menu_button("Help", |ui| {
-                use help::Topic;
-                for t in [
-                    Topic::Weighting,
-                    Topic::Modes,
-                    Topic::ComfortScale,
-                    Topic::Beating,
-                    Topic::SeatFloor,
-                    Topic::Measured,
-                ] {
-                    if ui.button(t.text().0).clicked() {
-                        help::open(t);
-                    }
-                }
-                ui.separator();
-                ui.label("Drag a slider or type a value: everything recomputes at once.");
-                ui.label("Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
-            });
+            help_menu(ui);
         });
+    }
+
+    /// Preset picker, Open…, Save and Share link.
+    fn file_buttons(&mut self, ui: &mut egui::Ui) {
+        let current = self.session.origin.clone();
+        let combo = egui::ComboBox::new("preset", "preset")
+            .selected_text(current.clone())
+            .width(260.0)
+            .show_ui(ui, |ui| {
+                for (name, _) in PRESETS {
+                    let r = ui.selectable_label(current == name, name);
+                    self.widget_rects.push((format!("preset_{name}"), r.rect));
+                    if r.clicked() {
+                        self.open_preset(name);
+                    }
+                }
+            });
+        self.rect("preset_combo", combo.response.rect);
+        let open = ui
+            .button("Open…")
+            .on_hover_text("a .json scenario or a .csv record (or drop a file on the page)");
+        self.rect("open", open.rect);
+        if open.clicked()
+            && let Err(e) = platform::request_open_file()
+        {
+            self.status = e;
+        }
+        let save = ui.button("Save");
+        self.rect("save", save.rect);
+        if save.clicked() {
+            self.session.commit();
+            self.status = match serde_json::to_string_pretty(&self.session.spec) {
+                Ok(json) => platform::save_text("scenario.json", "application/json", &json)
+                    .unwrap_or_else(|e| e),
+                Err(e) => format!("save: {e}"),
+            };
+        }
+        let share = ui
+            .button("Share link")
+            .on_hover_text("puts the scenario in the page's URL (#s=…)");
+        self.rect("share", share.rect);
+        if share.clicked() {
+            self.session.commit();
+            match serde_json::to_string(&self.session.spec) {
+                Ok(json) => {
+                    let link = platform::set_location_hash(&share::encode_fragment(&json));
+                    ui.ctx().copy_text(link.clone());
+                    self.status = format!("share link copied ({} characters)", link.len());
+                    self.share_link = Some(link);
+                }
+                Err(e) => self.status = format!("share: {e}"),
+            }
+        }
+    }
+
+    /// Undo and Redo.
+    fn history_buttons(&mut self, ui: &mut egui::Ui) {
+        let now = platform::now_ms;
+        let (u, r) = self.session.history_depth();
+        let undo = ui.add_enabled(u > 0 || self.session_dirty(), egui::Button::new("Undo"));
+        self.rect("undo", undo.rect);
+        if undo.clicked() && self.session.undo(&now) {
+            self.field_errors.clear();
+            self.drafts.clear();
+            self.texts.clear();
+        }
+        let redo = ui.add_enabled(r > 0, egui::Button::new("Redo"));
+        self.rect("redo", redo.rect);
+        if redo.clicked() {
+            self.session.redo(&now);
+        }
+    }
+
+    /// Export CSV (the data behind the current plot) and Export PNG (the next frame).
+    fn export_buttons(&mut self, ui: &mut egui::Ui) {
+        let csv = ui
+            .button("Export CSV")
+            .on_hover_text("the data behind the current plot");
+        self.rect("export_csv", csv.rect);
+        if csv.clicked() {
+            let name = format!("{}.csv", self.tab.name());
+            self.status = platform::save_text(&name, "text/csv", &self.plot_data.to_csv())
+                .unwrap_or_else(|e| e);
+        }
+        let png = ui.button("Export PNG");
+        self.rect("export_png", png.rect);
+        if png.clicked() {
+            let slot = self.screenshot.clone();
+            let ctx = ui.ctx().clone();
+            ui.ctx().request_screenshot(move |image| {
+                if let Ok(mut s) = slot.lock() {
+                    *s = Some(image);
+                }
+                ctx.request_repaint();
+            });
+            self.status = "PNG export: waiting for the frame…".to_owned();
+        }
     }
 
     fn session_dirty(&self) -> bool {
@@ -586,66 +584,58 @@ impl UamComfortApp {
         let occupants = crate::analyses::report::occupants(&self.session.spec);
         let baseline = self.session.baseline.clone();
         let positions = self.node_positions();
-        let mut spec = self.session.spec.clone();
-        let mut rects = Vec::new();
-        {
-            let mut cx = PanelCtx {
-                errors: &mut self.field_errors,
-                drafts: &mut self.drafts,
-                rects: &mut rects,
-                texts: &mut self.texts,
-            };
-            egui::ScrollArea::vertical().show(ui, |ui| {
-                if occupants.len() > 1 {
-                    ui.horizontal_wrapped(|ui| {
-                        ui.label("occupant");
-                        for (i, o) in occupants.iter().enumerate() {
-                            ui.selectable_value(&mut self.occupant, i, o);
-                        }
-                    });
-                }
-                if let Some(name) = occupants.get(self.occupant) {
-                    panels::seat_panel(ui, &mut cx, &mut spec, &baseline, name);
-                }
-                let seats = egui::CollapsingHeader::new("Seats")
-                    .default_open(false)
-                    .show(ui, |ui| {
-                        edit::seats_ui(ui, &mut cx, &mut spec, &positions, &mut self.new_seat_node)
-                    });
-                cx.rects
-                    .push(("header_seats".to_owned(), seats.header_response.rect));
-                let rotors = egui::CollapsingHeader::new("Rotors")
-                    .default_open(false)
-                    .show(ui, |ui| edit::rotors_ui(ui, &mut cx, &mut spec));
-                cx.rects
-                    .push(("header_rotors".to_owned(), rotors.header_response.rect));
-                let flights = egui::CollapsingHeader::new("Flight conditions")
-                    .default_open(false)
-                    .show(ui, |ui| edit::flights_ui(ui, &mut cx, &mut spec, &baseline));
-                cx.rects
-                    .push(("header_flights".to_owned(), flights.header_response.rect));
-                egui::CollapsingHeader::new("Analysis")
-                    .default_open(false)
-                    .show(ui, |ui| {
-                        panels::analysis_panel(ui, &mut cx, &mut spec, &baseline)
-                    });
-                egui::CollapsingHeader::new("Wings & airframe")
-                    .default_open(false)
-                    .show(ui, |ui| {
-                        panels::structure_panel(ui, &mut cx, &mut spec, &baseline)
-                    });
-                egui::CollapsingHeader::new("Calibrate")
-                    .default_open(false)
-                    .show(ui, |ui| self.calibrate.ui(ui, &mut spec));
-            });
-        }
-        self.widget_rects.extend(rects);
-        let seats = crate::analyses::report::occupants(&spec).len();
+        let fields = (&mut self.field_errors, &mut self.drafts, &mut self.texts);
+        let (occupant, new_seat_node) = (&mut self.occupant, &mut self.new_seat_node);
+        let calibrate = &mut self.calibrate;
+        edit_in_panels(
+            fields,
+            &mut self.widget_rects,
+            &mut self.session.spec,
+            |cx, spec| {
+                egui::ScrollArea::vertical().show(ui, |ui| {
+                    if occupants.len() > 1 {
+                        ui.horizontal_wrapped(|ui| {
+                            ui.label("occupant");
+                            for (i, o) in occupants.iter().enumerate() {
+                                ui.selectable_value(occupant, i, o);
+                            }
+                        });
+                    }
+                    if let Some(name) = occupants.get(*occupant) {
+                        panels::seat_panel(ui, cx, spec, &baseline, name);
+                    }
+                    let seats = egui::CollapsingHeader::new("Seats")
+                        .default_open(false)
+                        .show(ui, |ui| {
+                            edit::seats_ui(ui, cx, spec, &positions, new_seat_node)
+                        });
+                    cx.rects
+                        .push(("header_seats".to_owned(), seats.header_response.rect));
+                    let rotors = egui::CollapsingHeader::new("Rotors")
+                        .default_open(false)
+                        .show(ui, |ui| edit::rotors_ui(ui, cx, spec));
+                    cx.rects
+                        .push(("header_rotors".to_owned(), rotors.header_response.rect));
+                    let flights = egui::CollapsingHeader::new("Flight conditions")
+                        .default_open(false)
+                        .show(ui, |ui| edit::flights_ui(ui, cx, spec, &baseline));
+                    cx.rects
+                        .push(("header_flights".to_owned(), flights.header_response.rect));
+                    egui::CollapsingHeader::new("Analysis")
+                        .default_open(false)
+                        .show(ui, |ui| panels::analysis_panel(ui, cx, spec, &baseline));
+                    egui::CollapsingHeader::new("Wings & airframe")
+                        .default_open(false)
+                        .show(ui, |ui| panels::structure_panel(ui, cx, spec, &baseline));
+                    egui::CollapsingHeader::new("Calibrate")
+                        .default_open(false)
+                        .show(ui, |ui| calibrate.ui(ui, spec));
+                });
+            },
+        );
+        let seats = crate::analyses::report::occupants(&self.session.spec).len();
         if self.occupant >= seats {
             self.occupant = seats.saturating_sub(1);
-        }
-        if spec != self.session.spec {
-            self.session.spec = spec;
         }
     }
 
@@ -868,33 +858,20 @@ impl UamComfortApp {
         let occupants = crate::analyses::report::occupants(&self.session.spec);
         let occupant = occupants.get(self.occupant).cloned();
         let positions = self.node_positions();
-        let mut spec = self.session.spec.clone();
-        let mut rects = Vec::new();
-        {
-            let mut cx = PanelCtx {
-                errors: &mut self.field_errors,
-                drafts: &mut self.drafts,
-                rects: &mut rects,
-                texts: &mut self.texts,
-            };
-            edit::picked_node_ui(
-                ui,
-                &mut cx,
-                &mut spec,
-                &node,
-                occupant.as_deref(),
-                &positions,
-            );
-        }
-        self.widget_rects.extend(rects);
-        if spec != self.session.spec {
-            self.session.spec = spec;
-        }
+        let fields = (&mut self.field_errors, &mut self.drafts, &mut self.texts);
+        edit_in_panels(
+            fields,
+            &mut self.widget_rects,
+            &mut self.session.spec,
+            |cx, spec| {
+                edit::picked_node_ui(ui, cx, spec, &node, occupant.as_deref(), &positions);
+            },
+        );
     }
 
     /// Gives the viewer the current model and the operating deflection shape under the shown
     /// flight condition's rotor loads (at its first 1P line's frequency, every rotor turning at
-    /// that speed contributing: [`studies::operating_loads`]), keeping the selected mode and
+    /// that speed contributing: [`crate::analyses::operating::operating_loads`]), keeping the selected mode and
     /// shape kind.
     fn update_viewer(&mut self) {
         let Some(results) = &self.session.results else {
@@ -913,7 +890,8 @@ impl UamComfortApp {
         {
             self.mode_viewer.select_mode(i);
         }
-        if let Some((loads, freq_hz)) = studies::operating_loads(results, self.flight)
+        if let Some((loads, freq_hz)) =
+            crate::analyses::operating::operating_loads(&results.spec, &results.system, self.flight)
             && let Ok(shape) =
                 crate::dynamics::complex_modes::operating_shape(&results.system, &loads, freq_hz)
         {
@@ -997,8 +975,10 @@ impl UamComfortApp {
                     .collect(),
             );
         }
-        let spectrum =
-            amplitude_spectrum(axes.iter().flatten().next_back().map_or(&[][..], |v| v), fs);
+        let spectrum = crate::analyses::spectrum::amplitude_spectrum(
+            axes.iter().flatten().next_back().map_or(&[][..], |v| v),
+            fs,
+        );
         egui_plot::Plot::new("measured_spectrum")
             .height(h)
             .x_axis_label("frequency, Hz")
@@ -1135,22 +1115,57 @@ impl UamComfortApp {
     }
 }
 
-/// Amplitude spectrum (single-sided, peak) of `x` sampled at `fs`, as [f, |X|] points, by rustfft.
-fn amplitude_spectrum(x: &[f64], fs: f64) -> Vec<[f64; 2]> {
-    let n = x.len().min(1 << 16);
-    if n < 4 {
-        return Vec::new();
+/// Runs the panels `edit` on a copy of `spec` with a [`PanelCtx`] over the app's field state
+/// (refusals, drafts, text drafts); publishes the widget rectangles and keeps the copy only when
+/// it changed (so an untouched frame costs no recompute).
+fn edit_in_panels<R>(
+    (errors, drafts, texts): (
+        &mut FieldErrors,
+        &mut BTreeMap<String, f64>,
+        &mut BTreeMap<String, String>,
+    ),
+    widget_rects: &mut Vec<(String, egui::Rect)>,
+    spec: &mut VehicleSpec,
+    edit: impl FnOnce(&mut PanelCtx<'_>, &mut VehicleSpec) -> R,
+) -> R {
+    let mut copy = spec.clone();
+    let mut rects = Vec::new();
+    let out = {
+        let mut cx = PanelCtx {
+            errors,
+            drafts,
+            rects: &mut rects,
+            texts,
+        };
+        edit(&mut cx, &mut copy)
+    };
+    widget_rects.extend(rects);
+    if copy != *spec {
+        *spec = copy;
     }
-    let mut buf: Vec<rustfft::num_complex::Complex<f64>> = x[..n]
-        .iter()
-        .map(|v| rustfft::num_complex::Complex::new(*v, 0.0))
-        .collect();
-    rustfft::FftPlanner::new()
-        .plan_fft_forward(n)
-        .process(&mut buf);
-    (1..n / 2)
-        .map(|k| [k as f64 * fs / n as f64, 2.0 * buf[k].norm() / n as f64])
-        .collect()
+    out
+}
+
+/// The Help menu: the help topics and the editing hints.
+fn help_menu(ui: &mut egui::Ui) {
+    ui.menu_button("Help", |ui| {
+        use help::Topic;
+        for t in [
+            Topic::Weighting,
+            Topic::Modes,
+            Topic::ComfortScale,
+            Topic::Beating,
+            Topic::SeatFloor,
+            Topic::Measured,
+        ] {
+            if ui.button(t.text().0).clicked() {
+                help::open(t);
+            }
+        }
+        ui.separator();
+        ui.label("Drag a slider or type a value: everything recomputes at once.");
+        ui.label("Ctrl+Z / Ctrl+Shift+Z: undo / redo.");
+    });
 }
 
 fn empty_spec() -> VehicleSpec {

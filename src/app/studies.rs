@@ -1,6 +1,6 @@
 //! The studies behind the app's views, run through the core on the scenario's own operation
-//! ([`crate::analyses::Study`]): desync (one rotor detuned by ±δ), relative rotor phases, and
-//! the operating deflection shape of the 3-D view. Each is memoised on the scenario it belongs to,
+//! ([`crate::analyses::Study`]): desync (one rotor detuned by ±δ) and relative rotor phases (the
+//! operating deflection shape's loads are the core's [`crate::analyses::operating`]). Each is memoised on the scenario it belongs to,
 //! so a view costs nothing while the model does not change. UI-free.
 
 use super::session::Results;
@@ -8,8 +8,6 @@ use crate::analyses::Study;
 use crate::analyses::desync::{Desync, desync};
 use crate::analyses::phases::{PhaseSensitivity, phase_sensitivity};
 use crate::model::VehicleSpec;
-use crate::model::operation::Harmonic;
-use num_complex::Complex64;
 
 /// Detunings of the desync view (the paper's 2 % and 5 %).
 pub const DESYNC_DELTAS: [f64; 2] = [0.02, 0.05];
@@ -17,9 +15,6 @@ pub const DESYNC_DELTAS: [f64; 2] = [0.02, 0.05];
 const PHASE_GRID_BUDGET: f64 = 20_000.0;
 /// Phase steps per rotor at most (15° apart).
 const MAX_PHASE_STEPS: usize = 24;
-
-/// Complex 6-component loads at nodes of the assembled system: `(node index, [F; M])`.
-pub type NodalLoads = Vec<(usize, [Complex64; 6])>;
 
 /// One desync study per detuning, for one occupant.
 pub type DesyncStudies = Vec<Desync>;
@@ -108,34 +103,6 @@ pub fn phase_steps(rotors: usize) -> usize {
     let free = rotors.saturating_sub(1).max(1) as f64;
     let s = PHASE_GRID_BUDGET.powf(1.0 / free).floor() as usize;
     s.clamp(2, MAX_PHASE_STEPS)
-}
-
-/// The hub loads of flight `flight` at the frequency of its first 1P line, summed per node of
-/// `results.system` (the input of the operating deflection shape), and that frequency.
-pub fn operating_loads(results: &Results, flight: usize) -> Option<(NodalLoads, f64)> {
-    let op = results.spec.operation_or_default();
-    let lines = op.lines(flight);
-    let freq_hz = lines
-        .iter()
-        .find(|l| l.harmonic == Harmonic::OneP)
-        .map(|l| l.freq_hz)?;
-    let mut loads: NodalLoads = Vec::new();
-    for l in lines
-        .iter()
-        .filter(|l| (l.freq_hz - freq_hz).abs() <= 1e-12 * freq_hz)
-    {
-        let (c, n) = op.rotors.get(l.rotor)?.node.split_once('/')?;
-        let k = results
-            .system
-            .nodes
-            .iter()
-            .position(|nd| nd.component == c && nd.node == n)?;
-        match loads.iter_mut().find(|(j, _)| *j == k) {
-            Some((_, sum)) => sum.iter_mut().zip(l.load).for_each(|(s, v)| *s += v),
-            None => loads.push((k, l.load)),
-        }
-    }
-    Some((loads, freq_hz))
 }
 
 #[cfg(test)]

@@ -20,6 +20,7 @@ use crate::render::scene::{
 use crate::render::vehicle_view::{FrameInput, MeshUniforms, VehicleRenderer, mesh_uniforms};
 use eframe::egui;
 use eframe::egui_wgpu::{self, wgpu};
+use nalgebra::Point3;
 use num_complex::Complex64;
 use serde::Serialize;
 use std::sync::Arc;
@@ -662,8 +663,41 @@ impl ModeViewer {
             return response;
         };
         self.refresh_shape();
+        self.advance_phase(ui);
+        let aspect = rect.width() / rect.height().max(1.0);
+        self.camera_input(ui, &response, rect);
+        self.fit_camera(&scene, aspect);
 
-        // Time and phase.
+        // This frame's motion.
+        let scale = display_scale(&self.shapes, scene.size_m, self.amplitude);
+        let node_disp = displacement_at_phase(&self.shapes, self.phase_rad, scale);
+        let vertices: Vec<GpuVertex> = scene.deformed_vertices(&node_disp, &self.colors);
+        let node_pos = scene.node_positions(&node_disp);
+        self.pick_nodes(&response, rect, &node_pos);
+        self.paint_mesh(ui, &painter, rect, vertices, aspect);
+
+        // Overlays: axis triad, hovered/picked node, fallback notes.
+        self.axis_triad(&painter, rect, &visuals);
+        self.node_overlays(&painter, rect, &visuals, &scene, &node_pos);
+        let mut notes = gpu.notes.clone();
+        notes.extend(scene.notes.iter().cloned());
+        if !notes.is_empty() {
+            painter.text(
+                rect.left_bottom() + egui::vec2(70.0, -8.0),
+                egui::Align2::LEFT_BOTTOM,
+                notes.join("\n"),
+                egui::FontId::proportional(11.0),
+                visuals.warn_fg_color,
+            );
+        }
+        response.on_hover_text_at_pointer(
+            "drag: orbit · right/middle or shift-drag: pan · scroll/pinch: zoom · double-click: fit · click a node: pick",
+        )
+    }
+
+    /// Advances the animation phase by `2π f dt` while playing (dt capped at 0.25 s, so a pause
+    /// of the page does not jump).
+    fn advance_phase(&mut self, ui: &egui::Ui) {
         let now = ui.input(|i| i.time);
         if self.playing {
             let dt = self.last_time_s.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
@@ -673,9 +707,11 @@ impl ModeViewer {
             ui.ctx().request_repaint();
         }
         self.last_time_s = Some(now);
+    }
 
-        // Camera input.
-        let aspect = rect.width() / rect.height().max(1.0);
+    /// Orbit (drag), pan (right/middle or shift-drag), zoom (scroll, pinch) and fit on
+    /// double-click; moving the camera stops the automatic fit.
+    fn camera_input(&mut self, ui: &egui::Ui, response: &egui::Response, rect: egui::Rect) {
         let shift = ui.input(|i| i.modifiers.shift);
         let delta = response.drag_delta();
         if response.dragged() {
@@ -707,32 +743,36 @@ impl ModeViewer {
         if self.fit_pending {
             self.auto_fit = true;
         }
-        // Fit on request, and keep fitting (e.g. while the panels settle or the window is
-        // resized) until the user moves the camera.
+    }
+
+    /// Fits on request, and keeps fitting (e.g. while the panels settle or the window is
+    /// resized) until the user moves the camera; leaves room for the animated motion.
+    fn fit_camera(&mut self, scene: &Scene, aspect: f32) {
         if (self.fit_pending || self.auto_fit)
             && let Some(b) = scene.bounds
         {
-            // Leave room for the animated motion.
-            let pts: Vec<[f32; 3]> = scene.vertices.iter().map(|v| v.base).collect();
+            let pts: Vec<_> = scene.vertices.iter().map(|v| v.base).collect();
             self.camera
                 .fit_points(&b, &pts, aspect, 1.05 + 2.0 * self.amplitude);
-
             self.fit_pending = false;
         }
+    }
 
-        // This frame's motion.
-        let scale = display_scale(&self.shapes, scene.size_m, self.amplitude);
-        let node_disp = displacement_at_phase(&self.shapes, self.phase_rad, scale);
-        let vertices: Vec<GpuVertex> = scene.deformed_vertices(&node_disp, &self.colors);
+    /// Screen position of a world point in `rect`, `None` behind the eye.
+    fn project(&self, rect: egui::Rect, p: &Point3<f32>) -> Option<egui::Pos2> {
+        self.camera
+            .project_px(p, rect.width(), rect.height())
+            .map(|q| egui::pos2(rect.left() + q.x, rect.top() + q.y))
+    }
 
-        // Picking: the nearest node within 12 points of the pointer.
-        let node_pos = scene.node_positions(&node_disp);
-        let project = |p: [f32; 3]| {
-            self.camera
-                .project_px(p, rect.width(), rect.height())
-                .map(|q| egui::pos2(rect.left() + q[0], rect.top() + q[1]))
-        };
-        self.node_screen = node_pos.iter().map(|&p| project(p)).collect();
+    /// Picking: the nearest node within 12 points of the pointer is hovered; a click picks it.
+    fn pick_nodes(
+        &mut self,
+        response: &egui::Response,
+        rect: egui::Rect,
+        node_pos: &[Point3<f32>],
+    ) {
+        self.node_screen = node_pos.iter().map(|p| self.project(rect, p)).collect();
         self.hovered = response.hover_pos().and_then(|hp| {
             self.node_screen
                 .iter()
@@ -745,13 +785,23 @@ impl ModeViewer {
         if response.clicked() {
             self.picked = self.hovered;
         }
+    }
 
+    /// Queues the GPU draw of `vertices` in `rect` (physical pixels, the panel's background).
+    fn paint_mesh(
+        &mut self,
+        ui: &egui::Ui,
+        painter: &egui::Painter,
+        rect: egui::Rect,
+        vertices: Vec<GpuVertex>,
+        aspect: f32,
+    ) {
         let ppp = ui.ctx().pixels_per_point();
         let size_px = [
             (rect.width() * ppp).round().max(1.0) as u32,
             (rect.height() * ppp).round().max(1.0) as u32,
         ];
-        let bg = visuals.extreme_bg_color;
+        let bg = ui.visuals().extreme_bg_color;
         painter.add(egui_wgpu::Callback::new_paint_callback(
             rect,
             VehicleCallback {
@@ -769,8 +819,10 @@ impl ModeViewer {
             },
         ));
         self.frames_drawn += 1;
+    }
 
-        // Overlays: axis triad, hovered/picked node, fallback notes.
+    /// The x, y, z axes of the vehicle as seen by the camera, bottom left.
+    fn axis_triad(&self, painter: &egui::Painter, rect: egui::Rect, visuals: &egui::Visuals) {
         let (r, u) = self.camera.right_up();
         let origin = egui::pos2(rect.left() + 34.0, rect.bottom() - 34.0);
         for (k, (name, color)) in [
@@ -791,10 +843,21 @@ impl ModeViewer {
                 visuals.text_color(),
             );
         }
+    }
+
+    /// Rings on the picked and hovered nodes, and the hovered (else picked) node's motion.
+    fn node_overlays(
+        &self,
+        painter: &egui::Painter,
+        rect: egui::Rect,
+        visuals: &egui::Visuals,
+        scene: &Scene,
+        node_pos: &[Point3<f32>],
+    ) {
         let highlight = visuals.selection.stroke.color;
         for (i, strong) in [(self.picked, true), (self.hovered, false)] {
             let Some(i) = i else { continue };
-            if let Some(q) = node_pos.get(i).and_then(|&p| project(p)) {
+            if let Some(q) = node_pos.get(i).and_then(|p| self.project(rect, p)) {
                 painter.circle_stroke(
                     q,
                     if strong { 7.0 } else { 5.0 },
@@ -803,8 +866,7 @@ impl ModeViewer {
             }
         }
         let info_node = self.hovered.or(self.picked);
-        if let Some(n) = info_node.and_then(|i| scene.nodes.get(i).map(|n| (i, n))) {
-            let (i, node) = n;
+        if let Some((i, node)) = info_node.and_then(|i| scene.nodes.get(i).map(|n| (i, n))) {
             let text = self.node_info(i, &node.path(), node.position_m);
             let galley =
                 painter.layout_no_wrap(text, egui::FontId::monospace(12.0), visuals.text_color());
@@ -816,20 +878,6 @@ impl ModeViewer {
             );
             painter.galley(pos, galley, visuals.text_color());
         }
-        let mut notes = gpu.notes.clone();
-        notes.extend(scene.notes.iter().cloned());
-        if !notes.is_empty() {
-            painter.text(
-                rect.left_bottom() + egui::vec2(70.0, -8.0),
-                egui::Align2::LEFT_BOTTOM,
-                notes.join("\n"),
-                egui::FontId::proportional(11.0),
-                visuals.warn_fg_color,
-            );
-        }
-        response.on_hover_text_at_pointer(
-            "drag: orbit · right/middle or shift-drag: pan · scroll/pinch: zoom · double-click: fit · click a node: pick",
-        )
     }
 
     /// "component/node" with its displacement amplitude and phase per axis (relative for a mode,

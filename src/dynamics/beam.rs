@@ -15,10 +15,11 @@
 //! `m GᵀG + [0 0; 0 J]` with `G = [I, −[d]×]` (its CG moves as `u + θ × d`).
 
 use faer::Mat;
+use nalgebra::{Matrix3, SMatrix, Vector3};
 
 use super::fe::{FeModel, FeNode};
-use super::linalg::skew;
 use crate::model::components::BeamSpec;
+use crate::model::geometry::matrix3;
 
 /// Errors building a beam, naming the field.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -54,25 +55,8 @@ fn check_pos(v: f64, field: String) -> Result<(), BeamError> {
     Ok(())
 }
 
-fn sub(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn dot(a: [f64; 3], b: [f64; 3]) -> f64 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn norm(a: [f64; 3]) -> f64 {
-    dot(a, a).sqrt()
-}
-fn scale(a: [f64; 3], s: f64) -> [f64; 3] {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
+/// A 12 × 12 element matrix (two nodes × six DOFs).
+type Mat12 = SMatrix<f64, 12, 12>;
 
 /// Local `12 × 12` stiffness and consistent mass of a uniform element of length `l`.
 pub(crate) fn element_local(
@@ -188,15 +172,15 @@ fn check_beam_spec(spec: &BeamSpec) -> Result<(), BeamError> {
 
 /// The FE nodes: each station, then `elements_per_segment − 1` evenly spaced interior nodes
 /// `"<station>.<k>"` up to the next station (name, position m).
-fn beam_nodes(spec: &BeamSpec) -> Result<Vec<(String, [f64; 3])>, BeamError> {
+fn beam_nodes(spec: &BeamSpec) -> Result<Vec<(String, Vector3<f64>)>, BeamError> {
     let (ns, ne) = (spec.stations.len(), spec.elements_per_segment);
-    let mut nodes: Vec<(String, [f64; 3])> = Vec::new();
+    let mut nodes: Vec<(String, Vector3<f64>)> = Vec::new();
     for (i, st) in spec.stations.iter().enumerate() {
-        nodes.push((st.name.clone(), st.position_m));
+        let a = Vector3::from(st.position_m);
+        nodes.push((st.name.clone(), a));
         if i + 1 < ns {
-            let a = st.position_m;
-            let b = spec.stations[i + 1].position_m;
-            if norm(sub(b, a)) <= 0.0 {
+            let b = Vector3::from(spec.stations[i + 1].position_m);
+            if (b - a).norm() <= 0.0 {
                 return Err(invalid(
                     format!("stations[{}].position_m", i + 1),
                     "coincides with the previous station",
@@ -204,14 +188,7 @@ fn beam_nodes(spec: &BeamSpec) -> Result<Vec<(String, [f64; 3])>, BeamError> {
             }
             for k in 1..ne {
                 let t = k as f64 / ne as f64;
-                nodes.push((
-                    format!("{}.{k}", st.name),
-                    [
-                        a[0] + t * (b[0] - a[0]),
-                        a[1] + t * (b[1] - a[1]),
-                        a[2] + t * (b[2] - a[2]),
-                    ],
-                ));
+                nodes.push((format!("{}.{k}", st.name), a + (b - a) * t));
             }
         }
     }
@@ -221,60 +198,53 @@ fn beam_nodes(spec: &BeamSpec) -> Result<Vec<(String, [f64; 3])>, BeamError> {
 /// Length and rotation Λ (rows e1 along the axis, e2 = e3 × e1, e3 the flap direction made
 /// orthogonal to e1) of the element from `xa` to `xb` in segment `seg`.
 fn element_frame(
-    xa: [f64; 3],
-    xb: [f64; 3],
-    flap: [f64; 3],
+    xa: &Vector3<f64>,
+    xb: &Vector3<f64>,
+    flap: &Vector3<f64>,
     seg: usize,
-) -> Result<(f64, [[f64; 3]; 3]), BeamError> {
-    let axis = sub(xb, xa);
-    let l = norm(axis);
-    let e1 = scale(axis, 1.0 / l);
-    let f = sub(flap, scale(e1, dot(flap, e1)));
-    let fnorm = norm(f);
-    if fnorm.is_nan() || fnorm <= 1e-9 * norm(flap).max(1e-300) || !fnorm.is_finite() {
+) -> Result<(f64, Matrix3<f64>), BeamError> {
+    let axis = xb - xa;
+    let l = axis.norm();
+    let e1 = axis * (1.0 / l);
+    let f = flap - e1 * flap.dot(&e1);
+    let fnorm = f.norm();
+    if fnorm.is_nan() || fnorm <= 1e-9 * flap.norm().max(1e-300) || !fnorm.is_finite() {
         return Err(invalid(
             "flap_direction",
             format!("parallel to the beam axis in segment {seg} (or zero)"),
         ));
     }
-    let e3 = scale(f, 1.0 / fnorm);
-    let e2 = cross(e3, e1);
-    Ok((l, [e1, e2, e3]))
+    let e3 = f * (1.0 / fnorm);
+    let e2 = e3.cross(&e1);
+    Ok((
+        l,
+        Matrix3::from_rows(&[e1.transpose(), e2.transpose(), e3.transpose()]),
+    ))
 }
 
 /// Adds `Tᵀ A T` of every element (T block-diagonal of Λ, A its local stiffness and mass) to
 /// the full stiffness `kf` and mass `mf`.
 fn add_elements(
     spec: &BeamSpec,
-    nodes: &[(String, [f64; 3])],
+    nodes: &[(String, Vector3<f64>)],
     kf: &mut Mat<f64>,
     mf: &mut Mat<f64>,
 ) -> Result<(), BeamError> {
     let ne = spec.elements_per_segment;
+    let flap = Vector3::from(spec.flap_direction);
     for e in 0..nodes.len() - 1 {
         let seg = e / ne;
-        let (l, lam) = element_frame(nodes[e].1, nodes[e + 1].1, spec.flap_direction, seg)?;
+        let (l, lam) = element_frame(&nodes[e].1, &nodes[e + 1].1, &flap, seg)?;
         let (kl, ml) = element_local(&spec.sections[seg], l);
-        let mut t = [[0.0; 12]; 12];
+        let mut t = Mat12::zeros();
         for blk in 0..4 {
-            for i in 0..3 {
-                for j in 0..3 {
-                    t[3 * blk + i][3 * blk + j] = lam[i][j];
-                }
-            }
+            t.fixed_view_mut::<3, 3>(3 * blk, 3 * blk).copy_from(&lam);
         }
-        for (src, dst) in [(&kl, &mut *kf), (&ml, &mut *mf)] {
-            // A T
-            let mut at = [[0.0; 12]; 12];
+        for (local, dst) in [(kl, &mut *kf), (ml, &mut *mf)] {
+            let global = t.transpose() * Mat12::from_fn(|i, j| local[i][j]) * t;
             for i in 0..12 {
                 for j in 0..12 {
-                    at[i][j] = (0..12).map(|k| src[i][k] * t[k][j]).sum();
-                }
-            }
-            for i in 0..12 {
-                for j in 0..12 {
-                    let v: f64 = (0..12).map(|k| t[k][i] * at[k][j]).sum();
-                    dst[(6 * e + i, 6 * e + j)] += v;
+                    dst[(6 * e + i, 6 * e + j)] += global[(i, j)];
                 }
             }
         }
@@ -287,7 +257,7 @@ fn add_elements(
 fn point_mass_matrix(
     pm: &crate::model::components::PointMassSpec,
     p: usize,
-    nodes: &[(String, [f64; 3])],
+    nodes: &[(String, Vector3<f64>)],
     nfull: usize,
 ) -> Result<Mat<f64>, BeamError> {
     check_nonneg(pm.mass_kg, format!("point_masses[{p}].mass_kg"))?;
@@ -309,29 +279,25 @@ fn point_mass_matrix(
             format!("no node '{}'", pm.node),
         ));
     };
+    // G = [I, −[d]×]: the CG motion u + θ × d of the offset mass.
+    let mut g = SMatrix::<f64, 3, 6>::zeros();
+    g.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
+    g.fixed_view_mut::<3, 3>(0, 3)
+        .copy_from(&-Vector3::from(pm.offset_m).cross_matrix());
+    let mut block = g.transpose() * g * pm.mass_kg;
+    let rotary = block.fixed_view::<3, 3>(3, 3) + matrix3(&pm.inertia_kg_m2);
+    block.fixed_view_mut::<3, 3>(3, 3).copy_from(&rotary);
     let mut mp = Mat::<f64>::zeros(nfull, nfull);
-    let s = skew(pm.offset_m);
-    let mut g = [[0.0; 6]; 3];
-    for i in 0..3 {
-        g[i][i] = 1.0;
-        for j in 0..3 {
-            g[i][3 + j] = -s[i][j];
-        }
-    }
     for i in 0..6 {
         for j in 0..6 {
-            let mut v: f64 = (0..3).map(|k| pm.mass_kg * g[k][i] * g[k][j]).sum();
-            if i >= 3 && j >= 3 {
-                v += pm.inertia_kg_m2[i - 3][j - 3];
-            }
-            mp[(6 * ni + i, 6 * ni + j)] += v;
+            mp[(6 * ni + i, 6 * ni + j)] += block[(i, j)];
         }
     }
     Ok(mp)
 }
 
 /// The DOFs left after the clamps (each clamped node loses all six), in order.
-fn free_dofs(spec: &BeamSpec, nodes: &[(String, [f64; 3])]) -> Result<Vec<usize>, BeamError> {
+fn free_dofs(spec: &BeamSpec, nodes: &[(String, Vector3<f64>)]) -> Result<Vec<usize>, BeamError> {
     let mut clamped = vec![false; nodes.len()];
     for (c, name) in spec.clamps.iter().enumerate() {
         let Some(ni) = nodes.iter().position(|(n, _)| n == name) else {
@@ -384,7 +350,7 @@ pub fn build_beam(spec: &BeamSpec) -> Result<FeModel, BeamError> {
         .enumerate()
         .map(|(i, (name, position_m))| FeNode {
             name,
-            position_m,
+            position_m: position_m.into(),
             dofs: std::array::from_fn(|k| index[6 * i + k]),
         })
         .collect();

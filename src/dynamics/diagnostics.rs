@@ -29,11 +29,13 @@
 //!   modes rather than a mechanism: then they are a warning, not a mechanism error.
 
 use faer::Mat;
+use nalgebra::{Point3, Vector6};
 
 use super::assembly::{Assembly, AssemblyError, rigid_body_coordinates};
 use super::modes::{ModalAnalysis, Mode, ModeOptions, ModeWarning, modal_analysis, undamped_modes};
 use super::state_space::AnalysisError;
 use crate::model::components::{ElementSpec, ReductionSpec};
+use crate::model::geometry::rigid_transform_matrix;
 use crate::model::validate::{ScenarioError, Warning};
 use crate::model::{ComponentSpec, VehicleSpec};
 
@@ -81,27 +83,12 @@ pub fn exact_rigid_basis(sys: &crate::dynamics::SecondOrderSystem) -> Vec<Vec<f6
     let mut basis: Vec<Vec<f64>> = Vec::new();
     for c in 0..phi.ncols() {
         let v: Vec<f64> = (0..n).map(|i| phi[(i, c)]).collect();
-        let (mut t, mut th) = ([0.0; 3], [0.0; 3]);
-        if c < 3 {
-            t[c] = 1.0;
-        } else {
-            th[c - 3] = 1.0;
-        }
+        // The unit rigid motion of column c about the origin: a translation (c < 3) or rotation.
+        let motion = Vector6::from_fn(|k, _| f64::from(u8::from(k == c)));
+        let origin = Point3::origin();
         let exact = sys.nodes.iter().all(|nd| {
             let x = nd.position_m;
-            let rot = [
-                th[1] * x[2] - th[2] * x[1],
-                th[2] * x[0] - th[0] * x[2],
-                th[0] * x[1] - th[1] * x[0],
-            ];
-            let want = [
-                t[0] + rot[0],
-                t[1] + rot[1],
-                t[2] + rot[2],
-                th[0],
-                th[1],
-                th[2],
-            ];
+            let want = rigid_transform_matrix(&Point3::from(x), &origin) * motion;
             let scale = 1.0 + x.iter().map(|a| a.abs()).fold(0.0, f64::max);
             (0..6).filter(|&k| nd.active[k]).all(|k| {
                 let got: f64 = (0..n).map(|j| nd.from_coords[(k, j)] * v[j]).sum();

@@ -2,6 +2,9 @@
 //! with the index of each of their six DOFs (`None`: clamped or absent).
 
 use faer::Mat;
+use nalgebra::{Matrix3, Matrix6, Point3, Vector3};
+
+use crate::model::geometry::{mat3_rows, rigid_transform_matrix};
 
 /// A named node of an FE model.
 #[derive(Clone, Debug, PartialEq)]
@@ -58,35 +61,39 @@ impl FeModel {
 }
 
 /// `6 × 6` rigid transformation from the motion of point `p` to the motion of point `x`:
-/// `u_x = u_p + θ × (x − p)`, `θ_x = θ_p`.
+/// `u_x = u_p + θ × (x − p)`, `θ_x = θ_p` ([`rigid_transform_matrix`] as row-major arrays).
 pub fn rigid_transform(x: [f64; 3], p: [f64; 3]) -> [[f64; 6]; 6] {
-    let d = [x[0] - p[0], x[1] - p[1], x[2] - p[2]];
-    // θ × d = −[d]× θ.
-    let s = crate::dynamics::linalg::skew(d);
-    let mut g = [[0.0; 6]; 6];
-    for i in 0..3 {
-        g[i][i] = 1.0;
-        g[i + 3][i + 3] = 1.0;
-        for j in 0..3 {
-            g[i][j + 3] = -s[i][j];
-        }
-    }
-    g
+    let g = rigid_transform_matrix(&Point3::from(x), &Point3::from(p));
+    std::array::from_fn(|i| std::array::from_fn(|j| g[(i, j)]))
+}
+
+/// The `6 × 6` rigid-body mass matrix about `p` of a body of mass `m`, centre of gravity `cg`
+/// and inertia `i_cg` about its CG: `R = [m I, −m[d]×; m[d]×, I_cg − m[d]×²]`, `d = cg − p`
+/// (the parallel-axis theorem in matrix form).
+pub fn rigid_mass_matrix(
+    mass_kg: f64,
+    cg: &Point3<f64>,
+    i_cg: &Matrix3<f64>,
+    p: &Point3<f64>,
+) -> Matrix6<f64> {
+    let s = (cg - p).cross_matrix();
+    let mut r = Matrix6::zeros();
+    r.fixed_view_mut::<3, 3>(0, 0)
+        .copy_from(&(Matrix3::identity() * mass_kg));
+    r.fixed_view_mut::<3, 3>(0, 3).copy_from(&(-s * mass_kg));
+    r.fixed_view_mut::<3, 3>(3, 0).copy_from(&(s * mass_kg));
+    r.fixed_view_mut::<3, 3>(3, 3)
+        .copy_from(&(i_cg - s * s * mass_kg));
+    r
 }
 
 /// Rigid-body mass properties `(mass, cg, inertia about cg)` from a `6 × 6` rigid-body mass
-/// matrix `R = Φ_rᵀ M Φ_r` about point `p` (`R = [m I, −m[d]×; m[d]×, I_cg − m[d]×²]`, d = cg − p).
+/// matrix `R = Φ_rᵀ M Φ_r` about point `p` (the inverse of [`rigid_mass_matrix`]).
 pub fn mass_properties(r: &Mat<f64>, p: [f64; 3]) -> (f64, [f64; 3], [[f64; 3]; 3]) {
     let m = r[(0, 0)];
-    // R[3..6, 0..3] = m [d]×: d_x = R[5,1]/m... ([d]×)[2][1] = d_x, [0][2] = d_y, [1][0] = d_z.
-    let d = [r[(5, 1)] / m, r[(3, 2)] / m, r[(4, 0)] / m];
-    let s = crate::dynamics::linalg::skew(d);
-    let mut i_cg = [[0.0; 3]; 3];
-    for i in 0..3 {
-        for j in 0..3 {
-            let s2: f64 = (0..3).map(|k| s[i][k] * s[k][j]).sum();
-            i_cg[i][j] = r[(3 + i, 3 + j)] + m * s2;
-        }
-    }
-    (m, [p[0] + d[0], p[1] + d[1], p[2] + d[2]], i_cg)
+    // R[3..6, 0..3] = m [d]×: ([d]×)[2][1] = d_x, [0][2] = d_y, [1][0] = d_z.
+    let d = Vector3::new(r[(5, 1)] / m, r[(3, 2)] / m, r[(4, 0)] / m);
+    let s = d.cross_matrix();
+    let i_cg = Matrix3::from_fn(|i, j| r[(3 + i, 3 + j)]) + s * s * m;
+    (m, (Point3::from(p) + d).into(), mat3_rows(&i_cg))
 }

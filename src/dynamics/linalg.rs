@@ -358,9 +358,10 @@ pub fn condense_massless(
     Ok((symmetrize(kh.as_ref()), mm))
 }
 
-/// Skew matrix `[d]×` with `[d]× v = d × v`.
+/// Skew matrix `[d]×` with `[d]× v = d × v`, row-major, for callers holding plain arrays
+/// (nalgebra's `Vector3::cross_matrix`).
 pub fn skew(d: [f64; 3]) -> [[f64; 3]; 3] {
-    [[0.0, -d[2], d[1]], [d[2], 0.0, -d[0]], [-d[1], d[0], 0.0]]
+    crate::model::geometry::mat3_rows(&nalgebra::Vector3::from(d).cross_matrix())
 }
 
 #[cfg(test)]

@@ -45,11 +45,12 @@ fn unit_axis(axis: Option<[f64; 3]>, field: String) -> Result<Option<[f64; 3]>, 
     match axis {
         None => Ok(None),
         Some(a) => {
-            let n = (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]).sqrt();
+            let a = nalgebra::Vector3::from(a);
+            let n = a.norm();
             if !(n.is_finite() && n > 0.0) {
                 return Err(invalid(field, "axis must be a finite non-zero vector"));
             }
-            Ok(Some([a[0] / n, a[1] / n, a[2] / n]))
+            Ok(Some((a / n).into()))
         }
     }
 }

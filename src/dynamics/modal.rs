@@ -15,9 +15,11 @@
 use faer::Mat;
 
 use super::component::{ComponentNode, DOF_NAMES, ReducedComponent};
-use super::fe::rigid_transform;
-use super::linalg::skew;
+use nalgebra::Point3;
+
+use super::fe::{rigid_mass_matrix, rigid_transform};
 use crate::model::components::ModalSpec;
+use crate::model::geometry::matrix3;
 
 /// Errors of a modal component, naming the field.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
@@ -84,20 +86,15 @@ pub fn build_modal(spec: &ModalSpec) -> Result<ReducedComponent, ModalError> {
     let mut damping = Mat::<f64>::zeros(n, n);
     let mut coords = Vec::with_capacity(n);
     if spec.free {
-        let m = spec.mass_kg;
-        let d = [
-            spec.cg_m[0] - p[0],
-            spec.cg_m[1] - p[1],
-            spec.cg_m[2] - p[2],
-        ];
-        let s = skew(d);
-        for i in 0..3 {
-            mass[(i, i)] = m;
-            for j in 0..3 {
-                mass[(i, 3 + j)] = -m * s[i][j];
-                mass[(3 + i, j)] = m * s[i][j];
-                let s2: f64 = (0..3).map(|k| s[i][k] * s[k][j]).sum();
-                mass[(3 + i, 3 + j)] = inertia[i][j] - m * s2;
+        let r = rigid_mass_matrix(
+            spec.mass_kg,
+            &Point3::from(spec.cg_m),
+            &matrix3(&inertia),
+            &Point3::from(p),
+        );
+        for i in 0..6 {
+            for j in 0..6 {
+                mass[(i, j)] = r[(i, j)];
             }
         }
         for name in DOF_NAMES {

@@ -128,6 +128,35 @@ fn list(path: String, what: &str, n: usize) -> Result<(), ScenarioError> {
     Ok(())
 }
 
+/// One quantity of a request against its limit; `reason` words the refusal.
+struct Limit<'a> {
+    value: f64,
+    max: f64,
+    reason: Box<dyn Fn() -> String + 'a>,
+}
+
+impl<'a> Limit<'a> {
+    /// A count against its limit, refused as "`n` `what`, at most `max`" ([`too_big`]).
+    fn count(what: &'a str, n: usize, max: usize) -> Self {
+        Self {
+            value: n as f64,
+            max: max as f64,
+            reason: Box::new(move || too_big("", what, n, max).reason),
+        }
+    }
+}
+
+/// The first of `limits` (in order) that its quantity exceeds, as an error at `path`.
+fn check_limits(path: &str, limits: &[Limit<'_>]) -> Result<(), ScenarioError> {
+    match limits.iter().find(|l| l.value > l.max) {
+        Some(l) => Err(ScenarioError {
+            path: path.into(),
+            reason: (l.reason)(),
+        }),
+        None => Ok(()),
+    }
+}
+
 /// Nodes a component will have (a beam's FE nodes; a seat at most 8).
 fn component_nodes(spec: &ComponentSpec) -> usize {
     match spec {
@@ -188,13 +217,17 @@ fn component_size(spec: &ComponentSpec) -> (usize, usize) {
 /// Checks the lengths of the scenario's lists against [`MAX_LIST_LEN`] and [`MAX_CHANNELS`]:
 /// what bounds the time of [`super::validate::validate`] (which compares names pairwise).
 pub fn check_list_sizes(spec: &VehicleSpec) -> Result<(), ScenarioError> {
-    list("components".into(), "components", spec.components.len())?;
-    list("connections".into(), "connections", spec.connections.len())?;
-    list("bases".into(), "bases", spec.bases.len())?;
-    list("inputs".into(), "inputs", spec.inputs.len())?;
-    list("outputs".into(), "outputs", spec.outputs.len())?;
     let engines = spec.operation.as_ref().map_or(0, |o| o.rotors.len());
-    list("operation.rotors".into(), "rotors", engines)?;
+    for (path, what, n) in [
+        ("components", "components", spec.components.len()),
+        ("connections", "connections", spec.connections.len()),
+        ("bases", "bases", spec.bases.len()),
+        ("inputs", "inputs", spec.inputs.len()),
+        ("outputs", "outputs", spec.outputs.len()),
+        ("operation.rotors", "rotors", engines),
+    ] {
+        list(path.into(), what, n)?;
+    }
     let inputs = spec.inputs.len().saturating_add(engines);
     if inputs > MAX_CHANNELS {
         return Err(too_big(
@@ -339,38 +372,37 @@ pub fn check_response_size(
     outputs: usize,
     points: usize,
 ) -> Result<(), ScenarioError> {
-    if points > MAX_FREQUENCY_POINTS {
-        return Err(too_big(
-            what,
-            "frequency points",
-            points,
-            MAX_FREQUENCY_POINTS,
-        ));
-    }
     let entries = inputs.saturating_mul(outputs).saturating_mul(points);
-    if entries > MAX_RESPONSE_ENTRIES {
-        return Err(ScenarioError {
-            path: what.into(),
-            reason: format!(
-                "{inputs} inputs x {outputs} outputs x {points} frequencies = {entries} response values, at most {MAX_RESPONSE_ENTRIES}{}",
-                ratio(entries as f64, MAX_RESPONSE_ENTRIES as f64)
-            ),
-        });
-    }
     let work = points as f64 * (states as f64).powi(2);
-    if work > MAX_RESPONSE_WORK {
-        let most = (MAX_RESPONSE_WORK / (states as f64).powi(2).max(1.0)).floor();
-        return Err(ScenarioError {
-            path: what.into(),
-            reason: format!(
-                "{points} frequencies on a {states}-state model is too much work (frequencies x states² = {}, at most {}): at most {} frequencies for this model",
-                crate::model::validate::fmt_num(work),
-                crate::model::validate::fmt_num(MAX_RESPONSE_WORK),
-                crate::model::validate::fmt_num(most)
-            ),
-        });
-    }
-    Ok(())
+    check_limits(
+        what,
+        &[
+            Limit::count("frequency points", points, MAX_FREQUENCY_POINTS),
+            Limit {
+                value: entries as f64,
+                max: MAX_RESPONSE_ENTRIES as f64,
+                reason: Box::new(|| {
+                    format!(
+                        "{inputs} inputs x {outputs} outputs x {points} frequencies = {entries} response values, at most {MAX_RESPONSE_ENTRIES}{}",
+                        ratio(entries as f64, MAX_RESPONSE_ENTRIES as f64)
+                    )
+                }),
+            },
+            Limit {
+                value: work,
+                max: MAX_RESPONSE_WORK,
+                reason: Box::new(|| {
+                    let most = (MAX_RESPONSE_WORK / (states as f64).powi(2).max(1.0)).floor();
+                    format!(
+                        "{points} frequencies on a {states}-state model is too much work (frequencies x states² = {}, at most {}): at most {} frequencies for this model",
+                        crate::model::validate::fmt_num(work),
+                        crate::model::validate::fmt_num(MAX_RESPONSE_WORK),
+                        crate::model::validate::fmt_num(most)
+                    )
+                }),
+            },
+        ],
+    )
 }
 
 /// Most samples of one transient simulation (the load CSV reader's row limit).
@@ -389,32 +421,36 @@ pub fn check_simulation_size(
     kept: usize,
     samples: usize,
 ) -> Result<(), ScenarioError> {
-    if samples > MAX_SIMULATION_SAMPLES {
-        return Err(too_big(what, "samples", samples, MAX_SIMULATION_SAMPLES));
-    }
     let entries = kept.saturating_mul(samples);
-    if entries > MAX_RESPONSE_ENTRIES {
-        return Err(ScenarioError {
-            path: what.into(),
-            reason: format!(
-                "{samples} samples x {kept} kept signals = {entries} values, at most {MAX_RESPONSE_ENTRIES}{}: ask for fewer --output or a shorter --duration",
-                ratio(entries as f64, MAX_RESPONSE_ENTRIES as f64)
-            ),
-        });
-    }
     let (s, u) = (states as f64, inputs as f64);
     let work = samples as f64 * (s * s + s * u);
-    if work > MAX_SIMULATION_WORK {
-        return Err(ScenarioError {
-            path: what.into(),
-            reason: format!(
-                "{samples} samples on a {states}-state model is too much work ({} multiply-adds, at most {})",
-                crate::model::validate::fmt_num(work),
-                crate::model::validate::fmt_num(MAX_SIMULATION_WORK)
-            ),
-        });
-    }
-    Ok(())
+    check_limits(
+        what,
+        &[
+            Limit::count("samples", samples, MAX_SIMULATION_SAMPLES),
+            Limit {
+                value: entries as f64,
+                max: MAX_RESPONSE_ENTRIES as f64,
+                reason: Box::new(|| {
+                    format!(
+                        "{samples} samples x {kept} kept signals = {entries} values, at most {MAX_RESPONSE_ENTRIES}{}: ask for fewer --output or a shorter --duration",
+                        ratio(entries as f64, MAX_RESPONSE_ENTRIES as f64)
+                    )
+                }),
+            },
+            Limit {
+                value: work,
+                max: MAX_SIMULATION_WORK,
+                reason: Box::new(|| {
+                    format!(
+                        "{samples} samples on a {states}-state model is too much work ({} multiply-adds, at most {})",
+                        crate::model::validate::fmt_num(work),
+                        crate::model::validate::fmt_num(MAX_SIMULATION_WORK)
+                    )
+                }),
+            },
+        ],
+    )
 }
 
 /// Why a scenario's bytes were refused before parsing.

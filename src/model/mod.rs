@@ -1,9 +1,15 @@
 //! Scenario types: serde descriptions of a vehicle (components, connections, bases, inputs and
-//! outputs). Validation and assembly into a [`crate::dynamics::SecondOrderSystem`] live in
-//! [`crate::dynamics::assembly`].
+//! outputs), and everything checked on them before a matrix is built: parsing and the one
+//! validator ([`validate`]: [`validate::parse_scenario`], [`validate::validate`],
+//! [`validate::load_scenario`]), physical plausibility ([`plausibility`]), the resource budget
+//! ([`budget`]) and format migration ([`migrate`]). The assembler
+//! ([`crate::dynamics::assembly`]) derives its checks from these and builds the
+//! [`crate::dynamics::SecondOrderSystem`]; [`geometry`] holds the rigid-body geometry shared with
+//! the dynamics and the renderer.
 
 pub mod budget;
 pub mod components;
+pub mod geometry;
 pub mod message;
 pub mod migrate;
 pub mod operation;
@@ -123,7 +129,57 @@ pub struct VehicleSpec {
     pub migrated_from: Option<u32>,
 }
 
+impl ComponentSpec {
+    /// The seat model, if this is a seat.
+    pub fn as_seat(&self) -> Option<&SeatSpec> {
+        match self {
+            Self::Seat(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The seat model, mutable, if this is a seat.
+    pub fn as_seat_mut(&mut self) -> Option<&mut SeatSpec> {
+        match self {
+            Self::Seat(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The beam model, if this is a beam.
+    pub fn as_beam(&self) -> Option<&BeamSpec> {
+        match self {
+            Self::Beam(b) => Some(b),
+            _ => None,
+        }
+    }
+
+    /// The beam model, mutable, if this is a beam.
+    pub fn as_beam_mut(&mut self) -> Option<&mut BeamSpec> {
+        match self {
+            Self::Beam(b) => Some(b),
+            _ => None,
+        }
+    }
+}
+
 impl VehicleSpec {
+    /// The model of the component named `name`.
+    pub fn component(&self, name: &str) -> Option<&ComponentSpec> {
+        self.components
+            .iter()
+            .find(|c| c.name == name)
+            .map(|c| &c.model)
+    }
+
+    /// The model of the component named `name`, mutable.
+    pub fn component_mut(&mut self, name: &str) -> Option<&mut ComponentSpec> {
+        self.components
+            .iter_mut()
+            .find(|c| c.name == name)
+            .map(|c| &mut c.model)
+    }
+
     /// Engine hub nodes `"<component>/<node>"`: the inputs named `<component>/<node>/fx`, in
     /// declaration order.
     pub fn engine_hub_nodes(&self) -> Vec<String> {

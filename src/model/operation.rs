@@ -31,6 +31,7 @@
 //! transition (45°) (paper Table 4). These are the only place the paper's operating constants live.
 
 use crate::model::validate::fmt_num;
+use nalgebra::{Rotation3, Vector3};
 use num_complex::Complex64;
 use serde::{Deserialize, Serialize};
 
@@ -153,10 +154,11 @@ impl HubLoads {
     }
 }
 
-/// The rotation hub frame → vehicle axes at incidence α: columns `x_h`, `y_h`, `z_h`.
-pub fn hub_to_vehicle(incidence_deg: f64) -> [[f64; 3]; 3] {
-    let (s, c) = incidence_deg.to_radians().sin_cos();
-    [[c, 0.0, -s], [0.0, 1.0, 0.0], [s, 0.0, c]]
+/// The rotation hub frame → vehicle axes at incidence α: a rotation by −α about the vehicle's y
+/// axis, `R = [cos α, 0, −sin α; 0, 1, 0; sin α, 0, cos α]`, whose columns are the hub axes
+/// `x_h` (the thrust axis, `(cos α, 0, sin α)`), `y_h`, `z_h`.
+pub fn hub_to_vehicle(incidence_deg: f64) -> Rotation3<f64> {
+    Rotation3::from_axis_angle(&Vector3::y_axis(), -incidence_deg.to_radians())
 }
 
 /// Rotates a hub-frame load `[F; M]` into vehicle axes: `[R F; R M]`.
@@ -164,7 +166,7 @@ pub fn load_in_vehicle_axes(hub: &[Complex64; 6], incidence_deg: f64) -> [Comple
     let r = hub_to_vehicle(incidence_deg);
     std::array::from_fn(|k| {
         let (block, row) = (k / 3 * 3, k % 3);
-        (0..3).map(|j| hub[block + j] * r[row][j]).sum()
+        (0..3).map(|j| hub[block + j] * r[(row, j)]).sum()
     })
 }
 
@@ -818,16 +820,9 @@ mod tests {
     fn hub_frame_is_a_rotation_taking_thrust_to_the_incidence() {
         for alpha in [-30.0, 0.0, 10.0, 45.0, 90.0, 135.0] {
             let r = hub_to_vehicle(alpha);
-            for a in 0..3 {
-                for b in 0..3 {
-                    let dot: f64 = (0..3).map(|k| r[k][a] * r[k][b]).sum();
-                    assert!((dot - f64::from(u8::from(a == b))).abs() < 1e-15);
-                }
-            }
-            let det = r[0][0] * (r[1][1] * r[2][2] - r[1][2] * r[2][1])
-                - r[0][1] * (r[1][0] * r[2][2] - r[1][2] * r[2][0])
-                + r[0][2] * (r[1][0] * r[2][1] - r[1][1] * r[2][0]);
-            assert!((det - 1.0).abs() < 1e-15);
+            let m = r.matrix();
+            assert!((m.transpose() * m - nalgebra::Matrix3::identity()).amax() < 1e-15);
+            assert!((m.determinant() - 1.0).abs() < 1e-15);
             let t = load_in_vehicle_axes(&HubLoads::thrust(1.0).complex_hub(0.0), alpha);
             let a = f64::to_radians(alpha);
             assert!((t[0].re - a.cos()).abs() < 1e-15 && (t[2].re - a.sin()).abs() < 1e-15);

@@ -24,7 +24,10 @@
 //! - **Subnormal numbers.** A non-zero value below `f64::MIN_POSITIVE` (2.2e-308) anywhere in
 //!   the scenario is a typo, never a physical quantity in SI units.
 
+use nalgebra::{Matrix6, Point3, Vector6};
+
 use super::components::{BeamSpec, ElementSpec, ModalSpec, OccupantSpec};
+use super::geometry::rigid_transform_matrix;
 use super::validate::{ScenarioError, fmt_num};
 use super::{ComponentSpec, VehicleSpec};
 
@@ -88,76 +91,29 @@ fn inertia_triangle(i: &[[f64; 3]; 3], path: &str) -> Result<(), ScenarioError> 
     Ok(())
 }
 
-/// `[ux, uy, uz, rx, ry, rz]` of a rigid motion `(v, θ)` at offset `r`: `v + θ × r`, `θ`.
-fn rigid_at(v: &[f64; 6], r: [f64; 3]) -> [f64; 6] {
-    let t = [v[3], v[4], v[5]];
-    [
-        v[0] + t[1] * r[2] - t[2] * r[1],
-        v[1] + t[2] * r[0] - t[0] * r[2],
-        v[2] + t[0] * r[1] - t[1] * r[0],
-        t[0],
-        t[1],
-        t[2],
-    ]
-}
-
-/// Least-squares rigid motion through the shape values; returns the residual norm.
+/// Least-squares rigid motion `x = (v, θ)` through the shape values `u` at offsets `r`: the
+/// normal equations `Σ GᵀG x = Σ Gᵀ u` with `G(r) = [I, −[r]×; 0, I]` (the motion `v + θ × r`,
+/// `θ` at `r`); returns the residual norm (infinite when the points do not fix a rigid motion).
 fn rigid_fit_residual(points: &[([f64; 3], [f64; 6])]) -> f64 {
-    // normal equations AᵀA x = Aᵀb, A's rows are the partial derivatives of `rigid_at`
-    let mut ata = [[0.0f64; 6]; 6];
-    let mut atb = [0.0f64; 6];
+    let origin = Point3::origin();
+    let mut ata = Matrix6::<f64>::zeros();
+    let mut atb = Vector6::<f64>::zeros();
     for (r, u) in points {
-        let cols: [[f64; 6]; 6] = std::array::from_fn(|j| {
-            let mut e = [0.0; 6];
-            e[j] = 1.0;
-            rigid_at(&e, *r)
-        });
-        for row in 0..6 {
-            for i in 0..6 {
-                atb[i] += cols[i][row] * u[row];
-                for j in 0..6 {
-                    ata[i][j] += cols[i][row] * cols[j][row];
-                }
-            }
-        }
+        let g = rigid_transform_matrix(&Point3::from(*r), &origin);
+        ata += g.transpose() * g;
+        atb += g.transpose() * Vector6::from(*u);
     }
-    let Some(x) = solve6(ata, atb) else {
+    let Some(x) = ata.lu().solve(&atb) else {
         return f64::INFINITY;
     };
     points
         .iter()
         .map(|(r, u)| {
-            let f = rigid_at(&x, *r);
-            (0..6).map(|k| (f[k] - u[k]).powi(2)).sum::<f64>()
+            let f = rigid_transform_matrix(&Point3::from(*r), &origin) * x;
+            (f - Vector6::from(*u)).norm_squared()
         })
         .sum::<f64>()
         .sqrt()
-}
-
-/// Gaussian elimination with partial pivoting on a 6 × 6 system.
-fn solve6(mut a: [[f64; 6]; 6], mut b: [f64; 6]) -> Option<[f64; 6]> {
-    for c in 0..6 {
-        let p = (c..6).max_by(|&i, &j| a[i][c].abs().total_cmp(&a[j][c].abs()))?;
-        if a[p][c].abs() < 1e-300 {
-            return None;
-        }
-        a.swap(c, p);
-        b.swap(c, p);
-        let pivot = a[c];
-        for r in c + 1..6 {
-            let f = a[r][c] / pivot[c];
-            for (x, p) in a[r].iter_mut().zip(pivot).skip(c) {
-                *x -= f * p;
-            }
-            b[r] -= f * b[c];
-        }
-    }
-    let mut x = [0.0; 6];
-    for c in (0..6).rev() {
-        let s: f64 = (c + 1..6).map(|k| a[c][k] * x[k]).sum();
-        x[c] = (b[c] - s) / a[c][c];
-    }
-    Some(x)
 }
 
 fn modal(m: &ModalSpec, p: &str) -> Result<(), ScenarioError> {

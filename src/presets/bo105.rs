@@ -15,16 +15,19 @@
 //! scales every elastic frequency by `√s` (the mass is unchanged).
 
 use faer::Mat;
+use nalgebra::{Point3, Vector6};
 
 use crate::dynamics::beam::build_beam;
-use crate::dynamics::fe::{FeModel, mass_properties, rigid_transform};
+use crate::dynamics::fe::{FeModel, mass_properties};
 use crate::dynamics::linalg::{sym_eig, sym_generalized_eig};
 use crate::model::components::{
     BeamSpec, DampingSpec, ElasticModeSpec, Mat3, ModalNodeSpec, ModalSpec, PointMassSpec,
     ReductionSpec, SectionSpec, StationSpec, Vec3,
 };
+use crate::model::geometry::rigid_transform_matrix;
 
 use super::PresetError;
+use super::parts::diag;
 
 /// Target mass, kg (Padfield, Helicopter Flight Dynamics; unverified).
 pub const MASS_KG: f64 = 2200.0;
@@ -114,10 +117,6 @@ fn section(base: [f64; 4], factor: f64, m: f64, rho_j: f64) -> SectionSpec {
         mass_per_length_kg_m: m,
         polar_inertia_per_length_kg_m: rho_j,
     }
-}
-
-fn diag(d: Vec3) -> Mat3 {
-    [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]]
 }
 
 /// The stick model with stiffness scale `s` (1 = the base values) and the main mass's properties.
@@ -341,10 +340,9 @@ pub fn airframe(first_bending_hz: f64) -> Result<Airframe, PresetError> {
             let nd = fe
                 .node(station)
                 .ok_or_else(|| PresetError::Tuning(format!("no station {station}")))?;
-            let u: [f64; 6] =
-                std::array::from_fn(|i| nd.dofs[i].map(|d| phi[(d, k)]).unwrap_or(0.0));
-            let g = rigid_transform(*pos, nd.position_m);
-            let v: [f64; 6] = std::array::from_fn(|i| (0..6).map(|j| g[i][j] * u[j]).sum());
+            let u = Vector6::from_fn(|i, _| nd.dofs[i].map(|d| phi[(d, k)]).unwrap_or(0.0));
+            let g = rigid_transform_matrix(&Point3::from(*pos), &Point3::from(nd.position_m));
+            let v: [f64; 6] = (g * u).into();
             for x in &v[..3] {
                 if x.abs() > max.0 {
                     max = (x.abs(), x.signum());

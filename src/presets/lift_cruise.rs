@@ -12,8 +12,8 @@
 
 use super::PresetError;
 use super::parts::{
-    BoxSection, G_M_S2, RotorDesign, RotorPlace, Tube, Vehicle, beam, box_inertia, lumped_mass,
-    rotor, sig4,
+    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, Tube, Vehicle, airframe_beam,
+    alternating_spin, edgewise_settings, rotor, rotors_at, sig4, wing_half,
 };
 use crate::model::ComponentSpec;
 use crate::model::VehicleSpec;
@@ -81,77 +81,43 @@ pub fn pusher() -> RotorDesign {
 /// floor, interior, systems); tail cone 0.8 × 0.9 m, 2.5 mm, 12 kg/m. Avionics 20 kg at the nose,
 /// landing gear 60 kg below the wing station, tail surfaces 30 kg at the tail.
 fn fuselage() -> ComponentSpec {
-    let z = FUSELAGE_Z_M;
-    let cabin = BoxSection {
-        width_m: 1.4,
-        height_m: 1.5,
-        wall_m: 0.003,
-        nonstructural_kg_m: 35.0,
+    Fuselage {
+        z_m: FUSELAGE_Z_M,
+        stations_x_m: [3.0, 1.8, 0.6, WING_X_M, -2.2, -5.0],
+        cabin: BoxSection {
+            width_m: 1.4,
+            height_m: 1.5,
+            wall_m: 0.003,
+            nonstructural_kg_m: 35.0,
+        },
+        cone: BoxSection {
+            width_m: 0.8,
+            height_m: 0.9,
+            wall_m: 0.0025,
+            nonstructural_kg_m: 12.0,
+        },
+        tail_item: ("tail_surfaces", 30.0, [0.0, 0.0, 0.5], [1.0, 3.0, 1.0]),
     }
-    .section();
-    let cone = BoxSection {
-        width_m: 0.8,
-        height_m: 0.9,
-        wall_m: 0.0025,
-        nonstructural_kg_m: 12.0,
-    }
-    .section();
-    ComponentSpec::Beam(beam(
-        &[
-            ("nose", [3.0, 0.0, z]),
-            ("cockpit", [1.8, 0.0, z]),
-            ("cabin", [0.6, 0.0, z]),
-            ("wing", [WING_X_M, 0.0, z]),
-            ("aft", [-2.2, 0.0, z]),
-            ("tail", [-5.0, 0.0, z]),
-        ],
-        vec![cabin.clone(), cabin.clone(), cabin.clone(), cabin, cone],
-        2,
-        [0.0, 0.0, 1.0],
-        &[
-            ("avionics", "nose", 20.0, [0.0; 3], [0.0; 3]),
-            (
-                "landing_gear",
-                "wing",
-                60.0,
-                [0.0, 0.0, -0.8],
-                box_inertia(60.0, 1.0, 2.0, 0.3),
-            ),
-            (
-                "tail_surfaces",
-                "tail",
-                30.0,
-                [0.0, 0.0, 0.5],
-                box_inertia(30.0, 1.0, 3.0, 1.0),
-            ),
-        ],
-        0.02,
-    ))
+    .component()
 }
 
 /// A wing half from the centre line (y = 0) to the tip: box 0.8 m (chordwise) × 0.22 m, 4 mm wall,
 /// 8 kg/m of skins, ribs, flaps and wiring.
 fn wing(sy: f64) -> ComponentSpec {
-    let at = |y: f64| [WING_X_M, sy * y, WING_Z_M];
-    let sec = BoxSection {
+    let section = BoxSection {
         width_m: 0.8,
         height_m: 0.22,
         wall_m: 0.004,
         nonstructural_kg_m: 8.0,
-    }
-    .section();
-    ComponentSpec::Beam(beam(
-        &[
-            ("root", at(0.0)),
-            ("boom", at(BOOM_Y_M)),
-            ("tip", at(WING_HALF_SPAN_M)),
-        ],
-        vec![sec.clone(), sec],
-        3,
-        [0.0, 0.0, 1.0],
-        &[],
-        0.02,
-    ))
+    };
+    wing_half(
+        WING_X_M,
+        WING_Z_M,
+        sy,
+        ("boom", BOOM_Y_M),
+        WING_HALF_SPAN_M,
+        section,
+    )
 }
 
 /// A boom: 220 mm tube, 3 mm wall, 3 kg/m of fairing and wiring, from the front tip rotor to the
@@ -165,7 +131,7 @@ fn boom(sy: f64) -> ComponentSpec {
     }
     .section();
     let [a, b, c, d] = BOOM_ROTORS;
-    ComponentSpec::Beam(beam(
+    airframe_beam(
         &[
             (a.0, at(a.1)),
             (b.0, at(b.1)),
@@ -175,10 +141,8 @@ fn boom(sy: f64) -> ComponentSpec {
         ],
         vec![sec; 4],
         2,
-        [0.0, 0.0, 1.0],
         &[],
-        0.02,
-    ))
+    )
 }
 
 /// The lift+cruise preset.
@@ -194,16 +158,12 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
         v.attach(&format!("{w}/boom"), &format!("{b}/mid"));
     }
     // 450 kg pack, 1.6 × 1.2 × 0.25 m, under the cabin floor at the wing station
-    v.add(
-        "battery",
-        ComponentSpec::Lumped(lumped_mass(
-            "pack",
-            [WING_X_M, 0.0, 0.25],
-            450.0,
-            box_inertia(450.0, 1.6, 1.2, 0.25),
-        )),
+    v.battery(
+        "fuselage/wing",
+        [WING_X_M, 0.0, 0.25],
+        450.0,
+        [1.6, 1.2, 0.25],
     );
-    v.attach("fuselage/wing", "battery/pack");
     v.seat("pilot", "fuselage/cockpit", [1.8, 0.35, 0.35]);
     v.seat("passenger_front", "fuselage/cockpit", [1.8, -0.35, 0.35]);
     v.seat("passenger_rear_left", "fuselage/cabin", [0.6, 0.35, 0.35]);
@@ -215,16 +175,11 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     for (s, side) in ["left", "right"].iter().enumerate() {
         for (k, (node, _)) in BOOM_ROTORS.iter().enumerate() {
             // alternate along each boom, mirrored across the vehicle
-            let spin = if (s + k) % 2 == 0 {
-                Spin::Ccw
-            } else {
-                Spin::Cw
-            };
             places.push(RotorPlace {
                 name: format!("lift_{side}_{node}"),
                 node: format!("boom_{side}/{node}"),
                 group: "lift".to_owned(),
-                spin,
+                spin: alternating_spin(s, k),
             });
         }
     }
@@ -234,11 +189,7 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     let hover_thrust = sig4(weight / n_lift);
     let transition_thrust = sig4(TRANSITION_LIFT_SHARE * weight / n_lift);
     let cruise_push = sig4(weight / CRUISE_LIFT_TO_DRAG);
-    let mut rotors: Vec<_> = places
-        .into_iter()
-        .enumerate()
-        .map(|(i, p)| rotor(&lift, p, i, LIFT_SPEED_HZ, hover_thrust, false, 2))
-        .collect();
+    let mut rotors = rotors_at(&lift, places, LIFT_SPEED_HZ, hover_thrust);
     let pusher_rotor = rotor(
         &push,
         RotorPlace {
@@ -254,16 +205,9 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
         0,
     );
     rotors.push(pusher_rotor);
-    let mut transition: Vec<RotorSetting> = rotors
-        .iter()
-        .filter(|r| r.group == "lift")
-        .map(|r| RotorSetting {
-            select: r.name.clone(),
-            loads_1p: Some(lift.loads_1p(transition_thrust, LIFT_SPEED_HZ, r.spin, true)),
-            loads_nb: Some(lift.loads_nb(transition_thrust)),
-            ..RotorSetting::default()
-        })
-        .collect();
+    let lift_rotors = rotors.iter().filter(|r| r.group == "lift");
+    let mut transition =
+        edgewise_settings(&lift, lift_rotors, transition_thrust, LIFT_SPEED_HZ, false);
     let pusher_at_zero = RotorSetting {
         select: "cruise".to_owned(),
         incidence_deg: Some(0.0),

@@ -9,12 +9,12 @@
 
 use super::PresetError;
 use super::parts::{
-    BoxSection, G_M_S2, RotorDesign, RotorPlace, Tube, Vehicle, beam, box_inertia, lumped_mass,
-    rotor, sig4,
+    BoxSection, G_M_S2, RotorDesign, RotorPlace, Tube, Vehicle, airframe_beam, alternating_spin,
+    box_inertia, edgewise_settings, rotors_at, sig4,
 };
 use crate::model::ComponentSpec;
 use crate::model::VehicleSpec;
-use crate::model::operation::{AnalysisSpec, FlightSpec, OperationSpec, RotorSetting, Spin};
+use crate::model::operation::{AnalysisSpec, FlightSpec, OperationSpec};
 
 /// File name of the preset.
 pub const FILE: &str = "multicopter.json";
@@ -60,7 +60,7 @@ fn cabin() -> ComponentSpec {
         nonstructural_kg_m: 30.0,
     }
     .section();
-    ComponentSpec::Beam(beam(
+    airframe_beam(
         &[
             ("nose", [1.6, 0.0, z]),
             ("front", [ARM_ROOT_X_M, 0.0, z]),
@@ -70,7 +70,6 @@ fn cabin() -> ComponentSpec {
         ],
         vec![sec; 4],
         2,
-        [0.0, 0.0, 1.0],
         &[
             ("avionics", "nose", 15.0, [0.0; 3], [0.0; 3]),
             (
@@ -81,8 +80,7 @@ fn cabin() -> ComponentSpec {
                 box_inertia(25.0, 2.4, 1.8, 0.3),
             ),
         ],
-        0.02,
-    ))
+    )
 }
 
 /// Arm `name` from its root at `(sx · ARM_ROOT_X_M, sy · ARM_ROOT_Y_M, ARM_Z_M)` outwards at 45°:
@@ -97,7 +95,7 @@ fn arm(sx: f64, sy: f64) -> ComponentSpec {
         nonstructural_kg_m: 1.5,
     }
     .section();
-    ComponentSpec::Beam(beam(
+    airframe_beam(
         &[
             ("root", root),
             ("inner", at(ARM_ROTOR_AT_M[0])),
@@ -105,10 +103,8 @@ fn arm(sx: f64, sy: f64) -> ComponentSpec {
         ],
         vec![sec; 2],
         2,
-        [0.0, 0.0, 1.0],
         &[],
-        0.02,
-    ))
+    )
 }
 
 /// The arms: (component, x sign, y sign, cabin station), front-left first, clockwise seen from
@@ -129,16 +125,7 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
         v.attach(&format!("cabin/{station}"), &format!("{name}/root"));
     }
     // 160 kg pack, 1.2 × 1.0 × 0.2 m, under the floor at the centre
-    v.add(
-        "battery",
-        ComponentSpec::Lumped(lumped_mass(
-            "pack",
-            [0.0, 0.0, 0.15],
-            160.0,
-            box_inertia(160.0, 1.2, 1.0, 0.2),
-        )),
-    );
-    v.attach("cabin/centre", "battery/pack");
+    v.battery("cabin/centre", [0.0, 0.0, 0.15], 160.0, [1.2, 1.0, 0.2]);
     v.seat("pilot", "cabin/front", [ARM_ROOT_X_M, 0.38, 0.3]);
     v.seat("passenger", "cabin/front", [ARM_ROOT_X_M, -0.38, 0.3]);
 
@@ -147,17 +134,12 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     for (a, (name, _, _, _)) in ARMS.iter().enumerate() {
         for (k, node) in ["inner", "tip"].iter().enumerate() {
             // neighbours turn opposite ways: along each arm and from arm to arm
-            let spin = if (a + k) % 2 == 0 {
-                Spin::Ccw
-            } else {
-                Spin::Cw
-            };
             let short = name.trim_start_matches("arm_");
             places.push(RotorPlace {
                 name: format!("{short}_{node}"),
                 node: format!("{name}/{node}"),
                 group: "lift".to_owned(),
-                spin,
+                spin: alternating_spin(a, k),
             });
         }
     }
@@ -166,21 +148,8 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     let hover_thrust = sig4((v.mass_kg() + n * design.mass_kg) * G_M_S2 / n);
     // level cruise: the vertical component of the thrust still carries the weight
     let cruise_thrust = sig4(hover_thrust / CRUISE_INCIDENCE_DEG.to_radians().sin());
-    let rotors: Vec<_> = places
-        .into_iter()
-        .enumerate()
-        .map(|(i, p)| rotor(&design, p, i, HOVER_SPEED_HZ, hover_thrust, false, 2))
-        .collect();
-    let cruise_settings = rotors
-        .iter()
-        .map(|r| RotorSetting {
-            select: r.name.clone(),
-            speed_hz: Some(CRUISE_SPEED_HZ),
-            loads_1p: Some(design.loads_1p(cruise_thrust, CRUISE_SPEED_HZ, r.spin, true)),
-            loads_nb: Some(design.loads_nb(cruise_thrust)),
-            ..RotorSetting::default()
-        })
-        .collect();
+    let rotors = rotors_at(&design, places, HOVER_SPEED_HZ, hover_thrust);
+    let cruise_settings = edgewise_settings(&design, &rotors, cruise_thrust, CRUISE_SPEED_HZ, true);
     let op = OperationSpec {
         rotors,
         flights: vec![

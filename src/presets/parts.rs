@@ -33,7 +33,7 @@ use crate::model::components::{
     BeamSpec, DampingSpec, DofSet, FourMassSpec, LumpedNodeSpec, LumpedSpec, Mat3, OccupantSpec,
     PointMassSpec, ReductionSpec, SeatSpec, SectionSpec, StationSpec, Vec3,
 };
-use crate::model::operation::{HubLoads, OperationSpec, RotorSpec, Spin};
+use crate::model::operation::{HubLoads, OperationSpec, RotorSetting, RotorSpec, Spin};
 use crate::model::{ComponentEntry, ComponentSpec, ConnectionSpec, SCENARIO_VERSION, VehicleSpec};
 
 /// Young's modulus of the quasi-isotropic carbon/epoxy laminate, Pa.
@@ -284,6 +284,155 @@ pub fn beam(
     }
 }
 
+/// Flap direction of every preset beam: vehicle +z (the beams lie in horizontal planes).
+pub const FLAP_UP: Vec3 = [0.0, 0.0, 1.0];
+/// Modal damping ratio of every preset beam's own modes (lightly damped composite structure).
+pub const STRUCTURAL_DAMPING_RATIO: f64 = 0.02;
+
+/// A preset airframe beam: [`beam`] with flap direction [`FLAP_UP`] and
+/// [`STRUCTURAL_DAMPING_RATIO`], as a component.
+pub fn airframe_beam(
+    stations: &[(&str, Vec3)],
+    sections: Vec<SectionSpec>,
+    elements: usize,
+    point_masses: &[(&str, &str, f64, Vec3, Vec3)],
+) -> ComponentSpec {
+    ComponentSpec::Beam(beam(
+        stations,
+        sections,
+        elements,
+        FLAP_UP,
+        point_masses,
+        STRUCTURAL_DAMPING_RATIO,
+    ))
+}
+
+/// A fixed-wing air taxi's fuselage: a box-beam cabin over the first four segments and a tail
+/// cone over the last, along x at height `z_m` through the stations `nose`, `cockpit`, `cabin`,
+/// `wing`, `aft`, `tail` (x positions `stations_x_m`); avionics 20 kg at the nose, landing gear
+/// 60 kg 0.8 m below the wing station (a 1 × 2 × 0.3 m box), and the tail item.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Fuselage {
+    /// Height of the beam axis, m.
+    pub z_m: f64,
+    /// x of nose, cockpit, cabin, wing, aft, tail, m.
+    pub stations_x_m: [f64; 6],
+    /// Cabin box.
+    pub cabin: BoxSection,
+    /// Tail-cone box.
+    pub cone: BoxSection,
+    /// What sits at the tail: (label, mass kg, offset m, box edges m).
+    pub tail_item: (&'static str, f64, Vec3, [f64; 3]),
+}
+
+impl Fuselage {
+    /// The beam component (two elements per segment).
+    pub fn component(&self) -> ComponentSpec {
+        let z = self.z_m;
+        let cabin = self.cabin.section();
+        let names = ["nose", "cockpit", "cabin", "wing", "aft", "tail"];
+        let stations: Vec<(&str, Vec3)> = names
+            .iter()
+            .zip(self.stations_x_m)
+            .map(|(n, x)| (*n, [x, 0.0, z]))
+            .collect();
+        let (label, mass, offset, [a, b, c]) = self.tail_item;
+        airframe_beam(
+            &stations,
+            vec![
+                cabin.clone(),
+                cabin.clone(),
+                cabin.clone(),
+                cabin,
+                self.cone.section(),
+            ],
+            2,
+            &[
+                ("avionics", "nose", 20.0, [0.0; 3], [0.0; 3]),
+                (
+                    "landing_gear",
+                    "wing",
+                    60.0,
+                    [0.0, 0.0, -0.8],
+                    box_inertia(60.0, 1.0, 2.0, 0.3),
+                ),
+                (label, "tail", mass, offset, box_inertia(mass, a, b, c)),
+            ],
+        )
+    }
+}
+
+/// A wing half of one box section from the centre line (y = 0, station `root`) through the
+/// station `mid = (name, y)` to the `tip` at `half_span_m`, at `(x_m, sy · y, z_m)` (`sy` = ±1
+/// for the left or right half); three elements per segment.
+pub fn wing_half(
+    x_m: f64,
+    z_m: f64,
+    sy: f64,
+    mid: (&str, f64),
+    half_span_m: f64,
+    section: BoxSection,
+) -> ComponentSpec {
+    let at = |y: f64| [x_m, sy * y, z_m];
+    let sec = section.section();
+    airframe_beam(
+        &[
+            ("root", at(0.0)),
+            (mid.0, at(mid.1)),
+            ("tip", at(half_span_m)),
+        ],
+        vec![sec.clone(), sec],
+        3,
+        &[],
+    )
+}
+
+/// The rotors of `design` at `places` (in order; the index sets the phase), each at `speed_hz`
+/// with the axial-flow loads of `thrust_n`, shaft along the hub's x.
+pub fn rotors_at(
+    design: &RotorDesign,
+    places: Vec<RotorPlace>,
+    speed_hz: f64,
+    thrust_n: f64,
+) -> Vec<RotorSpec> {
+    places
+        .into_iter()
+        .enumerate()
+        .map(|(i, p)| rotor(design, p, i, speed_hz, thrust_n, false, 2))
+        .collect()
+}
+
+/// A flight condition's settings for `rotors` of `design`: the edgewise-flow 1P and the
+/// blade-passage loads of `thrust_n` at `speed_hz`; the speed itself is set when `set_speed`.
+pub fn edgewise_settings<'a>(
+    design: &RotorDesign,
+    rotors: impl IntoIterator<Item = &'a RotorSpec>,
+    thrust_n: f64,
+    speed_hz: f64,
+    set_speed: bool,
+) -> Vec<RotorSetting> {
+    rotors
+        .into_iter()
+        .map(|r| RotorSetting {
+            select: r.name.clone(),
+            speed_hz: set_speed.then_some(speed_hz),
+            loads_1p: Some(design.loads_1p(thrust_n, speed_hz, r.spin, true)),
+            loads_nb: Some(design.loads_nb(thrust_n)),
+            ..RotorSetting::default()
+        })
+        .collect()
+}
+
+/// Alternating senses of rotation: ccw when `a + b` is even, cw otherwise (neighbours along an
+/// arm or boom and across the vehicle turn opposite ways).
+pub fn alternating_spin(a: usize, b: usize) -> Spin {
+    if (a + b).is_multiple_of(2) {
+        Spin::Ccw
+    } else {
+        Spin::Cw
+    }
+}
+
 /// A diagonal 3×3 matrix.
 pub fn diag(d: Vec3) -> Mat3 {
     [[d[0], 0.0, 0.0], [0.0, d[1], 0.0], [0.0, 0.0, d[2]]]
@@ -345,6 +494,15 @@ impl Vehicle {
             master: master.to_owned(),
             slave: slave.to_owned(),
         });
+    }
+
+    /// A battery pack: a one-node lumped component `battery` (node `pack`, a uniform box of
+    /// `edges_m`) at `position_m`, attached rigidly to the structure node `master`.
+    pub fn battery(&mut self, master: &str, position_m: Vec3, mass_kg: f64, edges_m: [f64; 3]) {
+        let [a, b, c] = edges_m;
+        let pack = lumped_mass("pack", position_m, mass_kg, box_inertia(mass_kg, a, b, c));
+        self.add("battery", ComponentSpec::Lumped(pack));
+        self.attach(master, "battery/pack");
     }
 
     /// A seat component `name` (paper seat, cushion, Wan-Schimmels occupant) whose floor node at

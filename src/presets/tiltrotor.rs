@@ -12,12 +12,12 @@
 
 use super::PresetError;
 use super::parts::{
-    BoxSection, G_M_S2, RotorDesign, RotorPlace, Vehicle, beam, box_inertia, lumped_mass, rotor,
-    sig4,
+    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, Vehicle, airframe_beam,
+    edgewise_settings, rotors_at, sig4, wing_half,
 };
 use crate::model::ComponentSpec;
 use crate::model::VehicleSpec;
-use crate::model::operation::{AnalysisSpec, FlightSpec, OperationSpec, RotorSetting, Spin};
+use crate::model::operation::{AnalysisSpec, FlightSpec, OperationSpec, Spin};
 
 /// File name of the preset.
 pub const FILE: &str = "tiltrotor.json";
@@ -68,77 +68,43 @@ pub fn rotor_design() -> RotorDesign {
 /// 0.8 × 0.9 m, 2.5 mm, 12 kg/m. Avionics 20 kg at the nose, landing gear 60 kg below the wing
 /// station, fin 20 kg at the tail.
 fn fuselage() -> ComponentSpec {
-    let z = FUSELAGE_Z_M;
-    let cabin = BoxSection {
-        width_m: 1.5,
-        height_m: 1.5,
-        wall_m: 0.003,
-        nonstructural_kg_m: 35.0,
+    Fuselage {
+        z_m: FUSELAGE_Z_M,
+        stations_x_m: [3.2, 2.2, 1.0, WING_X_M, -1.6, TAIL_X_M],
+        cabin: BoxSection {
+            width_m: 1.5,
+            height_m: 1.5,
+            wall_m: 0.003,
+            nonstructural_kg_m: 35.0,
+        },
+        cone: BoxSection {
+            width_m: 0.8,
+            height_m: 0.9,
+            wall_m: 0.0025,
+            nonstructural_kg_m: 12.0,
+        },
+        tail_item: ("fin", 20.0, [0.0, 0.0, 0.6], [1.0, 0.1, 1.2]),
     }
-    .section();
-    let cone = BoxSection {
-        width_m: 0.8,
-        height_m: 0.9,
-        wall_m: 0.0025,
-        nonstructural_kg_m: 12.0,
-    }
-    .section();
-    ComponentSpec::Beam(beam(
-        &[
-            ("nose", [3.2, 0.0, z]),
-            ("cockpit", [2.2, 0.0, z]),
-            ("cabin", [1.0, 0.0, z]),
-            ("wing", [WING_X_M, 0.0, z]),
-            ("aft", [-1.6, 0.0, z]),
-            ("tail", [TAIL_X_M, 0.0, z]),
-        ],
-        vec![cabin.clone(), cabin.clone(), cabin.clone(), cabin, cone],
-        2,
-        [0.0, 0.0, 1.0],
-        &[
-            ("avionics", "nose", 20.0, [0.0; 3], [0.0; 3]),
-            (
-                "landing_gear",
-                "wing",
-                60.0,
-                [0.0, 0.0, -0.8],
-                box_inertia(60.0, 1.0, 2.0, 0.3),
-            ),
-            (
-                "fin",
-                "tail",
-                20.0,
-                [0.0, 0.0, 0.6],
-                box_inertia(20.0, 1.0, 0.1, 1.2),
-            ),
-        ],
-        0.02,
-    ))
+    .component()
 }
 
 /// A wing half from the centre line to the tip: box 0.75 m (chordwise) × 0.24 m, 5 mm wall
 /// (stiffer than a lift+cruise wing: it carries the tilting nacelles), 10 kg/m non-structural.
 fn wing(sy: f64) -> ComponentSpec {
-    let at = |y: f64| [WING_X_M, sy * y, WING_Z_M];
-    let sec = BoxSection {
+    let section = BoxSection {
         width_m: 0.75,
         height_m: 0.24,
         wall_m: 0.005,
         nonstructural_kg_m: 10.0,
-    }
-    .section();
-    ComponentSpec::Beam(beam(
-        &[
-            ("root", at(0.0)),
-            ("inboard", at(INBOARD_Y_M)),
-            ("tip", at(WING_HALF_SPAN_M)),
-        ],
-        vec![sec.clone(), sec],
-        3,
-        [0.0, 0.0, 1.0],
-        &[],
-        0.02,
-    ))
+    };
+    wing_half(
+        WING_X_M,
+        WING_Z_M,
+        sy,
+        ("inboard", INBOARD_Y_M),
+        WING_HALF_SPAN_M,
+        section,
+    )
 }
 
 /// The tailplane, tip to tip: box 0.5 m × 0.12 m, 3 mm wall, 4 kg/m non-structural.
@@ -151,7 +117,7 @@ fn tailplane() -> ComponentSpec {
         nonstructural_kg_m: 4.0,
     }
     .section();
-    ComponentSpec::Beam(beam(
+    airframe_beam(
         &[
             ("tip_left", at(TAIL_HALF_SPAN_M)),
             ("centre", at(0.0)),
@@ -159,10 +125,8 @@ fn tailplane() -> ComponentSpec {
         ],
         vec![sec.clone(), sec],
         2,
-        [0.0, 0.0, 1.0],
         &[],
-        0.02,
-    ))
+    )
 }
 
 /// The tilt-rotor preset.
@@ -177,16 +141,12 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     v.add("tailplane", tailplane());
     v.attach("fuselage/tail", "tailplane/centre");
     // 500 kg pack, 1.8 × 1.2 × 0.25 m, under the cabin floor at the wing station
-    v.add(
-        "battery",
-        ComponentSpec::Lumped(lumped_mass(
-            "pack",
-            [WING_X_M, 0.0, 0.25],
-            500.0,
-            box_inertia(500.0, 1.8, 1.2, 0.25),
-        )),
+    v.battery(
+        "fuselage/wing",
+        [WING_X_M, 0.0, 0.25],
+        500.0,
+        [1.8, 1.2, 0.25],
     );
-    v.attach("fuselage/wing", "battery/pack");
     v.seat("pilot", "fuselage/cockpit", [2.2, 0.0, 0.35]);
     v.seat("passenger_1_left", "fuselage/cabin", [1.0, 0.35, 0.35]);
     v.seat("passenger_1_right", "fuselage/cabin", [1.0, -0.35, 0.35]);
@@ -216,31 +176,18 @@ pub fn vehicle() -> Result<VehicleSpec, PresetError> {
     let hover_thrust = sig4(weight / n);
     let transition_thrust = sig4(TRANSITION_LIFT_SHARE * weight / n);
     let cruise_thrust = sig4(weight / CRUISE_LIFT_TO_DRAG / n);
-    let rotors: Vec<_> = slots
+    let places = slots
         .iter()
-        .enumerate()
-        .map(|(i, (name, node, group, spin))| {
-            let place = RotorPlace {
-                name: (*name).to_owned(),
-                node: (*node).to_owned(),
-                group: (*group).to_owned(),
-                spin: *spin,
-            };
-            rotor(&design, place, i, HOVER_SPEED_HZ, hover_thrust, false, 2)
+        .map(|(name, node, group, spin)| RotorPlace {
+            name: (*name).to_owned(),
+            node: (*node).to_owned(),
+            group: (*group).to_owned(),
+            spin: *spin,
         })
         .collect();
-    let settings = |thrust: f64, speed_hz: f64| -> Vec<RotorSetting> {
-        rotors
-            .iter()
-            .map(|r| RotorSetting {
-                select: r.name.clone(),
-                speed_hz: Some(speed_hz),
-                loads_1p: Some(design.loads_1p(thrust, speed_hz, r.spin, true)),
-                loads_nb: Some(design.loads_nb(thrust)),
-                ..RotorSetting::default()
-            })
-            .collect()
-    };
+    let rotors = rotors_at(&design, places, HOVER_SPEED_HZ, hover_thrust);
+    let settings =
+        |thrust: f64, speed_hz: f64| edgewise_settings(&design, &rotors, thrust, speed_hz, true);
     let op = OperationSpec {
         flights: vec![
             FlightSpec {

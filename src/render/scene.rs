@@ -31,6 +31,7 @@ use crate::dynamics::occupant::seat_network;
 use crate::model::components::{ElementSpec, LumpedSpec};
 use crate::model::{ComponentSpec, ConnectionSpec, VehicleSpec};
 use bytemuck::{Pod, Zeroable};
+use nalgebra::{Point3, Vector3};
 use num_complex::Complex64;
 use std::collections::HashMap;
 
@@ -55,9 +56,9 @@ pub struct GpuVertex {
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct MeshVertex {
     /// Undeformed position, m.
-    pub base: [f32; 3],
+    pub base: Point3<f32>,
     /// Unit normal.
-    pub normal: [f32; 3],
+    pub normal: Vector3<f32>,
     /// Indices into [`Scene::nodes`].
     pub nodes: [u32; 2],
     /// Weights of the two nodes (sum 1).
@@ -99,44 +100,23 @@ pub struct Scene {
     pub notes: Vec<String>,
 }
 
-fn v3(p: [f64; 3]) -> [f32; 3] {
-    [p[0] as f32, p[1] as f32, p[2] as f32]
+/// A position of the model (f64, m) as a render point (f32).
+fn point(p: [f64; 3]) -> Point3<f32> {
+    Point3::from(p).cast::<f32>()
 }
-fn add(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] + b[0], a[1] + b[1], a[2] + b[2]]
-}
-pub(super) fn sub(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-fn scale(a: [f32; 3], s: f32) -> [f32; 3] {
-    [a[0] * s, a[1] * s, a[2] * s]
-}
-pub(super) fn dot(a: [f32; 3], b: [f32; 3]) -> f32 {
-    a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-pub(super) fn cross(a: [f32; 3], b: [f32; 3]) -> [f32; 3] {
-    [
-        a[1] * b[2] - a[2] * b[1],
-        a[2] * b[0] - a[0] * b[2],
-        a[0] * b[1] - a[1] * b[0],
-    ]
-}
-fn norm(a: [f32; 3]) -> f32 {
-    dot(a, a).sqrt()
-}
-fn unit(a: [f32; 3]) -> [f32; 3] {
-    let n = norm(a);
-    if n > 1e-12 { scale(a, 1.0 / n) } else { a }
+/// `a / |a|`, or `a` itself when it is (nearly) zero.
+fn unit(a: Vector3<f32>) -> Vector3<f32> {
+    a.try_normalize(1e-12).unwrap_or(a)
 }
 /// A unit vector perpendicular to `a`.
-fn perpendicular(a: [f32; 3]) -> [f32; 3] {
+fn perpendicular(a: Vector3<f32>) -> Vector3<f32> {
     let a = unit(a);
-    let r = if a[0].abs() < 0.9 {
-        [1.0, 0.0, 0.0]
+    let r = if a.x.abs() < 0.9 {
+        Vector3::x()
     } else {
-        [0.0, 0.0, 1.0]
+        Vector3::z()
     };
-    unit(cross(a, r))
+    unit(a.cross(&r))
 }
 
 /// Which nodes a generated point hangs on.
@@ -170,7 +150,7 @@ struct Builder {
 const TUBE_SIDES: usize = 10;
 
 impl Builder {
-    fn push(&mut self, base: [f32; 3], normal: [f32; 3], at: Attach) -> u32 {
+    fn push(&mut self, base: Point3<f32>, normal: Vector3<f32>, at: Attach) -> u32 {
         let i = u32::try_from(self.vertices.len()).unwrap_or(u32::MAX);
         self.vertices.push(MeshVertex {
             base,
@@ -183,28 +163,33 @@ impl Builder {
 
     /// A tube of `radius` through `points` (open ends; spheres cover the joints). `reference` is a
     /// direction never parallel to the tangent, for the ring frames (`None`: chosen per tube).
-    fn tube(&mut self, points: &[([f32; 3], Attach)], radius: f32, reference: Option<[f32; 3]>) {
+    fn tube(
+        &mut self,
+        points: &[(Point3<f32>, Attach)],
+        radius: f32,
+        reference: Option<Vector3<f32>>,
+    ) {
         if points.len() < 2 {
             return;
         }
-        let overall = sub(points[points.len() - 1].0, points[0].0);
+        let overall = points[points.len() - 1].0 - points[0].0;
         let reference = reference.unwrap_or_else(|| perpendicular(overall));
         let mut rings = Vec::with_capacity(points.len());
         for (k, (p, at)) in points.iter().enumerate() {
             let prev = points[k.saturating_sub(1)].0;
             let next = points[(k + 1).min(points.len() - 1)].0;
-            let t = unit(sub(next, prev));
-            let mut n = cross(t, reference);
-            if norm(n) < 1e-6 {
+            let t = unit(next - prev);
+            let mut n = t.cross(&reference);
+            if n.norm() < 1e-6 {
                 n = perpendicular(t);
             }
             let n = unit(n);
-            let b = cross(t, n);
+            let b = t.cross(&n);
             let first = self.vertices.len() as u32;
             for s in 0..TUBE_SIDES {
                 let a = s as f32 / TUBE_SIDES as f32 * std::f32::consts::TAU;
-                let dir = add(scale(n, a.cos()), scale(b, a.sin()));
-                self.push(add(*p, scale(dir, radius)), dir, *at);
+                let dir = n * a.cos() + b * a.sin();
+                self.push(p + dir * radius, dir, *at);
             }
             rings.push(first);
         }
@@ -226,18 +211,18 @@ impl Builder {
     }
 
     /// A straight tube from node `a` to node `b` (positions `pa`, `pb`, offset by `offset`).
-    fn stick(&mut self, pa: [f32; 3], pb: [f32; 3], a: u32, b: u32, radius: f32) {
+    fn stick(&mut self, pa: Point3<f32>, pb: Point3<f32>, a: u32, b: u32, radius: f32) {
         let pts: Vec<_> = (0..=4)
             .map(|k| {
                 let t = k as f32 / 4.0;
-                (add(pa, scale(sub(pb, pa), t)), Attach::lerp(a, b, t))
+                (pa + (pb - pa) * t, Attach::lerp(a, b, t))
             })
             .collect();
         self.tube(&pts, radius, None);
     }
 
     /// An ellipsoid with semi-axes `radii` along x, y, z, centred at `c`.
-    fn ellipsoid(&mut self, c: [f32; 3], radii: [f32; 3], at: Attach) {
+    fn ellipsoid(&mut self, c: Point3<f32>, radii: Vector3<f32>, at: Attach) {
         const RINGS: usize = 8;
         const SEGS: usize = 14;
         let first = self.vertices.len() as u32;
@@ -245,13 +230,9 @@ impl Builder {
             let th = i as f32 / RINGS as f32 * std::f32::consts::PI;
             for j in 0..SEGS {
                 let ph = j as f32 / SEGS as f32 * std::f32::consts::TAU;
-                let d = [th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos()];
-                let p = [
-                    c[0] + radii[0] * d[0],
-                    c[1] + radii[1] * d[1],
-                    c[2] + radii[2] * d[2],
-                ];
-                let n = unit([d[0] / radii[0], d[1] / radii[1], d[2] / radii[2]]);
+                let d = Vector3::new(th.sin() * ph.cos(), th.sin() * ph.sin(), th.cos());
+                let p = c + radii.component_mul(&d);
+                let n = unit(d.component_div(&radii));
                 self.push(p, n, at);
             }
         }
@@ -268,7 +249,7 @@ impl Builder {
 
     /// An axis-aligned box centred at `c` with half extents `h`; its bottom face (−z) hangs on
     /// `bottom`, its top face on `top` (a cushion squeezed between two nodes).
-    fn cuboid(&mut self, c: [f32; 3], h: [f32; 3], bottom: Attach, top: Attach) {
+    fn cuboid(&mut self, c: Point3<f32>, h: Vector3<f32>, bottom: Attach, top: Attach) {
         let faces: [([f32; 3], [f32; 3], [f32; 3]); 6] = [
             ([1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]),
             ([-1.0, 0.0, 0.0], [0.0, 0.0, 1.0], [0.0, 1.0, 0.0]),
@@ -278,13 +259,10 @@ impl Builder {
             ([0.0, 0.0, -1.0], [0.0, 1.0, 0.0], [1.0, 0.0, 0.0]),
         ];
         for (n, u, v) in faces {
+            let (n, u, v) = (Vector3::from(n), Vector3::from(u), Vector3::from(v));
             let first = self.vertices.len() as u32;
             for (su, sv) in [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)] {
-                let p = [
-                    c[0] + h[0] * (n[0] + su * u[0] + sv * v[0]),
-                    c[1] + h[1] * (n[1] + su * u[1] + sv * v[1]),
-                    c[2] + h[2] * (n[2] + su * u[2] + sv * v[2]),
-                ];
+                let p = c + h.component_mul(&(n + u * su + v * sv));
                 let at = if p[2] < c[2] { bottom } else { top };
                 self.push(p, n, at);
             }
@@ -304,22 +282,22 @@ impl Builder {
     #[allow(clippy::too_many_arguments)]
     fn coil(
         &mut self,
-        pa: [f32; 3],
-        pb: [f32; 3],
+        pa: Point3<f32>,
+        pb: Point3<f32>,
         a: u32,
         b: u32,
         coil_r: f32,
         wire_r: f32,
         turns: usize,
     ) {
-        let axis = sub(pb, pa);
-        let len = norm(axis);
+        let axis = pb - pa;
+        let len = axis.norm();
         if len < 1e-6 {
             return;
         }
-        let ax = scale(axis, 1.0 / len);
+        let ax = axis * (1.0 / len);
         let n = perpendicular(ax);
-        let bn = cross(ax, n);
+        let bn = ax.cross(&n);
         let steps = turns * 12;
         let mut pts = vec![(pa, Attach::lerp(a, b, 0.0))];
         for k in 0..=steps {
@@ -327,10 +305,7 @@ impl Builder {
             let t = 0.15 + 0.7 * s;
             let ang = s * turns as f32 * std::f32::consts::TAU;
             let r = if k == 0 || k == steps { 0.0 } else { coil_r };
-            let p = add(
-                add(pa, scale(axis, t)),
-                add(scale(n, r * ang.cos()), scale(bn, r * ang.sin())),
-            );
+            let p = pa + axis * t + (n * (r * ang.cos()) + bn * (r * ang.sin()));
             pts.push((p, Attach::lerp(a, b, t)));
         }
         pts.push((pb, Attach::lerp(a, b, 1.0)));
@@ -338,12 +313,12 @@ impl Builder {
     }
 
     /// A damper from `pa` to `pb`: a cylinder on `a` over the first 55 %, a rod on `b` from 45 %.
-    fn damper(&mut self, pa: [f32; 3], pb: [f32; 3], a: u32, b: u32, body_r: f32) {
-        let d = sub(pb, pa);
-        if norm(d) < 1e-6 {
+    fn damper(&mut self, pa: Point3<f32>, pb: Point3<f32>, a: u32, b: u32, body_r: f32) {
+        let d = pb - pa;
+        if d.norm() < 1e-6 {
             return;
         }
-        let at = |t: f32| add(pa, scale(d, t));
+        let at = |t: f32| pa + d * t;
         let body: Vec<_> = [0.0, 0.55]
             .iter()
             .map(|&t| (at(t), Attach::one(a)))
@@ -357,17 +332,14 @@ impl Builder {
     }
 
     /// A closed ring of tube (propeller disc rim) about `c`, normal `axis`, on node `n`.
-    fn ring(&mut self, c: [f32; 3], axis: [f32; 3], radius: f32, wire_r: f32, n: u32) {
+    fn ring(&mut self, c: Point3<f32>, axis: Vector3<f32>, radius: f32, wire_r: f32, n: u32) {
         let u = perpendicular(axis);
-        let v = cross(unit(axis), u);
+        let v = unit(axis).cross(&u);
         let pts: Vec<_> = (0..=32)
             .map(|k| {
                 let a = k as f32 / 32.0 * std::f32::consts::TAU;
                 (
-                    add(
-                        c,
-                        add(scale(u, radius * a.cos()), scale(v, radius * a.sin())),
-                    ),
+                    c + (u * (radius * a.cos()) + v * (radius * a.sin())),
                     Attach::one(n),
                 )
             })
@@ -377,7 +349,7 @@ impl Builder {
 }
 
 /// Minimum spanning tree (Prim) of `points`: edges `(i, j)`.
-fn spanning_tree(points: &[[f32; 3]]) -> Vec<(usize, usize)> {
+fn spanning_tree(points: &[Point3<f32>]) -> Vec<(usize, usize)> {
     let n = points.len();
     if n < 2 {
         return Vec::new();
@@ -386,7 +358,7 @@ fn spanning_tree(points: &[[f32; 3]]) -> Vec<(usize, usize)> {
     let mut best = vec![(f32::INFINITY, 0usize); n];
     in_tree[0] = true;
     for j in 1..n {
-        best[j] = (norm(sub(points[j], points[0])), 0);
+        best[j] = (nalgebra::distance(&points[j], &points[0]), 0);
     }
     let mut edges = Vec::with_capacity(n - 1);
     for _ in 1..n {
@@ -400,7 +372,7 @@ fn spanning_tree(points: &[[f32; 3]]) -> Vec<(usize, usize)> {
         in_tree[j] = true;
         edges.push((best[j].1, j));
         for k in 0..n {
-            let d = norm(sub(points[k], points[j]));
+            let d = nalgebra::distance(&points[k], &points[j]);
             if !in_tree[k] && d < best[k].0 {
                 best[k] = (d, j);
             }
@@ -410,15 +382,15 @@ fn spanning_tree(points: &[[f32; 3]]) -> Vec<(usize, usize)> {
 }
 
 /// Arc-length parameter of `p` projected on the polyline `stations`.
-fn polyline_parameter(stations: &[[f32; 3]], p: [f32; 3]) -> f32 {
+fn polyline_parameter(stations: &[Point3<f32>], p: Point3<f32>) -> f32 {
     let mut best = (f32::INFINITY, 0.0f32);
     let mut s0 = 0.0;
     for w in stations.windows(2) {
-        let d = sub(w[1], w[0]);
-        let l2 = dot(d, d).max(1e-12);
-        let t = (dot(sub(p, w[0]), d) / l2).clamp(0.0, 1.0);
-        let q = add(w[0], scale(d, t));
-        let dist = norm(sub(p, q));
+        let d = w[1] - w[0];
+        let l2 = d.norm_squared().max(1e-12);
+        let t = ((p - w[0]).dot(&d) / l2).clamp(0.0, 1.0);
+        let q = w[0] + d * t;
+        let dist = nalgebra::distance(&p, &q);
         if dist < best.0 {
             best = (dist, s0 + t * l2.sqrt());
         }
@@ -445,8 +417,8 @@ impl Scene {
             .map(|(i, n)| ((n.component.clone(), n.node.clone()), i as u32))
             .collect();
         let lookup = |c: &str, n: &str| index.get(&(c.to_owned(), n.to_owned())).copied();
-        let pos = |i: u32| v3(nodes[i as usize].position_m);
-        let node_bounds = Bounds::of(nodes.iter().map(|n| v3(n.position_m)));
+        let pos = |i: u32| point(nodes[i as usize].position_m);
+        let node_bounds = Bounds::of(nodes.iter().map(|n| point(n.position_m)));
         let size_m = node_bounds
             .map(|b| 2.0 * b.radius())
             .unwrap_or(1.0)
@@ -471,11 +443,12 @@ impl Scene {
                         b.stick(pts[i], pts[j], own[i], own[j], stick_r);
                     }
                     for &i in &own {
-                        b.ellipsoid(pos(i), [node_r; 3], Attach::one(i));
+                        b.ellipsoid(pos(i), Vector3::repeat(node_r), Attach::one(i));
                     }
                 }
                 ComponentSpec::Beam(beam) => {
-                    let stations: Vec<_> = beam.stations.iter().map(|s| v3(s.position_m)).collect();
+                    let stations: Vec<_> =
+                        beam.stations.iter().map(|s| point(s.position_m)).collect();
                     let mut chain: Vec<(f32, u32)> = own
                         .iter()
                         .map(|&i| (polyline_parameter(&stations, pos(i)), i))
@@ -486,15 +459,16 @@ impl Scene {
                     }
                     for s in &beam.stations {
                         if let Some(i) = lookup(name, &s.name) {
-                            b.ellipsoid(pos(i), [0.8 * node_r; 3], Attach::one(i));
+                            b.ellipsoid(pos(i), Vector3::repeat(0.8 * node_r), Attach::one(i));
                         }
                     }
                     // Nacelles: the beam's point masses; their propeller discs are the rotors'.
                     for pm in &beam.point_masses {
                         if let Some(i) = lookup(name, &pm.node) {
                             let s = (pm.mass_kg.max(1.0) as f32 / 100.0).cbrt();
-                            let c = add(pos(i), v3(pm.offset_m));
-                            b.ellipsoid(c, [0.5 * s, 0.16 * s, 0.16 * s], Attach::one(i));
+                            let c = pos(i) + point(pm.offset_m).coords;
+                            let radii = Vector3::new(0.5 * s, 0.16 * s, 0.16 * s);
+                            b.ellipsoid(c, radii, Attach::one(i));
                         }
                     }
                 }
@@ -516,7 +490,7 @@ impl Scene {
             match c {
                 ConnectionSpec::Rigid { master, slave } => match (split(master), split(slave)) {
                     (Some(a), Some(s)) => {
-                        if norm(sub(pos(a), pos(s))) > 1e-4 {
+                        if nalgebra::distance(&pos(a), &pos(s)) > 1e-4 {
                             b.stick(pos(a), pos(s), a, s, 0.5 * stick_r);
                         }
                     }
@@ -526,7 +500,7 @@ impl Scene {
                 },
                 ConnectionSpec::Spring { a, b: bb, .. } => match (split(a), split(bb)) {
                     (Some(i), Some(j)) => {
-                        let len = norm(sub(pos(i), pos(j)));
+                        let len = nalgebra::distance(&pos(i), &pos(j));
                         b.coil(
                             pos(i),
                             pos(j),
@@ -555,25 +529,21 @@ impl Scene {
     }
 
     /// Bounds of the nodes displaced by `node_disp` (m) — what fit-to-model must contain.
-    pub fn node_positions(&self, node_disp: &[[f64; 6]]) -> Vec<[f32; 3]> {
+    pub fn node_positions(&self, node_disp: &[[f64; 6]]) -> Vec<Point3<f32>> {
         self.nodes
             .iter()
             .enumerate()
             .map(|(i, n)| {
                 let d = node_disp.get(i).copied().unwrap_or([0.0; 6]);
-                [
-                    (n.position_m[0] + d[0]) as f32,
-                    (n.position_m[1] + d[1]) as f32,
-                    (n.position_m[2] + d[2]) as f32,
-                ]
+                (Point3::from(n.position_m) + Vector3::new(d[0], d[1], d[2])).cast::<f32>()
             })
             .collect()
     }
 
     /// Displacement of vertex `v` for the nodal motion `node_disp` (m, rad):
     /// `Σ_j w_j (u_j + θ_j × (p − x_j))`.
-    pub fn vertex_displacement(&self, v: &MeshVertex, node_disp: &[[f64; 6]]) -> [f32; 3] {
-        let mut out = [0.0f32; 3];
+    pub fn vertex_displacement(&self, v: &MeshVertex, node_disp: &[[f64; 6]]) -> Vector3<f32> {
+        let mut out = Vector3::zeros();
         for k in 0..2 {
             let w = v.weights[k];
             if w == 0.0 {
@@ -583,12 +553,10 @@ impl Scene {
             let (Some(d), Some(n)) = (node_disp.get(j), self.nodes.get(j)) else {
                 continue;
             };
-            let r = sub(v.base, v3(n.position_m));
-            let th = [d[3] as f32, d[4] as f32, d[5] as f32];
-            let rot = cross(th, r);
-            for c in 0..3 {
-                out[c] += w * (d[c] as f32 + rot[c]);
-            }
+            let r = v.base - point(n.position_m);
+            let u = Vector3::new(d[0], d[1], d[2]).cast::<f32>();
+            let th = Vector3::new(d[3], d[4], d[5]).cast::<f32>();
+            out += (u + th.cross(&r)) * w;
         }
         out
     }
@@ -604,7 +572,7 @@ impl Scene {
             .map(|v| {
                 let a = self.vertex_displacement(v, &re);
                 let b = self.vertex_displacement(v, &im);
-                (dot(a, a) + dot(b, b)).sqrt()
+                (a.norm_squared() + b.norm_squared()).sqrt()
             })
             .collect()
     }
@@ -615,8 +583,8 @@ impl Scene {
             .iter()
             .enumerate()
             .map(|(i, v)| GpuVertex {
-                position: add(v.base, self.vertex_displacement(v, node_disp)),
-                normal: v.normal,
+                position: (v.base + self.vertex_displacement(v, node_disp)).into(),
+                normal: v.normal.into(),
                 color: colors.get(i).copied().unwrap_or([0.7, 0.7, 0.7]),
             })
             .collect()
@@ -631,13 +599,13 @@ fn rotor_geometry(
     b: &mut Builder,
     spec: &VehicleSpec,
     lookup: &dyn Fn(&str, &str) -> Option<u32>,
-    pos: &dyn Fn(u32) -> [f32; 3],
+    pos: &dyn Fn(u32) -> Point3<f32>,
     size_m: f32,
     stick_r: f32,
 ) {
     let op = spec.operation_or_default();
     let states = op.rotor_states(0);
-    let hubs: Vec<(u32, [f32; 3], f32)> = op
+    let hubs: Vec<(u32, Vector3<f32>, f32)> = op
         .rotors
         .iter()
         .enumerate()
@@ -647,7 +615,7 @@ fn rotor_geometry(
             let alpha = states.get(k).map_or(0.0, |s| s.incidence_deg).to_radians() as f32;
             Some((
                 i,
-                [alpha.cos(), 0.0, alpha.sin()],
+                Vector3::new(alpha.cos(), 0.0, alpha.sin()),
                 nacelle_half_length(spec, c, n),
             ))
         })
@@ -655,7 +623,7 @@ fn rotor_geometry(
     let mut spacing = f32::INFINITY;
     for (k, (i, _, _)) in hubs.iter().enumerate() {
         for (j, _, _) in hubs.iter().skip(k + 1) {
-            let d = norm(sub(pos(*i), pos(*j)));
+            let d = nalgebra::distance(&pos(*i), &pos(*j));
             if d > 1e-3 {
                 spacing = spacing.min(d);
             }
@@ -667,21 +635,17 @@ fn rotor_geometry(
         0.06 * size_m
     };
     for (i, axis, half) in hubs {
-        let c = add(pos(i), scale(axis, half + 0.05));
-        b.ellipsoid(c, [0.6 * stick_r * 3.0; 3], Attach::one(i));
+        let c = pos(i) + axis * (half + 0.05);
+        b.ellipsoid(c, Vector3::repeat(0.6 * stick_r * 3.0), Attach::one(i));
         b.ring(c, axis, prop_r, 0.25 * stick_r, i);
     }
 }
 
 /// Half the length of the nacelle drawn for a beam point mass at `component/node` (0 if none).
 fn nacelle_half_length(spec: &VehicleSpec, component: &str, node: &str) -> f32 {
-    spec.components
-        .iter()
-        .find(|c| c.name == component)
-        .and_then(|c| match &c.model {
-            ComponentSpec::Beam(beam) => beam.point_masses.iter().find(|p| p.node == node),
-            _ => None,
-        })
+    spec.component(component)
+        .and_then(ComponentSpec::as_beam)
+        .and_then(|beam| beam.point_masses.iter().find(|p| p.node == node))
         .map_or(0.0, |pm| 0.5 * (pm.mass_kg.max(1.0) as f32 / 100.0).cbrt())
 }
 
@@ -693,7 +657,7 @@ fn lumped_geometry(
     name: &str,
     l: &LumpedSpec,
     lookup: &dyn Fn(&str, &str) -> Option<u32>,
-    pos: &dyn Fn(u32) -> [f32; 3],
+    pos: &dyn Fn(u32) -> Point3<f32>,
     node_r: f32,
 ) {
     for n in &l.nodes {
@@ -702,10 +666,15 @@ fn lumped_geometry(
         };
         let p = pos(i);
         match n.name.as_str() {
-            "floor" => b.cuboid(p, [0.28, 0.28, 0.012], Attach::one(i), Attach::one(i)),
+            "floor" => b.cuboid(
+                p,
+                Vector3::new(0.28, 0.28, 0.012),
+                Attach::one(i),
+                Attach::one(i),
+            ),
             "seat" => b.cuboid(
-                add(p, [0.0, 0.0, -0.03]),
-                [0.23, 0.23, 0.02],
+                p + Vector3::new(0.0, 0.0, -0.03),
+                Vector3::new(0.23, 0.23, 0.02),
                 Attach::one(i),
                 Attach::one(i),
             ),
@@ -714,19 +683,19 @@ fn lumped_geometry(
                 let seat = lookup(name, "seat");
                 let bottom = seat.map(Attach::one).unwrap_or(Attach::one(i));
                 let z0 = seat.map(|s| pos(s)[2] - 0.01).unwrap_or(p[2] - 0.04);
-                let c = [p[0], p[1], 0.5 * (z0 + p[2])];
+                let c = Point3::new(p[0], p[1], 0.5 * (z0 + p[2]));
                 b.cuboid(
                     c,
-                    [0.21, 0.21, 0.5 * (p[2] - z0).max(0.01)],
+                    Vector3::new(0.21, 0.21, 0.5 * (p[2] - z0).max(0.01)),
                     bottom,
                     Attach::one(i),
                 );
             }
             _ if n.mass_kg > 0.0 => {
                 let r = 0.03 * (n.mass_kg as f32).cbrt();
-                b.ellipsoid(p, [r; 3], Attach::one(i));
+                b.ellipsoid(p, Vector3::repeat(r), Attach::one(i));
             }
-            _ => b.ellipsoid(p, [0.4 * node_r; 3], Attach::one(i)),
+            _ => b.ellipsoid(p, Vector3::repeat(0.4 * node_r), Attach::one(i)),
         }
     }
     let mut side = 0usize;
@@ -742,31 +711,31 @@ fn lumped_geometry(
                     continue;
                 };
                 let (pa, pb) = (pos(i), pos(j));
-                let axis = sub(pb, pa);
-                if norm(axis) < 1e-4 {
+                let axis = pb - pa;
+                if axis.norm() < 1e-4 {
                     continue;
                 }
                 // Beside the body column, alternating sides so that parallel elements stay apart.
-                let lateral = if unit(axis)[0].abs() < 0.9 {
-                    [1.0, 0.0, 0.0]
+                let lateral = if unit(axis).x.abs() < 0.9 {
+                    Vector3::x()
                 } else {
-                    [0.0, 1.0, 0.0]
+                    Vector3::y()
                 };
                 let sign = if side.is_multiple_of(2) { 1.0 } else { -1.0 };
                 let dist = 0.16 + 0.05 * (side / 2) as f32;
                 side += 1;
-                let o = scale(lateral, sign * dist);
-                let len = norm(axis);
+                let o = lateral * (sign * dist);
+                let len = axis.norm();
                 let coil_r = (0.25 * len).clamp(0.008, 0.025);
-                b.coil(add(pa, o), add(pb, o), i, j, coil_r, 0.003, 5);
+                b.coil(pa + o, pb + o, i, j, coil_r, 0.003, 5);
                 if *damping_n_s_m > 0.0 {
-                    let o2 = scale(lateral, sign * (dist + 0.03));
-                    b.damper(add(pa, o2), add(pb, o2), i, j, 0.008);
+                    let o2 = lateral * (sign * (dist + 0.03));
+                    b.damper(pa + o2, pb + o2, i, j, 0.008);
                 }
             }
             ElementSpec::Rigid { master, slave } => {
                 if let (Some(i), Some(j)) = (lookup(name, master), lookup(name, slave))
-                    && norm(sub(pos(i), pos(j))) > 1e-4
+                    && nalgebra::distance(&pos(i), &pos(j)) > 1e-4
                 {
                     b.stick(pos(i), pos(j), i, j, 0.3 * node_r);
                 }
@@ -860,11 +829,11 @@ mod tests {
         );
         for v in &scene.vertices {
             assert!((v.weights[0] + v.weights[1] - 1.0).abs() < 1e-6);
-            assert!((norm(v.normal) - 1.0).abs() < 1e-3);
+            assert!((v.normal.norm() - 1.0).abs() < 1e-3);
         }
         let b = scene.bounds.unwrap();
         for n in &scene.nodes {
-            let p = v3(n.position_m);
+            let p = point(n.position_m);
             assert!((0..3).all(|k| p[k] >= b.min[k] - 1e-4 && p[k] <= b.max[k] + 1e-4));
         }
         // Every component owns vertices.
@@ -915,13 +884,13 @@ mod tests {
         }
         for col in 3..6 {
             let u = rigid_shape(&sys, c, col);
-            let mut th = [0.0f32; 3];
+            let mut th = Vector3::<f32>::zeros();
             th[col - 3] = 1.0;
             for v in &scene.vertices {
-                let want = cross(th, sub(v.base, v3(c)));
+                let want = th.cross(&(v.base - point(c)));
                 let d = scene.vertex_displacement(v, &u);
                 assert!(
-                    norm(sub(d, want)) < 1e-3 * (1.0 + norm(want)),
+                    (d - want).norm() < 1e-3 * (1.0 + want.norm()),
                     "{d:?} vs {want:?}"
                 );
             }
@@ -950,7 +919,7 @@ mod tests {
             for k in 0..3 {
                 assert!((b[k] - 2.0 * a[k]).abs() <= 1e-5 * (1.0 + b[k].abs()));
             }
-            largest = largest.max(norm(a));
+            largest = largest.max(a.norm());
         }
         // The largest nodal translation at phase 0 equals amplitude × size (by construction of
         // the scale); vertices at phase 0.3 stay below it up to the rotation lever arms.
@@ -1001,7 +970,7 @@ mod tests {
         let d = displacement_at_phase(&shapes, 0.0, 1.0);
         for (v, a) in scene.vertices.iter().zip(&amp) {
             let u = scene.vertex_displacement(v, &d);
-            assert!((norm(u) - a).abs() <= 1e-5 * (1.0 + a));
+            assert!((u.norm() - a).abs() <= 1e-5 * (1.0 + a));
         }
     }
 
@@ -1014,7 +983,8 @@ mod tests {
             [5.0, 0.0, 0.0],
             [1.0, 1.0, 0.0],
             [5.0, 2.0, 1.0],
-        ];
+        ]
+        .map(Point3::from);
         let e = spanning_tree(&pts);
         assert_eq!(e.len(), 4);
         let mut seen = [false; 5];

@@ -481,16 +481,11 @@ fn buffer(
 /// left of the eye, 35 % ambient (so that faces turned away stay readable).
 pub fn mesh_uniforms(camera: &super::camera::OrbitCamera, aspect: f32) -> MeshUniforms {
     let (r, u) = camera.right_up();
-    let b = camera.back();
-    let l = [
-        b[0] + 0.6 * u[0] - 0.3 * r[0],
-        b[1] + 0.6 * u[1] - 0.3 * r[1],
-        b[2] + 0.6 * u[2] - 0.3 * r[2],
-    ];
-    let n = (l[0] * l[0] + l[1] * l[1] + l[2] * l[2]).sqrt().max(1e-6);
+    let l = camera.back() + u * 0.6 - r * 0.3;
+    let l = l / l.norm().max(1e-6);
     MeshUniforms {
-        clip_from_world: camera.clip_from_world(aspect),
-        light_dir: [l[0] / n, l[1] / n, l[2] / n, 0.0],
+        clip_from_world: camera.clip_from_world(aspect).into(),
+        light_dir: l.push(0.0).into(),
         params: [0.35, 0.0, 0.0, 0.0],
     }
 }

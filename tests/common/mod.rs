@@ -3,6 +3,8 @@
 //! subset.
 #![allow(dead_code)]
 
+pub mod import;
+
 use std::os::unix::process::ExitStatusExt as _;
 use std::process::Command;
 use std::time::{Duration, Instant};

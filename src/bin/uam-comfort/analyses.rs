@@ -6,13 +6,11 @@ use crate::UserError;
 use crate::options;
 use clap::Args;
 use std::path::PathBuf;
+use uam_comfort::analyses::Study;
 use uam_comfort::analyses::desync::desync;
 use uam_comfort::analyses::seat_response::{CoupledMode, coupled_modes, seat_response};
-use uam_comfort::analyses::{AnalysesError, Study};
-use uam_comfort::dynamics::SecondOrderSystem;
 use uam_comfort::dynamics::frf::linear_grid;
 use uam_comfort::iso2631::comfort::{PaperLevel, STANDARD_GRAVITY_M_S2};
-use uam_comfort::model::VehicleSpec;
 use uam_comfort::model::operation::{FlightSpec, OperationSpec};
 
 /// What every study reads: the scenario, which flight condition, which occupant.
@@ -28,30 +26,12 @@ pub struct StudyArgs {
     pub occupant: Option<String>,
 }
 
-/// A loaded scenario: its file name (for messages), spec and assembled system.
-pub struct Loaded {
-    /// The file, as given.
-    pub file: String,
-    /// The scenario.
-    pub spec: VehicleSpec,
-    /// The assembled vehicle.
-    pub system: SecondOrderSystem,
-}
+pub use crate::scenario::Loaded;
 
 impl Loaded {
     /// Reads, validates and assembles the scenario of `args` (the CLI's one loader).
     pub fn new(args: &StudyArgs) -> Result<Self, UserError> {
-        let (spec, assembly) = crate::scenario::load(&args.scenario)?;
-        Ok(Self {
-            file: args.scenario.display().to_string(),
-            spec,
-            system: assembly.system,
-        })
-    }
-
-    /// A library result with the file named in its error.
-    pub fn at<T>(&self, r: Result<T, AnalysesError>) -> Result<T, UserError> {
-        r.map_err(|e| crate::failure::at(&self.file, e))
+        Self::read(&args.scenario)
     }
 
     /// The study of `op` (the scenario's operation, or a what-if variation of it) for the
@@ -63,7 +43,7 @@ impl Loaded {
     ) -> Result<(Study<'_>, usize), UserError> {
         let study = self.at(Study::with_operation(
             &self.spec,
-            &self.system,
+            self.system(),
             op,
             args.occupant.as_deref(),
         ))?;
@@ -73,7 +53,7 @@ impl Loaded {
 
     /// The coupled elastic modes.
     pub fn modes(&self) -> Result<Vec<CoupledMode>, UserError> {
-        self.at(coupled_modes(&self.system))
+        self.at(coupled_modes(self.system()))
     }
 }
 
@@ -100,11 +80,31 @@ pub fn describe_flight(flight: &FlightSpec) -> String {
     s
 }
 
-/// A linear frequency grid from `--freq-min`, `--freq-max`, `--points`, checked by the CLI's one
-/// set of option rules ([`crate::options`]).
-pub fn grid(f_min: f64, f_max: f64, points: usize) -> Result<Vec<f64>, UserError> {
-    let (lo, hi) = options::freq_range("--freq-min", "--freq-max", f_min, f_max)?;
-    Ok(linear_grid(lo, hi, options::points("--points", points)?)?)
+/// The frequency grid of a study's response: `--freq-min`, `--freq-max`, `--points`.
+#[derive(Args)]
+pub struct GridArgs {
+    /// Lowest frequency, Hz.
+    #[arg(long, default_value_t = 0.5)]
+    freq_min: f64,
+    /// Highest frequency, Hz.
+    #[arg(long, default_value_t = 80.0)]
+    freq_max: f64,
+    /// Number of frequencies (linear spacing).
+    #[arg(long, default_value_t = 400)]
+    points: usize,
+}
+
+impl GridArgs {
+    /// The linear grid, checked by the CLI's one set of option rules ([`crate::options`]).
+    pub fn grid(&self) -> Result<Vec<f64>, UserError> {
+        let (lo, hi) =
+            options::freq_range("--freq-min", "--freq-max", self.freq_min, self.freq_max)?;
+        Ok(linear_grid(
+            lo,
+            hi,
+            options::points("--points", self.points)?,
+        )?)
+    }
 }
 
 /// A positive finite option value, or an error naming the option.
@@ -119,26 +119,29 @@ pub fn with_speed(
     speed_hz: Option<f64>,
 ) -> Result<OperationSpec, UserError> {
     let mut op = loaded.spec.operation_or_default();
+    set_speed(&mut op, option, speed_hz)?;
+    Ok(op)
+}
+
+/// Every rotor of `op` at `speed_hz` when the option is given (checked positive and finite).
+pub fn set_speed(
+    op: &mut OperationSpec,
+    option: &str,
+    speed_hz: Option<f64>,
+) -> Result<(), UserError> {
     if let Some(f) = speed_hz {
         positive(option, f)?;
         op.set_speed_hz(f);
     }
-    Ok(op)
+    Ok(())
 }
 
 #[derive(Args)]
 pub struct SeatResponseArgs {
     #[command(flatten)]
     study: StudyArgs,
-    /// Lowest frequency, Hz.
-    #[arg(long, default_value_t = 0.5)]
-    freq_min: f64,
-    /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 80.0)]
-    freq_max: f64,
-    /// Number of frequencies (linear spacing).
-    #[arg(long, default_value_t = 400)]
-    points: usize,
+    #[command(flatten)]
+    grid: GridArgs,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -148,7 +151,7 @@ pub struct SeatResponseArgs {
 /// --freq-max F --points N] [--json]`. JSON: the first occupant's response at the top level
 /// (`frequencies_hz`, `a_v_m_s2`, …, `occupant`) and every occupant's under `occupants`.
 pub fn seat_response_cmd(args: &SeatResponseArgs) -> Result<String, UserError> {
-    let freqs = grid(args.freq_min, args.freq_max, args.points)?;
+    let freqs = args.grid.grid()?;
     let loaded = Loaded::new(&args.study)?;
     let modes = loaded.modes()?;
     let (study, flight) = loaded.study(&args.study, loaded.spec.operation_or_default())?;

@@ -1,5 +1,6 @@
 //! Dynamics subcommands: `modes`, `frf`, `export-ss` (schemas in `docs/cli.md`).
 
+use crate::scenario::Loaded;
 use crate::{CliError, UserError, options};
 use clap::Args;
 use serde_json::{Value, json};
@@ -10,16 +11,6 @@ use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, ModeWarning, modal_ana
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
 use uam_comfort::model::VehicleSpec;
-
-/// Reads, parses and assembles a scenario file.
-fn load(path: &std::path::Path) -> Result<(VehicleSpec, Assembly), UserError> {
-    crate::scenario::load(path)
-}
-
-/// An analysis failure of the scenario `path`, naming the file (`<file>: singular at 0.5 Hz …`).
-fn in_file<E: crate::failure::Fault>(path: &std::path::Path) -> impl Fn(E) -> UserError + '_ {
-    move |e| crate::failure::at(path.display(), e)
-}
 
 #[derive(Args)]
 pub struct ModesArgs {
@@ -32,14 +23,14 @@ pub struct ModesArgs {
 
 /// `uam-comfort modes <SCENARIO> [--json]`
 pub fn modes(args: &ModesArgs) -> Result<String, UserError> {
-    let (_, assembly) = load(&args.scenario)?;
-    let sys = &assembly.system;
+    let loaded = Loaded::read(&args.scenario)?;
+    let (assembly, sys) = (&loaded.assembly, loaded.system());
     let options = ModeOptions {
         // A rig on a prescribed base is grounded; otherwise the count is reported, not checked.
         expected_rigid_body_modes: sys.base.as_ref().map(|_| 0),
         ..ModeOptions::default()
     };
-    let analysis = modal_analysis(sys, &options).map_err(in_file(&args.scenario))?;
+    let analysis = loaded.at(modal_analysis(sys, &options))?;
     let warnings: Vec<String> = analysis
         .warnings
         .iter()
@@ -196,8 +187,8 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
         ));
     }
     let points = options::points("--points", args.points)?;
-    let (spec, assembly) = load(&args.scenario)?;
-    let sys = &assembly.system;
+    let loaded = Loaded::read(&args.scenario)?;
+    let (spec, sys) = (&loaded.spec, loaded.system());
     // Either name the tool prints is accepted: the scenario's (`shaker/uz`) or the state-space
     // signal's (`shaker/uz/accel`, as `export-ss` and `frf` print it).
     let all_inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
@@ -226,7 +217,7 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
     let mut outputs = Vec::new();
     for name in &args.output {
-        let o = match pick_output(&spec, &all_outputs, name) {
+        let o = match pick_output(spec, &all_outputs, name) {
             Some(o) => o.clone(),
             None => resolve_output(sys, "--output", name)?,
         };
@@ -238,9 +229,12 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     } else {
         linear_grid(freq_min, freq_max, points)?
     };
-    let ss = build_state_space(sys, std::slice::from_ref(&input), &outputs)
-        .map_err(in_file(&args.scenario))?;
-    let (h, _method) = frf_fast(&ss, &grid).map_err(in_file(&args.scenario))?;
+    let ss = loaded.at(build_state_space(
+        sys,
+        std::slice::from_ref(&input),
+        &outputs,
+    ))?;
+    let (h, _method) = loaded.at(frf_fast(&ss, &grid))?;
     let responses: Vec<Value> = outputs
         .iter()
         .enumerate()
@@ -299,9 +293,9 @@ fn state_space_of(spec: &VehicleSpec, assembly: &Assembly) -> Result<StateSpace,
 /// `uam-comfort export-ss <SCENARIO> --json`
 pub fn export_ss(args: &ExportSsArgs) -> Result<String, UserError> {
     let _ = args.json;
-    let (spec, assembly) = load(&args.scenario)?;
-    let ss = state_space_of(&spec, &assembly).map_err(|e| match e {
-        CliError::User(m) => CliError::User(format!("{}: {m}", args.scenario.display())),
+    let loaded = Loaded::read(&args.scenario)?;
+    let ss = state_space_of(&loaded.spec, &loaded.assembly).map_err(|e| match e {
+        CliError::User(m) => CliError::User(format!("{}: {m}", loaded.file)),
         internal => internal,
     })?;
     let signals = |s: &[uam_comfort::dynamics::state_space::Signal]| -> Vec<Value> {

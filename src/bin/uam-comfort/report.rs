@@ -1,6 +1,7 @@
 //! `uam-comfort report`: the comfort verdict of a scenario's operation (docs/cli.md).
 
 use crate::UserError;
+use crate::scenario::Loaded;
 use clap::Args;
 use std::path::PathBuf;
 use uam_comfort::analyses::report::report;
@@ -17,10 +18,9 @@ pub struct ReportArgs {
 
 /// `uam-comfort report <SCENARIO> [--json]`
 pub fn report_cmd(args: &ReportArgs) -> Result<String, UserError> {
-    let path = args.scenario.display();
-    let (spec, assembly) = crate::scenario::load(&args.scenario)?;
-    let modes = coupled_modes(&assembly.system).map_err(|e| crate::failure::at(&path, e))?;
-    let r = report(&spec, &assembly.system, &modes).map_err(|e| crate::failure::at(&path, e))?;
+    let loaded = Loaded::read(&args.scenario)?;
+    let modes = loaded.at(coupled_modes(loaded.system()))?;
+    let r = loaded.at(report(&loaded.spec, loaded.system(), &modes))?;
     if args.json {
         return Ok(serde_json::to_string(&r)?);
     }

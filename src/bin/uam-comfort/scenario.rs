@@ -23,6 +23,8 @@ pub fn take_warnings() -> Vec<String> {
 }
 
 use crate::UserError;
+use crate::failure::Fault;
+use uam_comfort::dynamics::SecondOrderSystem;
 use uam_comfort::dynamics::assembly::Assembly;
 use uam_comfort::dynamics::diagnostics::load_and_assemble;
 use uam_comfort::model::VehicleSpec;
@@ -53,4 +55,36 @@ pub fn load(path: &Path) -> Result<(VehicleSpec, Assembly), UserError> {
         warn(format!("warning: {}: {w}", path.display()));
     }
     Ok((spec, assembly))
+}
+
+/// A loaded scenario: its file name (for messages), spec and assembly.
+pub struct Loaded {
+    /// The file, as given.
+    pub file: String,
+    /// The scenario.
+    pub spec: VehicleSpec,
+    /// The assembled vehicle and the assembler's reports.
+    pub assembly: Assembly,
+}
+
+impl Loaded {
+    /// Reads, validates and assembles the scenario file `path` ([`load`]).
+    pub fn read(path: &Path) -> Result<Self, UserError> {
+        let (spec, assembly) = load(path)?;
+        Ok(Self {
+            file: path.display().to_string(),
+            spec,
+            assembly,
+        })
+    }
+
+    /// The assembled second-order system.
+    pub fn system(&self) -> &SecondOrderSystem {
+        &self.assembly.system
+    }
+
+    /// A library result with the file named in its error (`<file>: singular at 0.5 Hz …`).
+    pub fn at<T, E: Fault>(&self, r: Result<T, E>) -> Result<T, UserError> {
+        r.map_err(|e| crate::failure::at(&self.file, e))
+    }
 }

@@ -3,7 +3,9 @@
 //! scenario's operation; options such as `--speed-hz` are what-if overrides of it.
 
 use crate::UserError;
-use crate::analyses::{Loaded, StudyArgs, describe_flight, grid, positive, with_speed};
+use crate::analyses::{
+    GridArgs, Loaded, StudyArgs, describe_flight, positive, set_speed, with_speed,
+};
 use clap::Args;
 use uam_comfort::analyses::harmonics::blade_passage;
 use uam_comfort::analyses::loads::{
@@ -28,15 +30,8 @@ pub struct SeatVsFloorArgs {
     /// Every rotor at this speed, Hz, instead of the scenario's (a what-if for the SEAT value).
     #[arg(long)]
     nominal_hz: Option<f64>,
-    /// Lowest frequency, Hz.
-    #[arg(long, default_value_t = 0.5)]
-    freq_min: f64,
-    /// Highest frequency, Hz.
-    #[arg(long, default_value_t = 80.0)]
-    freq_max: f64,
-    /// Number of frequencies (linear spacing).
-    #[arg(long, default_value_t = 400)]
-    points: usize,
+    #[command(flatten)]
+    grid: GridArgs,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -45,7 +40,7 @@ pub struct SeatVsFloorArgs {
 /// `uam-comfort seat-vs-floor <SCENARIO> [--condition C] [--occupant O] [--nominal-hz F]
 /// [--freq-min F --freq-max F --points N] [--json]`. JSON: a list, one entry per occupant.
 pub fn seat_vs_floor_cmd(args: &SeatVsFloorArgs) -> Result<String, UserError> {
-    let freqs = grid(args.freq_min, args.freq_max, args.points)?;
+    let freqs = args.grid.grid()?;
     let loaded = Loaded::new(&args.study)?;
     let op = with_speed(&loaded, "--nominal-hz", args.nominal_hz)?;
     let (study, flight) = loaded.study(&args.study, op)?;
@@ -298,10 +293,7 @@ pub fn blade_passage_cmd(args: &BladePassageArgs) -> Result<String, UserError> {
     let loaded = Loaded::new(&args.study)?;
     let modes = loaded.modes()?;
     let mut op = with_blade_passage(&loaded, args.blade_thrust_n, args.blades)?;
-    if let Some(f) = args.rotor_hz {
-        positive("--rotor-hz", f)?;
-        op.set_speed_hz(f);
-    }
+    set_speed(&mut op, "--rotor-hz", args.rotor_hz)?;
     let (study, flight) = loaded.study(&args.study, op)?;
     let all = loaded.at(blade_passage(&study, flight, &modes))?;
     if args.json {

@@ -50,6 +50,19 @@ mod tests {
     use super::*;
     use crate::dynamics::assembly::assemble;
 
+    /// Index in `sys.nodes` of the hub `component/node` of `rotor` of `op`.
+    fn hub_index(
+        sys: &SecondOrderSystem,
+        op: &crate::model::operation::OperationSpec,
+        rotor: usize,
+    ) -> usize {
+        let (c, n) = op.rotors[rotor].node.split_once('/').unwrap();
+        sys.nodes
+            .iter()
+            .position(|nd| nd.component == c && nd.node == n)
+            .unwrap()
+    }
+
     /// The paper vehicle's first flight condition: four rotors at one speed on four distinct hub
     /// nodes, so the loads are the four 1P lines themselves, each at its rotor's hub node, at the
     /// rotor speed (exact: the lines are passed through).
@@ -69,12 +82,7 @@ mod tests {
         assert!((f - one_p[0].freq_hz).abs() < 1e-12);
         assert_eq!(loads.len(), 4);
         for l in &one_p {
-            let (c, n) = op.rotors[l.rotor].node.split_once('/').unwrap();
-            let k = sys
-                .nodes
-                .iter()
-                .position(|nd| nd.component == c && nd.node == n)
-                .unwrap();
+            let k = hub_index(&sys, &op, l.rotor);
             let (_, got) = loads.iter().find(|(j, _)| *j == k).unwrap();
             assert_eq!(*got, l.load);
         }
@@ -99,12 +107,7 @@ mod tests {
             .collect();
         let want: [Complex64; 6] =
             std::array::from_fn(|i| on_first.iter().map(|l| l.load[i]).sum());
-        let (c, n) = op.rotors[0].node.split_once('/').unwrap();
-        let k = sys
-            .nodes
-            .iter()
-            .position(|nd| nd.component == c && nd.node == n)
-            .unwrap();
+        let k = hub_index(&sys, &op, 0);
         let (_, got) = loads.iter().find(|(j, _)| *j == k).unwrap();
         for i in 0..6 {
             assert!((got[i] - want[i]).norm() <= 1e-12 * (1.0 + want[i].norm()));

@@ -576,10 +576,7 @@ pub fn seats_ui(
             let current = at.clone().unwrap_or_else(|| "(not attached)".to_owned());
             if let Some(node) = node_pick_ui(ui, cx, &format!("{id}_node"), &current, &nodes) {
                 let p = position_of(positions, &node)
-                    .or(spec
-                        .component(name)
-                        .and_then(ComponentSpec::as_seat)
-                        .map(|s| s.floor_position_m))
+                    .or(spec.seat(name).map(|s| s.floor_position_m))
                     .unwrap_or([0.0; 3]);
                 match move_seat(spec, name, &node, p) {
                     Ok(moved) => candidate = Some((moved, format!("{id}_node"))),
@@ -593,19 +590,10 @@ pub fn seats_ui(
             if d.clicked()
                 && let Some(node) = at
             {
-                let p = spec
-                    .component(name)
-                    .and_then(ComponentSpec::as_seat)
-                    .map_or([0.0; 3], |s| s.floor_position_m);
+                let p = spec.seat(name).map_or([0.0; 3], |s| s.floor_position_m);
                 let new = unique_name(&format!("{name}_copy"), &taken);
                 candidate = Some((
-                    with_new_seat(
-                        spec,
-                        spec.component(name).and_then(ComponentSpec::as_seat),
-                        &new,
-                        node,
-                        p,
-                    ),
+                    with_new_seat(spec, spec.seat(name), &new, node, p),
                     "seats".into(),
                 ));
             }
@@ -629,9 +617,7 @@ pub fn seats_ui(
         if add.clicked() {
             let p = position_of(positions, new_seat_node).unwrap_or([0.0; 3]);
             let name = unique_name("seat", &taken);
-            let template = all
-                .first()
-                .and_then(|(s, _)| spec.component(s).and_then(ComponentSpec::as_seat));
+            let template = all.first().and_then(|(s, _)| spec.seat(s));
             candidate = Some((
                 with_new_seat(spec, template, &name, new_seat_node, p),
                 "seats".into(),

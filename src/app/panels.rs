@@ -133,10 +133,6 @@ fn seat_mut<'s>(spec: &'s mut VehicleSpec, name: &str) -> Option<&'s mut SeatSpe
     spec.component_mut(name)?.as_seat_mut()
 }
 
-fn seat_ref<'s>(spec: &'s VehicleSpec, name: &str) -> Option<&'s SeatSpec> {
-    spec.component(name)?.as_seat()
-}
-
 fn beam_mut<'s>(spec: &'s mut VehicleSpec, name: &str) -> Option<&'s mut BeamSpec> {
     spec.component_mut(name)?.as_beam_mut()
 }
@@ -153,7 +149,7 @@ pub fn seat_panel(
     baseline: &VehicleSpec,
     name: &str,
 ) {
-    let base = seat_ref(baseline, name).cloned();
+    let base = baseline.seat(name).cloned();
     let Some(seat) = seat_mut(spec, name) else {
         ui.label(format!("no seat component '{name}'"));
         return;

@@ -4,6 +4,7 @@
 use super::session::Results;
 use crate::analyses::desync::Desync;
 use crate::analyses::phases::PhaseSensitivity;
+use crate::analyses::report::OccupantSpectrum;
 use crate::iso2631::comfort::STANDARD_GRAVITY_M_S2;
 use crate::iso2631::evaluation::SpectralLine;
 use eframe::egui;
@@ -19,6 +20,22 @@ pub struct PlotData {
 }
 
 impl PlotData {
+    /// Columns `names` of rows `(x_k, series_0[k], series_1[k], …)`, one row per `x`.
+    pub fn from_series(names: &[&str], x: &[f64], series: &[&[f64]]) -> Self {
+        Self {
+            columns: names.iter().map(|n| (*n).to_owned()).collect(),
+            rows: x
+                .iter()
+                .enumerate()
+                .map(|(k, &xk)| {
+                    std::iter::once(xk)
+                        .chain(series.iter().map(|s| s[k]))
+                        .collect()
+                })
+                .collect(),
+        }
+    }
+
     /// CSV text.
     pub fn to_csv(&self) -> String {
         let mut out = self.columns.join(",");
@@ -198,15 +215,20 @@ fn mode_lines(plot_ui: &mut egui_plot::PlotUi<'_>, results: &Results, f_lo: f64,
     }
 }
 
+/// The spectra of the shown flight condition and occupant.
+fn shown_spectrum<'r>(results: &'r Results, sel: &Selection) -> Option<&'r OccupantSpectrum> {
+    results
+        .evaluation
+        .spectra
+        .get(sel.flight)
+        .and_then(|f| f.occupants.get(sel.occupant))
+}
+
 /// Fig. 7: weighted seat response per axis and the single-line a_v against the ISO bands, modes
 /// and engine lines marked.
 pub fn response(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotData {
     let ev = &results.evaluation;
-    let Some(s) = ev
-        .spectra
-        .get(sel.flight)
-        .and_then(|f| f.occupants.get(sel.occupant))
-    else {
+    let Some(s) = shown_spectrum(results, sel) else {
         ui.label("no spectrum for this selection");
         return PlotData::default();
     };
@@ -258,36 +280,24 @@ pub fn response(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotDa
         mode_lines(p, results, f_lo, f_hi);
         rotor_vlines(p, results, sel.flight);
     });
-    let mut data = PlotData {
-        columns: vec![
-            "freq_hz".into(),
-            "wd_ax_peak_m_s2".into(),
-            "wd_ay_peak_m_s2".into(),
-            "wk_az_peak_m_s2".into(),
-            "a_v_m_s2".into(),
+    let w = &s.seat_weighted_m_s2;
+    PlotData::from_series(
+        &[
+            "freq_hz",
+            "wd_ax_peak_m_s2",
+            "wd_ay_peak_m_s2",
+            "wk_az_peak_m_s2",
+            "a_v_m_s2",
         ],
-        rows: Vec::new(),
-    };
-    for (k, &fk) in f.iter().enumerate() {
-        data.rows.push(vec![
-            fk,
-            s.seat_weighted_m_s2[0][k],
-            s.seat_weighted_m_s2[1][k],
-            s.seat_weighted_m_s2[2][k],
-            s.a_v_m_s2[k],
-        ]);
-    }
-    data
+        f,
+        &[&w[0], &w[1], &w[2], &s.a_v_m_s2],
+    )
 }
 
 /// Fig. 8: seat pad vs floor at the seat attachment (weighted, per axis).
 pub fn seat_vs_floor(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotData {
     let ev = &results.evaluation;
-    let Some(s) = ev
-        .spectra
-        .get(sel.flight)
-        .and_then(|f| f.occupants.get(sel.occupant))
-    else {
+    let Some(s) = shown_spectrum(results, sel) else {
         return PlotData::default();
     };
     let f = &ev.frequencies_hz;
@@ -311,36 +321,24 @@ pub fn seat_vs_floor(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> P
         }
         mode_lines(p, results, f[0], f[f.len() - 1]);
     });
-    let mut data = PlotData {
-        columns: vec![
-            "freq_hz".into(),
-            "seat_wd_ax_m_s2".into(),
-            "seat_wk_az_m_s2".into(),
-            "floor_wd_ax_m_s2".into(),
-            "floor_wk_az_m_s2".into(),
+    let (seat, floor) = (&s.seat_weighted_m_s2, &s.floor_weighted_m_s2);
+    PlotData::from_series(
+        &[
+            "freq_hz",
+            "seat_wd_ax_m_s2",
+            "seat_wk_az_m_s2",
+            "floor_wd_ax_m_s2",
+            "floor_wk_az_m_s2",
         ],
-        rows: Vec::new(),
-    };
-    for (k, &fk) in f.iter().enumerate() {
-        data.rows.push(vec![
-            fk,
-            s.seat_weighted_m_s2[0][k],
-            s.seat_weighted_m_s2[2][k],
-            s.floor_weighted_m_s2[0][k],
-            s.floor_weighted_m_s2[2][k],
-        ]);
-    }
-    data
+        f,
+        &[&seat[0], &seat[2], &floor[0], &floor[2]],
+    )
 }
 
 /// Fig. 9: weighted vs unweighted seat response.
 pub fn weighted_vs_unweighted(ui: &mut egui::Ui, results: &Results, sel: &Selection) -> PlotData {
     let ev = &results.evaluation;
-    let Some(s) = ev
-        .spectra
-        .get(sel.flight)
-        .and_then(|f| f.occupants.get(sel.occupant))
-    else {
+    let Some(s) = shown_spectrum(results, sel) else {
         return PlotData::default();
     };
     let f = &ev.frequencies_hz;
@@ -363,26 +361,12 @@ pub fn weighted_vs_unweighted(ui: &mut egui::Ui, results: &Results, sel: &Select
             );
         }
     });
-    let mut data = PlotData {
-        columns: vec![
-            "freq_hz".into(),
-            "ax_m_s2".into(),
-            "az_m_s2".into(),
-            "wd_ax_m_s2".into(),
-            "wk_az_m_s2".into(),
-        ],
-        rows: Vec::new(),
-    };
-    for (k, &fk) in f.iter().enumerate() {
-        data.rows.push(vec![
-            fk,
-            s.seat_accel_m_s2[0][k],
-            s.seat_accel_m_s2[2][k],
-            s.seat_weighted_m_s2[0][k],
-            s.seat_weighted_m_s2[2][k],
-        ]);
-    }
-    data
+    let (a, w) = (&s.seat_accel_m_s2, &s.seat_weighted_m_s2);
+    PlotData::from_series(
+        &["freq_hz", "ax_m_s2", "az_m_s2", "wd_ax_m_s2", "wk_az_m_s2"],
+        f,
+        &[&a[0], &a[2], &w[0], &w[2]],
+    )
 }
 
 /// Fig. 10 (and the speed sweep): a_v(f) with every engine at f, in g, for each flight condition,

@@ -180,6 +180,11 @@ impl VehicleSpec {
             .map(|c| &mut c.model)
     }
 
+    /// The seat model of the component named `name`, if it is a seat.
+    pub fn seat(&self, name: &str) -> Option<&SeatSpec> {
+        self.component(name)?.as_seat()
+    }
+
     /// Engine hub nodes `"<component>/<node>"`: the inputs named `<component>/<node>/fx`, in
     /// declaration order.
     pub fn engine_hub_nodes(&self) -> Vec<String> {

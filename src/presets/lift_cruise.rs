@@ -12,7 +12,7 @@
 
 use super::PresetError;
 use super::parts::{
-    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, Tube, Vehicle, airframe_beam,
+    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, TAIL_CONE, Tube, Vehicle, airframe_beam,
     alternating_spin, edgewise_settings, rotor, rotors_at, sig4, wing_half,
 };
 use crate::model::ComponentSpec;
@@ -90,12 +90,7 @@ fn fuselage() -> ComponentSpec {
             wall_m: 0.003,
             nonstructural_kg_m: 35.0,
         },
-        cone: BoxSection {
-            width_m: 0.8,
-            height_m: 0.9,
-            wall_m: 0.0025,
-            nonstructural_kg_m: 12.0,
-        },
+        cone: TAIL_CONE,
         tail_item: ("tail_surfaces", 30.0, [0.0, 0.0, 0.5], [1.0, 3.0, 1.0]),
     }
     .component()

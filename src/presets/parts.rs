@@ -307,6 +307,15 @@ pub fn airframe_beam(
     ))
 }
 
+/// The tail cone of the fixed-wing air taxis' fuselages: 0.8 × 0.9 m, 2.5 mm wall, 12 kg/m
+/// non-structural.
+pub const TAIL_CONE: BoxSection = BoxSection {
+    width_m: 0.8,
+    height_m: 0.9,
+    wall_m: 0.0025,
+    nonstructural_kg_m: 12.0,
+};
+
 /// A fixed-wing air taxi's fuselage: a box-beam cabin over the first four segments and a tail
 /// cone over the last, along x at height `z_m` through the stations `nose`, `cockpit`, `cabin`,
 /// `wing`, `aft`, `tail` (x positions `stations_x_m`); avionics 20 kg at the nose, landing gear

@@ -12,7 +12,7 @@
 
 use super::PresetError;
 use super::parts::{
-    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, Vehicle, airframe_beam,
+    BoxSection, Fuselage, G_M_S2, RotorDesign, RotorPlace, TAIL_CONE, Vehicle, airframe_beam,
     edgewise_settings, rotors_at, sig4, wing_half,
 };
 use crate::model::ComponentSpec;
@@ -77,12 +77,7 @@ fn fuselage() -> ComponentSpec {
             wall_m: 0.003,
             nonstructural_kg_m: 35.0,
         },
-        cone: BoxSection {
-            width_m: 0.8,
-            height_m: 0.9,
-            wall_m: 0.0025,
-            nonstructural_kg_m: 12.0,
-        },
+        cone: TAIL_CONE,
         tail_item: ("fin", 20.0, [0.0, 0.0, 0.6], [1.0, 0.1, 1.2]),
     }
     .component()

@@ -15,7 +15,7 @@
 //! `m GᵀG + [0 0; 0 J]` with `G = [I, −[d]×]` (its CG moves as `u + θ × d`).
 
 use faer::Mat;
-use nalgebra::{Matrix3, SMatrix, Vector3};
+use nalgebra::{Matrix3, Vector3};
 
 use super::fe::{FeModel, FeNode};
 use crate::model::components::BeamSpec;
@@ -54,9 +54,6 @@ fn check_pos(v: f64, field: String) -> Result<(), BeamError> {
     }
     Ok(())
 }
-
-/// A 12 × 12 element matrix (two nodes × six DOFs).
-type Mat12 = SMatrix<f64, 12, 12>;
 
 /// Local `12 × 12` stiffness and consistent mass of a uniform element of length `l`.
 pub(crate) fn element_local(
@@ -236,20 +233,28 @@ fn add_elements(
         let seg = e / ne;
         let (l, lam) = element_frame(&nodes[e].1, &nodes[e + 1].1, &flap, seg)?;
         let (kl, ml) = element_local(&spec.sections[seg], l);
-        let mut t = Mat12::zeros();
-        for blk in 0..4 {
-            t.fixed_view_mut::<3, 3>(3 * blk, 3 * blk).copy_from(&lam);
-        }
         for (local, dst) in [(kl, &mut *kf), (ml, &mut *mf)] {
-            let global = t.transpose() * Mat12::from_fn(|i, j| local[i][j]) * t;
-            for i in 0..12 {
-                for j in 0..12 {
-                    dst[(6 * e + i, 6 * e + j)] += global[(i, j)];
+            add_rotated(&local, &lam, dst, 6 * e);
+        }
+    }
+    Ok(())
+}
+
+/// Adds `Tᵀ A T` of a local 12 × 12 element matrix `a` to `dst` at `offset`, with
+/// `T = diag(Λ, Λ, Λ, Λ)`: block by block, `(Tᵀ A T)_pq = Λᵀ A_pq Λ` for the four 3 × 3 blocks
+/// `p, q` of each node's translations and rotations.
+fn add_rotated(a: &[[f64; 12]; 12], lam: &Matrix3<f64>, dst: &mut Mat<f64>, offset: usize) {
+    for p in 0..4 {
+        for q in 0..4 {
+            let block = Matrix3::from_fn(|i, j| a[3 * p + i][3 * q + j]);
+            let global = lam.transpose() * (block * lam);
+            for i in 0..3 {
+                for j in 0..3 {
+                    dst[(offset + 3 * p + i, offset + 3 * q + j)] += global[(i, j)];
                 }
             }
         }
     }
-    Ok(())
 }
 
 /// The full-size mass matrix of point mass `p` at its node: `Gᵀ m G` with `G = [I, −[d]×]` for
@@ -279,18 +284,25 @@ fn point_mass_matrix(
             format!("no node '{}'", pm.node),
         ));
     };
-    // G = [I, −[d]×]: the CG motion u + θ × d of the offset mass.
-    let mut g = SMatrix::<f64, 3, 6>::zeros();
-    g.fixed_view_mut::<3, 3>(0, 0).fill_with_identity();
-    g.fixed_view_mut::<3, 3>(0, 3)
-        .copy_from(&-Vector3::from(pm.offset_m).cross_matrix());
-    let mut block = g.transpose() * g * pm.mass_kg;
-    let rotary = block.fixed_view::<3, 3>(3, 3) + matrix3(&pm.inertia_kg_m2);
-    block.fixed_view_mut::<3, 3>(3, 3).copy_from(&rotary);
+    // G = [I, −[d]×] (the CG motion u + θ × d of the offset mass), so that
+    // m GᵀG = [m I, m G_r; m G_rᵀ, (m G_r)ᵀ G_r] with G_r = −[d]×.
+    let g_r = -Vector3::from(pm.offset_m).cross_matrix();
+    let m = pm.mass_kg;
+    let blocks = [
+        [Matrix3::identity() * m, g_r * m],
+        [
+            (g_r * m).transpose(),
+            (g_r * m).transpose() * g_r + matrix3(&pm.inertia_kg_m2),
+        ],
+    ];
     let mut mp = Mat::<f64>::zeros(nfull, nfull);
-    for i in 0..6 {
-        for j in 0..6 {
-            mp[(6 * ni + i, 6 * ni + j)] += block[(i, j)];
+    for (p, row) in blocks.iter().enumerate() {
+        for (q, block) in row.iter().enumerate() {
+            for i in 0..3 {
+                for j in 0..3 {
+                    mp[(6 * ni + 3 * p + i, 6 * ni + 3 * q + j)] += block[(i, j)];
+                }
+            }
         }
     }
     Ok(mp)

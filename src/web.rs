@@ -10,17 +10,31 @@ thread_local! {
     static STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
     /// The state last written to `<pre id="app-state">` (frame counter zeroed).
     static DOM_STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
-    static OPENED: RefCell<Vec<(String, String)>> = const { RefCell::new(Vec::new()) };
+    static OPENED: RefCell<Vec<(String, Result<Vec<u8>, String>)>> = const { RefCell::new(Vec::new()) };
+    /// The app's egui context, to wake it when a file arrives.
+    static CONTEXT: RefCell<Option<eframe::egui::Context>> = const { RefCell::new(None) };
 }
 
-/// Called by the page (index.html) with the text of a file chosen in `#open-file`.
+/// Called by the page (index.html) with the bytes of each file chosen in `#open-file`.
 #[wasm_bindgen]
-pub fn open_file_text(name: String, text: String) {
-    OPENED.with(|o| o.borrow_mut().push((name, text)));
+pub fn open_file_bytes(name: String, bytes: Vec<u8>) {
+    queue_opened_file(name, Ok(bytes));
 }
 
-/// Files handed over by [`open_file_text`] since the last call.
-pub(crate) fn take_opened_files() -> Vec<(String, String)> {
+/// Queues a file read by the page or the drop handler (or why it could not be read) for the
+/// app, and wakes the app: egui paints only on input, and a file that arrives between events
+/// would otherwise wait in the queue until the user next moves the mouse.
+pub(crate) fn queue_opened_file(name: String, read: Result<Vec<u8>, String>) {
+    OPENED.with(|o| o.borrow_mut().push((name, read)));
+    CONTEXT.with(|c| {
+        if let Some(ctx) = c.borrow().as_ref() {
+            ctx.request_repaint();
+        }
+    });
+}
+
+/// Files handed over by [`queue_opened_file`] since the last call.
+pub(crate) fn take_opened_files() -> Vec<(String, Result<Vec<u8>, String>)> {
     OPENED.with(|o| std::mem::take(&mut *o.borrow_mut()))
 }
 
@@ -141,7 +155,10 @@ pub fn start() {
             .start(
                 canvas,
                 web_options,
-                Box::new(|cc| Ok(Box::new(crate::app::UamComfortApp::new(cc)))),
+                Box::new(|cc| {
+                    CONTEXT.with(|c| *c.borrow_mut() = Some(cc.egui_ctx.clone()));
+                    Ok(Box::new(crate::app::UamComfortApp::new(cc)))
+                }),
             )
             .await;
         if let Err(e) = result {

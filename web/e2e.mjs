@@ -7,9 +7,16 @@
 // weighting tab gives ISO 2631-1 Table 3 values; the wgpu view draws and animates; reload
 // restores the autosave; a share link reproduces the state in a fresh page; a broken link is
 // reported; a seat and a rotor added through the UI and saved with Save give the CLI's report of
-// the saved file (web/e2e/configuration.mjs); the bad-input corpus is refused without losing an
-// edit, a dropped CSV is rated on the Measured tab, Export PNG gives the plot (web/e2e/files.mjs). Clicks use the widget rectangles the app publishes. Screenshots and the measured
-// timings (load, edit recompute, .wasm size) go to web/artifacts/.
+// the saved file (web/e2e/configuration.mjs); the bad-input corpus opened file after file is
+// refused without losing an edit, a dropped CSV is rated on the Measured tab, Export PNG gives the
+// plot (web/e2e/files.mjs); a targets file dropped, calibrated, accepted and undone in the
+// Calibrate panel gives the CLI's `calibrate --json` (web/e2e/calibrate.mjs); a NASTRAN
+// .f06 + .pch + .dat dropped together, mapped in the import dialog and applied gives the CLI's
+// `import nastran` + `report --json` (web/e2e/import.mjs); the lift+cruise preset's Transient
+// tab rates its lift rotors stopping as the CLI's `simulate --schedule --json` does
+// (web/e2e/transient.mjs). Clicks use the widget rectangles the app publishes. Screenshots and
+// the measured timings (load, edit recompute, the file, calibration and transient checks, total,
+// .wasm size) go to web/artifacts/timings.json.
 //
 // Usage: node web/e2e.mjs [--dist DIR] [--backend webgpu|webgl]   (prints "N passed, N failed")
 import { chromium } from 'playwright-core';
@@ -18,10 +25,14 @@ import fs from 'node:fs';
 import path from 'node:path';
 import zlib from 'node:zlib';
 import { fileURLToPath } from 'node:url';
-import { execFileSync } from 'node:child_process';
+import { execFile, execFileSync } from 'node:child_process';
+import { promisify } from 'node:util';
 import { checkModeView } from './e2e/mode_view.mjs';
 import { checkConfigurationEdit } from './e2e/configuration.mjs';
 import { checkFiles } from './e2e/files.mjs';
+import { checkTransient } from './e2e/transient.mjs';
+import { checkCalibrate } from './e2e/calibrate.mjs';
+import { checkImport } from './e2e/import.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const args = process.argv.slice(2);
@@ -204,6 +215,12 @@ function cliJson(args) {
   return JSON.parse(out);
 }
 
+// The same without blocking the page checks (a long CLI run overlaps them).
+async function cliJsonAsync(args) {
+  const { stdout } = await promisify(execFile)(freshCli(), args, { cwd: path.join(here, '..'), encoding: 'utf8', maxBuffer: 256 << 20 });
+  return JSON.parse(stdout);
+}
+
 // The native CLI's report of a scenario (the reference the browser must match to 1e-9).
 const cliReport = (file) => cliJson(['report', path.resolve(here, '..', file), '--json']);
 
@@ -276,8 +293,13 @@ function cssRect(st, key, box, dpr) {
   return { x: box.x + r.x * s, y: box.y + r.y * s, w: r.w * s, h: r.h * s };
 }
 
-async function runBackend(base, name, reference) {
+// The second backend opens every CORPUS_STRIDE-th file of the bad-input corpus (the refusals
+// are the core's, identical on both; the page's file path is what is exercised).
+const CORPUS_STRIDE = 4;
+
+async function runBackend(base, name, reference, first) {
   const cfg = BACKENDS[name];
+  const tBackend = Date.now();
   // playwright's launch() gives every browser a fresh temporary profile (--user-data-dir); each
   // newContext() has its own storage, so autosave does not leak between the "fresh page" checks.
   const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', headless: true,
@@ -417,19 +439,30 @@ async function runBackend(base, name, reference) {
     check(`[${name}] no console errors (configuration edit)`, cfgPage.errors.length === 0, cfgPage.errors.join(' | '));
     await cfgPage.context.close();
 
-    // Files: the bad-input corpus refused without losing an edit, a CSV dropped and rated on the
-    // Measured tab, Export PNG (fresh page).
-    // Opt-in (UAM_E2E_FILES=1) until it passes: opening the second corpus file through the
-    // hidden <input id="open-file"> leaves the status at the first file's refusal (docs/build.md).
-    if (process.env.UAM_E2E_FILES) {
-      const filePage = await openApp(browser, url, cfg);
-      await checkFiles(filePage.page, { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff,
-        decodePng, colouredPixels, artifacts });
-      check(`[${name}] no console errors (files)`, filePage.errors.length === 0, filePage.errors.join(' | '));
-      await filePage.context.close();
-    } else {
-      console.log(`skip [${name}] files (bad-input corpus, CSV drop, PNG export): set UAM_E2E_FILES=1`);
-    }
+    // Files: the bad-input corpus refused without losing an edit, a dropped CSV rated on the
+    // Measured tab, Export PNG (fresh page). The whole corpus on the first backend, every
+    // CORPUS_STRIDE-th file on the others (UAM_E2E_FULL_CORPUS=1: all on every backend).
+    let t = Date.now();
+    const filePage = await openApp(browser, url, cfg);
+    timings.files = await checkFiles(filePage.page, { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff,
+      decodePng, colouredPixels, artifacts, corpusStride: first || process.env.UAM_E2E_FULL_CORPUS ? 1 : CORPUS_STRIDE });
+    check(`[${name}] no console errors (files)`, filePage.errors.length === 0, filePage.errors.join(' | '));
+    await filePage.context.close();
+    timings.files.total_ms = Date.now() - t;
+
+    // Calibrate panel, then the import dialog, on one fresh page of the paper's UAM (each
+    // check ends with Undo back to the paper's model).
+    t = Date.now();
+    const workPage = await openApp(browser, url, cfg);
+    const env = { name, check, readState, waitState, clickWidget, cliJson, cliJsonAsync, cliReportOf: cliReport,
+      maxRelDiff, diffNote, artifacts, paper: reference.paper };
+    timings.calibrate = await checkCalibrate(workPage.page, env);
+    timings.calibrate.total_ms = Date.now() - t;
+    t = Date.now();
+    await checkImport(workPage.page, env);
+    timings.import_ms = Date.now() - t;
+    check(`[${name}] no console errors (calibrate, import)`, workPage.errors.length === 0, workPage.errors.join(' | '));
+    await workPage.context.close();
 
     // The generated vehicles open in the app (`?preset=`), every occupant rated as the CLI rates
     // it, and draw (screenshots for the docs).
@@ -446,15 +479,23 @@ async function runBackend(base, name, reference) {
         `${occupants} occupants, ${diffNote(dv)}`);
       await v.page.waitForTimeout(300);
       await v.page.screenshot({ path: path.join(artifacts, `e2e-${name}-${preset.replace('.json', '')}.png`) });
+      if (preset === 'lift-cruise.json') {
+        const t1 = Date.now();
+        timings.transient = await checkTransient(v.page, { name, check, readState, waitState, clickWidget, cliJsonAsync,
+          maxRelDiff, diffNote, artifacts });
+        timings.transient.total_ms = Date.now() - t1;
+      }
       check(`[${name}] no console errors (preset ${preset})`, v.errors.length === 0, v.errors.join(' | '));
       await v.context.close();
     }
   } finally {
     await browser.close();
   }
+  timings.backend_total_ms = Date.now() - tBackend;
   return timings;
 }
 
+const tStart = Date.now();
 if (!fs.existsSync(path.join(dist, 'index.html'))) { console.error(`no ${dist}/index.html: run trunk build first`); process.exit(2); }
 const server = await serve(dist);
 const base = `http://127.0.0.1:${server.address().port}`;
@@ -466,8 +507,9 @@ const reference = {
 };
 const allTimings = [];
 try {
-  for (const name of only ? [only] : Object.keys(BACKENDS)) {
-    try { allTimings.push(await runBackend(base, name, reference)); } catch (e) { check(`[${name}] run`, false, String(e && e.stack || e)); }
+  const names = only ? [only] : Object.keys(BACKENDS);
+  for (const name of names) {
+    try { allTimings.push(await runBackend(base, name, reference, name === names[0])); } catch (e) { check(`[${name}] run`, false, String(e && e.stack || e)); }
   }
 } finally { server.close(); }
 const wasm = fs.readdirSync(dist).filter((f) => f.endsWith('.wasm')).map((f) => {
@@ -477,7 +519,9 @@ for (const w of wasm) {
   check(`.wasm ${w.file} within the size budget`, w.gzip_bytes <= BUDGET.wasm_gzip_bytes,
     `${w.raw_bytes} B raw, ${w.gzip_bytes} B gzip -9, budget ${BUDGET.wasm_gzip_bytes} B`);
 }
-fs.writeFileSync(path.join(artifacts, 'timings.json'), JSON.stringify({ backends: allTimings, wasm, budgets: BUDGET }, null, 2));
+const totalMs = Date.now() - tStart;
+fs.writeFileSync(path.join(artifacts, 'timings.json'), JSON.stringify({ total_ms: totalMs, backends: allTimings, wasm, budgets: BUDGET }, null, 2));
+console.log(`e2e total ${(totalMs / 1000).toFixed(1)} s`);
 console.log(`timings: ${JSON.stringify({ backends: allTimings, wasm })}`);
 console.log(`${passed} passed, ${failed} failed`);
 process.exit(failed ? 1 : 0);

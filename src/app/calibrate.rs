@@ -454,10 +454,9 @@ impl Calibrate {
         ui.separator();
         let can_run = !self.is_running() && !self.rows.is_empty() && !self.free.is_empty();
         ui.horizontal(|ui| {
-            if ui
-                .add_enabled(can_run, egui::Button::new("Run calibration"))
-                .clicked()
-            {
+            let run = ui.add_enabled(can_run, egui::Button::new("Run calibration"));
+            super::hook::mark_widget(ui.ctx(), "calibrate_run", run.rect);
+            if run.clicked() {
                 self.start(spec, ui.ctx());
             }
             if self.is_running() {
@@ -476,6 +475,12 @@ impl Calibrate {
             }
         }
         self.outcome_ui(ui, spec);
+        let state = super::hook::calibrate_state(
+            self.is_running(),
+            self.message.as_ref().map(|(_, m)| m.as_str()),
+            self.outcome.as_ref().map(|o| &o.result),
+        );
+        super::hook::publish_panel(ui.ctx(), "calibrate", state);
     }
 
     fn targets_ui(&mut self, ui: &mut egui::Ui) {
@@ -605,10 +610,9 @@ impl Calibrate {
         }
         let mut done = false;
         ui.horizontal(|ui| {
-            if ui
-                .add_enabled(current, egui::Button::new("Accept"))
-                .clicked()
-            {
+            let accept = ui.add_enabled(current, egui::Button::new("Accept"));
+            super::hook::mark_widget(ui.ctx(), "calibrate_accept", accept.rect);
+            if accept.clicked() {
                 *spec = o.spec.clone();
                 done = true;
             }

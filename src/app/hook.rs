@@ -4,9 +4,15 @@
 //! `app_state_json()` (trunk exposes it as `window.wasmBindings.app_state_json()`) and as the text
 //! of the hidden element `<pre id="app-state">`. Natively, tests read [`AppStateReport`] directly.
 
+use eframe::egui;
 use serde::Serialize;
+use serde_json::Value;
 use std::collections::BTreeMap;
 use std::rc::Rc;
+
+use crate::analyses::calibration::CalibrationResult;
+use crate::analyses::schedule::ScheduleSpec;
+use crate::analyses::transient::SeatTransient;
 
 /// The comfort report as JSON text, serialised once per recompute and shared (reference-counted)
 /// by every frame's state: the Modes tab repaints continuously, and rebuilding and serialising
@@ -122,6 +128,108 @@ pub struct AppStateReport {
     /// The 3-D mode viewer's state (selected mode, phase, MSAA, fallbacks).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mode_viewer: Option<crate::app::view::ModeViewReport>,
+    /// What the panels published with [`publish_panel`] ("transient", "calibrate", "import"),
+    /// filled by [`with_marks`].
+    #[serde(skip_serializing_if = "BTreeMap::is_empty")]
+    pub panels: BTreeMap<String, Value>,
+}
+
+/// Widget rectangles marked by panels during the frame being built, and the last state each
+/// panel published; kept in egui's temporary memory (per context, so tests do not share it).
+#[derive(Clone, Default)]
+struct Marks {
+    widgets: Vec<(String, egui::Rect)>,
+    panels: BTreeMap<String, Value>,
+}
+
+fn marks_id() -> egui::Id {
+    egui::Id::unique("uam_comfort_hook_marks")
+}
+
+/// Publishes `rect` as widget `name` for this frame (a panel that has no access to the app's
+/// widget list: the Transient tab, the Calibrate panel, the import dialog).
+pub fn mark_widget(ctx: &egui::Context, name: impl Into<String>, rect: egui::Rect) {
+    let name = name.into();
+    ctx.data_mut(|d| {
+        d.get_temp_mut_or_default::<Marks>(marks_id())
+            .widgets
+            .push((name, rect))
+    });
+}
+
+/// Publishes `value` as panel `panel`'s state; it stays until the panel publishes again.
+pub fn publish_panel(ctx: &egui::Context, panel: &str, value: Value) {
+    ctx.data_mut(|d| {
+        d.get_temp_mut_or_default::<Marks>(marks_id())
+            .panels
+            .insert(panel.to_owned(), value)
+    });
+}
+
+/// `report` with the widgets marked this frame (taken: the next frame marks its own) and the
+/// panels' states.
+pub fn with_marks(mut report: AppStateReport, ctx: &egui::Context) -> AppStateReport {
+    let marks = ctx.data_mut(|d| {
+        let m = d.get_temp_mut_or_default::<Marks>(marks_id());
+        Marks {
+            widgets: std::mem::take(&mut m.widgets),
+            panels: m.panels.clone(),
+        }
+    });
+    report.widgets.extend(
+        marks
+            .widgets
+            .into_iter()
+            .map(|(n, r)| (n, WidgetRect::from(r))),
+    );
+    report.panels = marks.panels;
+    report
+}
+
+/// The Transient tab's run: the schedule simulated and the rating in the field names of
+/// `uam-comfort simulate --json` (`rating.axes.x|y|z.{a_w, mtvv, vdv, crest_factor}`, `a_v`,
+/// `msdv_z`, `flags`), or the reason it could not be rated.
+pub fn transient_state(run: &SeatTransient, schedule: &ScheduleSpec) -> Value {
+    let rating = run.rating.as_ref().map(|r| {
+        let axes: serde_json::Map<String, Value> = r
+            .axes
+            .iter()
+            .map(|a| {
+                let m = &a.metrics;
+                let v = serde_json::json!({"weighting": a.weighting.name(), "k": a.k,
+                    "a_w": m.a_w, "mtvv": m.mtvv, "vdv": m.vdv, "crest_factor": m.crest_factor});
+                (a.axis.name().to_string(), v)
+            })
+            .collect();
+        let flags: Vec<String> = r.flags.iter().map(ToString::to_string).collect();
+        serde_json::json!({"sample_rate_hz": r.sample_rate_hz, "duration_s": r.duration_s,
+            "axes": axes, "a_v": r.a_v_m_s2, "msdv_z": r.msdv_z_m_s1_5, "flags": flags})
+    });
+    serde_json::json!({
+        "schedule": schedule,
+        "occupant": run.occupant,
+        "sample_rate_hz": run.sample_rate_hz,
+        "modes_above_nyquist": run.modes_above_nyquist,
+        "rating": rating.as_ref().ok(),
+        "rating_error": rating.as_ref().err(),
+    })
+}
+
+/// The Calibrate panel: whether a run is in progress, the last message, and the finished
+/// result as `uam-comfort calibrate --json` prints it (without the updated scenario, which
+/// the report shows once accepted).
+pub fn calibrate_state(
+    running: bool,
+    message: Option<&str>,
+    result: Option<&CalibrationResult>,
+) -> Value {
+    let result = result.and_then(|r| serde_json::to_value(r).ok()).map(|mut v| {
+        if let Some(o) = v.as_object_mut() {
+            o.remove("scenario");
+        }
+        v
+    });
+    serde_json::json!({"running": running, "message": message, "result": result})
 }
 
 /// Publishes the report (web: the export and the hidden element; native: nothing).

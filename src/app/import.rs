@@ -391,7 +391,7 @@ fn target_ui(ui: &mut egui::Ui, d: &mut ImportDialog, modal: &[(String, Vec<Stri
 
 fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
     ui.label("file grid of each attachment node (empty: not imported):");
-    egui::ScrollArea::vertical()
+    let list = egui::ScrollArea::vertical()
         .id_salt("import_nodes")
         .max_height(150.0)
         .min_scrolled_height(150.0)
@@ -400,8 +400,13 @@ fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
                 for n in names {
                     let l = ui.label(n).id;
                     let text = d.node_grids.entry(n.clone()).or_default();
-                    ui.add(egui::TextEdit::singleline(text).desired_width(80.0))
+                    let field = ui
+                        .add(egui::TextEdit::singleline(text).desired_width(80.0))
                         .labelled_by(l);
+                    if ui.clip_rect().contains_rect(field.rect) {
+                        // Only when in view: a scrolled-away field cannot be clicked.
+                        super::hook::mark_widget(ui.ctx(), format!("import_node_{n}"), field.rect);
+                    }
                     let t = text.trim();
                     if !t.is_empty() {
                         match t.parse::<u64>() {
@@ -419,10 +424,25 @@ fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
                 }
             });
         });
+    super::hook::mark_widget(ui.ctx(), "import_nodes", list.inner_rect);
 }
 
 /// The import window (shown while files are being imported).
 pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
+    let d = &app.import;
+    let inventory = d.inventory.as_ref().map(|i| i.as_ref().map(|x| (x.grids, x.modes.len())));
+    super::hook::publish_panel(
+        ctx,
+        "import",
+        serde_json::json!({
+            "open": d.open,
+            "files": d.files.iter().map(|(n, _)| n).collect::<Vec<_>>(),
+            "read_errors": d.read_errors.iter().map(|(_, e)| e).collect::<Vec<_>>(),
+            "grids": inventory.and_then(|i| i.ok()).map(|(g, _)| g),
+            "modes": inventory.and_then(|i| i.ok()).map(|(_, m)| m),
+            "error": d.error,
+        }),
+    );
     if !app.import.open {
         return;
     }
@@ -447,7 +467,9 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
             };
             // The buttons and the refusal above the (scrolling) node list: always in view.
             ui.horizontal(|ui| {
-                apply_now = ui.button("Apply import").clicked();
+                let apply_button = ui.button("Apply import");
+                super::hook::mark_widget(ui.ctx(), "import_apply", apply_button.rect);
+                apply_now = apply_button.clicked();
                 if ui.button("Cancel").clicked() {
                     d.open = false;
                 }

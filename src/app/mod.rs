@@ -335,10 +335,6 @@ impl UamComfortApp {
             self.status = format!("{name}: not a text file (your work is kept)");
             return;
         };
-        if let Some(reason) = text.strip_prefix('\u{0}') {
-            self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
-            return;
-        }
         if import::is_import_file(name) {
             self.import.add_file(name, text);
         } else if calibrate::is_targets(text) {
@@ -356,8 +352,8 @@ impl UamComfortApp {
             let name = f.path().file_name().map_or("dropped file".to_owned(), |n| {
                 n.to_string_lossy().into_owned()
             });
-            // Native: read now. Web: the browser reads asynchronously; the text arrives through
-            // the same queue as the file picker's.
+            // Native: read now. Web: the browser reads asynchronously; the bytes (or why they
+            // could not be read) arrive through the same queue as the file picker's.
             #[cfg(not(target_arch = "wasm32"))]
             match f.bytes() {
                 Ok(bytes) => self.open_file(&name, &bytes),
@@ -367,19 +363,16 @@ impl UamComfortApp {
             {
                 let ctx = ctx.clone();
                 wasm_bindgen_futures::spawn_local(async move {
-                    match f.bytes_async().await {
-                        Ok(bytes) => crate::web::open_file_text(
-                            name,
-                            String::from_utf8_lossy(&bytes).into_owned(),
-                        ),
-                        Err(e) => crate::web::open_file_text(name, format!("\u{0}{e}")),
-                    }
+                    crate::web::queue_opened_file(name, f.bytes_async().await);
                     ctx.request_repaint();
                 });
             }
         }
-        for (name, text) in platform::take_opened_files() {
-            self.open_file(&name, text.as_bytes());
+        for (name, read) in platform::take_opened_files() {
+            match read {
+                Ok(bytes) => self.open_file(&name, &bytes),
+                Err(e) => self.status = format!("{name}: cannot be read: {e} (your work is kept)"),
+            }
         }
     }
 
@@ -451,6 +444,7 @@ impl UamComfortApp {
             selected_mode: self.selected_mode,
             measured_a_v_m_s2: self.measured.as_ref().map(|m| m.rating.a_v_m_s2),
             mode_viewer: Some(self.mode_viewer.report()),
+            panels: BTreeMap::new(),
         }
     }
 
@@ -634,9 +628,13 @@ impl UamComfortApp {
                     .show(ui, |ui| {
                         panels::structure_panel(ui, &mut cx, &mut spec, &baseline)
                     });
-                egui::CollapsingHeader::new("Calibrate")
+                let calibrate_header = egui::CollapsingHeader::new("Calibrate")
                     .default_open(false)
                     .show(ui, |ui| self.calibrate.ui(ui, &mut spec));
+                cx.rects.push((
+                    "header_calibrate".to_owned(),
+                    calibrate_header.header_response.rect,
+                ));
             });
         }
         self.widget_rects.extend(rects);
@@ -1254,6 +1252,6 @@ impl eframe::App for UamComfortApp {
             ctx.request_repaint();
         }
         self.frame_count += 1;
-        hook::publish(&self.report(ctx.pixels_per_point()));
+        hook::publish(&hook::with_marks(self.report(ctx.pixels_per_point()), &ctx));
     }
 }

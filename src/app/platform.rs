@@ -148,8 +148,9 @@ pub fn request_open_file() -> Result<(), String> {
     }
 }
 
-/// Files chosen in the picker since the last call: (name, text).
-pub fn take_opened_files() -> Vec<(String, String)> {
+/// Files chosen in the picker or dropped (web) since the last call: (name, bytes or why they
+/// could not be read).
+pub fn take_opened_files() -> Vec<(String, Result<Vec<u8>, String>)> {
     #[cfg(target_arch = "wasm32")]
     {
         crate::web::take_opened_files()

@@ -80,11 +80,22 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
                     ui.selectable_value(&mut state.event, i, e.label());
                 }
             });
-        if ui.button("Run").clicked()
+        let run = ui.button("Run");
+        super::hook::mark_widget(ui.ctx(), "transient_run", run.rect);
+        if run.clicked()
             && let Some(r) = results
         {
             let event = PresetEvent::ALL[state.event.min(2)];
-            state.result = Some(Arc::new(compute(r, event)));
+            let computed = compute(r, event);
+            let published = match &computed {
+                Ok(c) => super::hook::transient_state(
+                    &c.run,
+                    &event.schedule(&r.spec.operation_or_default()),
+                ),
+                Err(e) => serde_json::json!({ "error": e }),
+            };
+            super::hook::publish_panel(ui.ctx(), "transient", published);
+            state.result = Some(Arc::new(computed));
         }
     });
     ui.label("Exact first-order-hold simulation of the scenario as it was when Run was pressed; the CLI runs any schedule or load record (`uam-comfort simulate`).");

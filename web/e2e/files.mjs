@@ -4,9 +4,11 @@
 //   await checkFiles(page, { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff,
 //     decodePng, colouredPixels, artifacts });
 //
-// 1. The bad-input corpus (tests/fixtures/bad/*.json, the CLI's own refusal corpus) opened through
-//    the page's file input after an edit: each is refused with the validator's message (its
-//    `.expected` sidecar), and the edited model survives (same origin, the same report exactly).
+// 1. The bad-input corpus (tests/fixtures/bad/*.json, the CLI's own refusal corpus) opened one
+//    after another through the page's file input after an edit: each is refused with the
+//    validator's message (its `.expected` sidecar), and the edited model survives (same origin,
+//    the same report exactly). `corpusStride` n > 1 opens every n-th file only (the second
+//    backend: the refusals are the core's, the same on both; what differs is the page).
 // 2. A CSV record dropped on the canvas (a DataTransfer drop, as a file manager sends it): the
 //    Measured tab opens and rates it; its a_v equals the native CLI's `rate-signal --json` of the
 //    same file to 1e-9 relative (the same code on two platforms), and the ISO 2631-1 value of a
@@ -18,6 +20,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
+import { dropFiles } from './ui.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const corpus = path.join(here, '..', '..', 'tests', 'fixtures', 'bad');
@@ -32,17 +35,7 @@ function sineCsv() {
   return lines.join('\n') + '\n';
 }
 
-// Drops a file on the canvas the way a browser delivers a drag from the desktop.
-async function dropFile(page, fileName, text) {
-  await page.evaluate(({ fileName, text }) => {
-    const dt = new DataTransfer();
-    dt.items.add(new File([text], fileName, { type: 'text/csv' }));
-    const canvas = document.getElementById('the_canvas_id');
-    for (const type of ['dragenter', 'dragover', 'drop']) {
-      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
-    }
-  }, { fileName, text });
-}
+const dropFile = (page, name, text) => dropFiles(page, [{ name, text, type: 'text/csv' }]);
 
 // Opens a file through the page's hidden <input id="open-file"> (what "Open…" clicks).
 async function openFile(page, file) {
@@ -59,8 +52,11 @@ export async function checkFiles(page, ctx) {
   st = await waitState(page, (s) => s.recomputes > before && !!s.report);
   const edited = st.report, origin = st.origin;
 
-  const files = fs.readdirSync(corpus).filter((f) => f.endsWith('.json')).sort();
+  const all = fs.readdirSync(corpus).filter((f) => f.endsWith('.json')).sort();
+  const stride = ctx.corpusStride || 1;
+  const files = all.filter((_, i) => i % stride === 0);
   const failures = [];
+  const t0 = Date.now();
   for (const f of files) {
     const expected = fs.readFileSync(path.join(corpus, f.replace(/\.json$/, '.expected')), 'utf8').split('\n')[0];
     await openFile(page, path.join(corpus, f));
@@ -71,8 +67,10 @@ export async function checkFiles(page, ctx) {
     }
     st = s;
   }
-  check(`[${name}] bad-input corpus (${files.length} scenarios) opened after an edit: each refused with its message, the edit kept`,
-    files.length >= 25 && failures.length === 0, failures.length ? failures.join('\n       ') : `${files.length} refused`);
+  const corpusMs = Date.now() - t0;
+  check(`[${name}] bad-input corpus (${files.length} of ${all.length} scenarios) opened one after another after an edit: each refused with its message, the edit kept`,
+    files.length >= Math.min(25, Math.floor(all.length / stride)) && failures.length === 0,
+    failures.length ? failures.join('\n       ') : `${files.length} refused in ${corpusMs} ms`);
 
   // A CSV record dropped on the page.
   const csvPath = path.join(artifacts, `e2e-${name}-sine.csv`);
@@ -111,4 +109,5 @@ export async function checkFiles(page, ctx) {
   check(`[${name}] Export PNG: the plot area as a PNG (size within 2 px, curves drawn)`,
     Math.abs(png.width - want.w) <= 2 && Math.abs(png.height - want.h) <= 2 && gp.n >= 0.0005 * gp.total,
     `${download.suggestedFilename()} ${png.width}×${png.height} px (plot ${want.w.toFixed(0)}×${want.h.toFixed(0)}), ${gp.n} coloured px`);
+  return { corpus_files: files.length, corpus_ms: corpusMs };
 }

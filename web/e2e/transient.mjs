@@ -1,0 +1,72 @@
+// The Transient tab in the browser, called by web/e2e.mjs once per backend on a fresh page of
+// the lift+cruise preset (`?preset=lift-cruise.json`):
+//
+//   await checkTransient(page, { name, check, readState, waitState, clickWidget, cliJsonAsync,
+//     maxRelDiff, diffNote, artifacts });
+//
+// "Run" with the tab's default event (the lift rotors stop over 10 s in the transition flight)
+// simulates the scenario in the page; the app publishes the schedule it ran and the ISO 2631-1
+// rating it shows (`panels.transient`). The schedule is written out in the CLI's format and
+// `uam-comfort simulate lift-cruise.json --schedule FILE --json` (the native CLI, same code)
+// must give the same a_w, MTVV, VDV, crest factor per axis, a_v and MSDV.
+//
+// Tolerance 1e-6 relative (differences below 1e-12 m/s² count as equal): the same code on two
+// platforms, but the lift+cruise beams are ill-conditioned (κ ≈ 1e10, the validator warns), so
+// wasm and native round-off (different SIMD summation orders in faer) are amplified to
+// ε·κ ≈ 1e-6 in the modes and the state space (the same bound the preset reports are held to,
+// 1e-5 there); the matrix exponential and the 13 000-step recursion add no more than that
+// (measured: see the check's detail line).
+import fs from 'node:fs';
+import path from 'node:path';
+
+// The rating fields both sides print (the CLI's `rating` has more: labels, health guidance).
+function ratingSubset(r) {
+  if (!r) return r;
+  const axes = Object.fromEntries(Object.entries(r.axes).map(([k, a]) =>
+    [k, { a_w: a.a_w, mtvv: a.mtvv, vdv: a.vdv, crest_factor: a.crest_factor }]));
+  return { sample_rate_hz: r.sample_rate_hz, duration_s: r.duration_s, axes, a_v: r.a_v, msdv_z: r.msdv_z, flags: r.flags };
+}
+
+// CLI results by schedule text: both backends run the same event, the CLI runs it once.
+const cliRuns = new Map();
+
+export async function checkTransient(page, env) {
+  const { name, check, readState, waitState, clickWidget, cliJsonAsync, maxRelDiff, diffNote, artifacts } = env;
+  let st = await readState(page);
+  await clickWidget(page, st, 'tab_transient');
+  st = await waitState(page, (s) => s.tab === 'transient' && !!s.widgets.transient_run);
+  await page.waitForTimeout(300);
+  st = await readState(page);
+  const t0 = Date.now();
+  await clickWidget(page, st, 'transient_run');
+  st = await waitState(page, (s) => !!(s.panels && s.panels.transient), 300_000);
+  const browserMs = Date.now() - t0;
+  const tr = st.panels.transient;
+  const lift = (tr.schedule && tr.schedule.rotors) || [];
+  const stops = lift.length > 0 && lift.every((r) => r.speed_hz.length === 3 && r.speed_hz[2][1] === 0
+    && r.speed_hz[0][1] > 0 && r.speed_hz[2][0] - r.speed_hz[1][0] === 10);
+  check(`[${name}] Transient tab on lift+cruise: the lift rotors stop over 10 s in the transition, rated in the page`,
+    !tr.error && stops && tr.schedule.flight === 'transition' && !!tr.rating,
+    `${lift.length} rotors (${lift.map((r) => r.select).join(', ')}), flight ${tr.schedule && tr.schedule.flight}, `
+    + `${tr.sample_rate_hz} Hz, ${browserMs} ms in the page; ${tr.error || tr.rating_error || ''}`);
+  await page.mouse.move(2, 2);
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: path.join(artifacts, `e2e-${name}-transient.png`) });
+  if (!tr.rating) return { browser_ms: browserMs };
+
+  const scheduleText = JSON.stringify(tr.schedule, null, 1);
+  const file = path.join(artifacts, 'e2e-lift-cruise-rotors-stop.json');
+  if (!cliRuns.has(scheduleText)) {
+    fs.writeFileSync(file, scheduleText);
+    const c0 = Date.now();
+    cliRuns.set(scheduleText, cliJsonAsync(['simulate', 'assets/scenarios/lift-cruise.json', '--schedule', file,
+      '--output', 'pilot/seat_pad/uz', '--json']).then((v) => ({ v, ms: Date.now() - c0 })));
+  }
+  const { v: cli, ms: cliMs } = await cliRuns.get(scheduleText);
+  const want = ratingSubset(cli.rating), got = ratingSubset(tr.rating);
+  const d = maxRelDiff(got, want, new Set(), '$', 1e-12);
+  const z = got.axes.z || {};
+  check(`[${name}] Transient MTVV and VDV in the browser = CLI 'simulate --schedule --json' (1e-6 relative)`, d <= 1e-6,
+    `z: MTVV ${z.mtvv} m/s², VDV ${z.vdv} m/s^1.75; a_v ${got.a_v} m/s²; CLI ${cliMs} ms (debug build, run once); ${diffNote(d)}`);
+  return { browser_ms: browserMs, cli_ms: cliMs, max_rel_diff: d };
+}

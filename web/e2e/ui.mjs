@@ -1,0 +1,52 @@
+// Helpers shared by the browser checks: waiting for a published widget to settle, scrolling it
+// into view, dropping files on the canvas.
+//
+//   import { settled, reveal, dropFiles } from './ui.mjs';
+
+// The state once widget `key` is published and has not moved for 300 ms (a collapsing section
+// animates open: a rectangle read during the animation is stale by the time of the click). The
+// pointer is moved over the status line each time so that egui draws frames (an idle app does not
+// repaint, and a layout that settles one frame later would otherwise never be published).
+export async function settled(page, key, { readState, waitState, canvasBox }, ms = 10_000) {
+  let st = await waitState(page, (s) => s.widgets && s.widgets[key], ms);
+  for (let i = 0; i < 40; i++) {
+    await page.mouse.move(canvasBox.x + canvasBox.width - 4 - (i % 2) * 3, canvasBox.y + canvasBox.height - 4);
+    await page.waitForTimeout(300);
+    const next = await readState(page);
+    if (next.frame < st.frame + 2) continue; // not yet two new frames: compare later
+    const a = st.widgets[key], b = next.widgets && next.widgets[key];
+    st = next;
+    if (a && b && a.x === b.x && a.y === b.y && a.w === b.w && a.h === b.h) break;
+  }
+  return st;
+}
+
+// Scrolls the panel under `key` until the widget lies inside the canvas, and returns the state.
+export async function reveal(page, key, ctx) {
+  const { canvasBox } = ctx;
+  let st = await settled(page, key, ctx);
+  for (let i = 0; i < 12; i++) {
+    const w = st.widgets[key];
+    if (!w) break;
+    const s = st.pixels_per_point / (await page.evaluate(() => window.devicePixelRatio));
+    const top = w.y * s, bottom = (w.y + w.h) * s;
+    if (top > 40 && bottom < canvasBox.height - 40) return st;
+    await page.mouse.move(canvasBox.x + (w.x + w.w / 2) * s, canvasBox.y + Math.min(Math.max(top, 60), canvasBox.height - 60));
+    await page.mouse.wheel(0, bottom > canvasBox.height - 40 ? 300 : -300);
+    st = await settled(page, key, ctx);
+  }
+  return st;
+}
+
+// Drops files ([{name, text, type}]) on the canvas together, the way a browser delivers a drag
+// from the desktop (one DataTransfer: the app reads files dropped together together).
+export async function dropFiles(page, files) {
+  await page.evaluate((files) => {
+    const dt = new DataTransfer();
+    for (const f of files) dt.items.add(new File([f.text], f.name, { type: f.type || 'text/plain' }));
+    const canvas = document.getElementById('the_canvas_id');
+    for (const type of ['dragenter', 'dragover', 'drop']) {
+      canvas.dispatchEvent(new DragEvent(type, { dataTransfer: dt, bubbles: true, cancelable: true }));
+    }
+  }, files);
+}

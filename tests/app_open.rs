@@ -46,7 +46,9 @@ fn harness() -> Harness<'static, UamComfortApp> {
 }
 
 fn drop_path(h: &mut Harness<'static, UamComfortApp>, path: PathBuf) {
-    h.input_mut().dropped_files.push(Arc::new(DroppedPath(path)));
+    h.input_mut()
+        .dropped_files
+        .push(Arc::new(DroppedPath(path)));
     h.run_steps(2);
 }
 
@@ -79,7 +81,11 @@ fn a_dropped_scenario_opens_with_the_cores_verdict() {
     let path = repo("assets/scenarios/paper-uam-cushion-replace.json");
     drop_path(&mut h, path.clone());
     assert_eq!(h.state().session.origin, "paper-uam-cushion-replace.json");
-    assert!(h.state().status.starts_with("opened"), "{}", h.state().status);
+    assert!(
+        h.state().status.starts_with("opened"),
+        "{}",
+        h.state().status
+    );
     let spec: uam_comfort::model::VehicleSpec =
         serde_json::from_str(&std::fs::read_to_string(&path).unwrap()).unwrap();
     let sys = assemble(&spec).expect("assembles").system;
@@ -138,13 +144,7 @@ fn a_dropped_csv_is_rated_on_the_measured_tab() {
     let path = dir.join("sine.csv");
     std::fs::write(&path, csv).unwrap();
     drop_path(&mut h, path);
-    let a_v = h
-        .state()
-        .measured
-        .as_ref()
-        .expect("rated")
-        .rating
-        .a_v_m_s2;
+    let a_v = h.state().measured.as_ref().expect("rated").rating.a_v_m_s2;
     assert_eq!(h.state().tab.name(), "measured");
     let iso = 0.967 * 0.5 / std::f64::consts::SQRT_2;
     assert!((a_v - iso).abs() <= 0.01 * iso, "a_v {a_v} vs {iso}");

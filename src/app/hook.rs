@@ -223,12 +223,14 @@ pub fn calibrate_state(
     message: Option<&str>,
     result: Option<&CalibrationResult>,
 ) -> Value {
-    let result = result.and_then(|r| serde_json::to_value(r).ok()).map(|mut v| {
-        if let Some(o) = v.as_object_mut() {
-            o.remove("scenario");
-        }
-        v
-    });
+    let result = result
+        .and_then(|r| serde_json::to_value(r).ok())
+        .map(|mut v| {
+            if let Some(o) = v.as_object_mut() {
+                o.remove("scenario");
+            }
+            v
+        });
     serde_json::json!({"running": running, "message": message, "result": result})
 }
 

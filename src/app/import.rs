@@ -430,7 +430,10 @@ fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
 /// The import window (shown while files are being imported).
 pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
     let d = &app.import;
-    let inventory = d.inventory.as_ref().map(|i| i.as_ref().map(|x| (x.grids, x.modes.len())));
+    let inventory = d
+        .inventory
+        .as_ref()
+        .map(|i| i.as_ref().map(|x| (x.grids, x.modes.len())));
     super::hook::publish_panel(
         ctx,
         "import",

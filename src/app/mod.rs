@@ -331,18 +331,27 @@ impl UamComfortApp {
     }
 
     fn open_file(&mut self, name: &str, bytes: &[u8]) {
+        let is_csv = name.to_ascii_lowercase().ends_with(".csv");
+        if !is_csv && !import::is_import_file(name) {
+            // A scenario or a targets file: read by the CLI's scenario reader (size cap, NUL
+            // bytes, UTF-8, byte-order mark), so both refuse the same bytes with the same words.
+            match crate::model::budget::read_scenario_text(bytes, Some(bytes.len() as u64)) {
+                Ok(text) if calibrate::is_targets(&text) => {
+                    self.status = self.calibrate.load(name, &text);
+                }
+                Ok(text) => self.open_scenario(name, &text),
+                Err(e) => self.status = format!("not opened (your work is kept): {name}: {e}"),
+            }
+            return;
+        }
         let Ok(text) = std::str::from_utf8(bytes) else {
             self.status = format!("{name}: not a text file (your work is kept)");
             return;
         };
         if import::is_import_file(name) {
             self.import.add_file(name, text);
-        } else if calibrate::is_targets(text) {
-            self.status = self.calibrate.load(name, text);
-        } else if name.to_ascii_lowercase().ends_with(".csv") {
-            self.open_csv(name, text);
         } else {
-            self.open_scenario(name, text);
+            self.open_csv(name, text);
         }
     }
 

@@ -332,26 +332,33 @@ impl UamComfortApp {
     }
 
     fn open_file(&mut self, name: &str, bytes: &[u8]) {
+        let is_csv = name.to_ascii_lowercase().ends_with(".csv");
+        let to_transient = self.tab == Tab::Transient && transient::accepts(name);
+        let to_calibrate = self.calibrate.takes_uff() && calibrate::is_uff(name);
+        if !is_csv && !import::is_import_file(name) && !to_transient && !to_calibrate {
+            // A scenario or a targets file: read by the CLI's scenario reader (size cap, NUL
+            // bytes, UTF-8, byte-order mark), so both refuse the same bytes with the same words.
+            match crate::model::budget::read_scenario_text(bytes, Some(bytes.len() as u64)) {
+                Ok(text) if calibrate::is_targets(&text) => {
+                    self.status = self.calibrate.load(name, &text);
+                }
+                Ok(text) => self.open_scenario(name, &text),
+                Err(e) => self.status = format!("not opened (your work is kept): {name}: {e}"),
+            }
+            return;
+        }
         let Ok(text) = std::str::from_utf8(bytes) else {
             self.status = format!("{name}: not a text file (your work is kept)");
             return;
         };
-        if let Some(reason) = text.strip_prefix('\u{0}') {
-            self.status = format!("{name}: cannot be read: {reason} (your work is kept)");
-            return;
-        }
-        if self.tab == Tab::Transient && transient::accepts(name) {
+        if to_transient {
             self.status = transient::queue_file(name, text);
-        } else if self.calibrate.takes_uff() && calibrate::is_uff(name) {
+        } else if to_calibrate {
             self.status = self.calibrate.load_uff(name, text);
         } else if import::is_import_file(name) || self.import.takes_csv(name, text) {
             self.import.add_file(name, text);
-        } else if calibrate::is_targets(text) {
-            self.status = self.calibrate.load(name, text);
-        } else if name.to_ascii_lowercase().ends_with(".csv") {
-            self.open_csv(name, text);
         } else {
-            self.open_scenario(name, text);
+            self.open_csv(name, text);
         }
     }
 
@@ -361,8 +368,8 @@ impl UamComfortApp {
             let name = f.path().file_name().map_or("dropped file".to_owned(), |n| {
                 n.to_string_lossy().into_owned()
             });
-            // Native: read now. Web: the browser reads asynchronously; the text arrives through
-            // the same queue as the file picker's.
+            // Native: read now. Web: the browser reads asynchronously; the bytes (or why they
+            // could not be read) arrive through the same queue as the file picker's.
             #[cfg(not(target_arch = "wasm32"))]
             match f.bytes() {
                 Ok(bytes) => self.open_file(&name, &bytes),
@@ -372,19 +379,16 @@ impl UamComfortApp {
             {
                 let ctx = ctx.clone();
                 wasm_bindgen_futures::spawn_local(async move {
-                    match f.bytes_async().await {
-                        Ok(bytes) => crate::web::open_file_text(
-                            name,
-                            String::from_utf8_lossy(&bytes).into_owned(),
-                        ),
-                        Err(e) => crate::web::open_file_text(name, format!("\u{0}{e}")),
-                    }
+                    crate::web::queue_opened_file(name, f.bytes_async().await);
                     ctx.request_repaint();
                 });
             }
         }
-        for (name, text) in platform::take_opened_files() {
-            self.open_file(&name, text.as_bytes());
+        for (name, read) in platform::take_opened_files() {
+            match read {
+                Ok(bytes) => self.open_file(&name, &bytes),
+                Err(e) => self.status = format!("{name}: cannot be read: {e} (your work is kept)"),
+            }
         }
     }
 
@@ -456,6 +460,7 @@ impl UamComfortApp {
             selected_mode: self.selected_mode,
             measured_a_v_m_s2: self.measured.as_ref().map(|m| m.rating.a_v_m_s2),
             mode_viewer: Some(self.mode_viewer.report()),
+            panels: BTreeMap::new(),
         }
     }
 
@@ -632,9 +637,13 @@ impl UamComfortApp {
                     egui::CollapsingHeader::new("Wings & airframe")
                         .default_open(false)
                         .show(ui, |ui| panels::structure_panel(ui, cx, spec, &baseline));
-                    egui::CollapsingHeader::new("Calibrate")
+                    let calibrate_header = egui::CollapsingHeader::new("Calibrate")
                         .default_open(false)
                         .show(ui, |ui| calibrate.ui(ui, spec));
+                    cx.rects.push((
+                        "header_calibrate".to_owned(),
+                        calibrate_header.header_response.rect,
+                    ));
                 });
             },
         );
@@ -1274,6 +1283,6 @@ impl eframe::App for UamComfortApp {
             ctx.request_repaint();
         }
         self.frame_count += 1;
-        hook::publish(&self.report(ctx.pixels_per_point()));
+        hook::publish(&hook::with_marks(self.report(ctx.pixels_per_point()), &ctx));
     }
 }

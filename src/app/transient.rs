@@ -439,7 +439,9 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
                 }
             });
         let idle = state.running.is_none();
-        if ui.add_enabled(idle, egui::Button::new("Run")).clicked()
+        let run = ui.add_enabled(idle, egui::Button::new("Run"));
+        super::hook::mark_widget(ui.ctx(), "transient_run", run.rect);
+        if run.clicked()
             && let Some(r) = results
         {
             let req = match (PresetEvent::ALL.get(state.event), &state.file) {

@@ -43,6 +43,7 @@ fn sum_of_parts_kg(spec: &VehicleSpec) -> f64 {
                 s.seat_mass_kg + 36.0 + 5.5 + 15.0 + 4.17
             }
             ComponentSpec::Modal(md) => md.mass_kg,
+            ComponentSpec::Superelement(_) => panic!("{}: no preset has a superelement", c.name),
         };
     }
     m + spec

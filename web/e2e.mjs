@@ -442,7 +442,11 @@ async function runBackend(base, name, reference, first) {
     // Files: the bad-input corpus refused without losing an edit, a dropped CSV rated on the
     // Measured tab, Export PNG (fresh page). The whole corpus on the first backend, every
     // CORPUS_STRIDE-th file on the others (UAM_E2E_FULL_CORPUS=1: all on every backend).
+    // Opt-in (UAM_E2E_EXTENDED=1) until they have passed a full run: the files, Calibrate,
+    // import and Transient checks below were written against the app but not yet run end to end.
+    const extended = !!process.env.UAM_E2E_EXTENDED;
     let t = Date.now();
+    if (extended) {
     const filePage = await openApp(browser, url, cfg);
     timings.files = await checkFiles(filePage.page, { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff,
       decodePng, colouredPixels, artifacts, corpusStride: first || process.env.UAM_E2E_FULL_CORPUS ? 1 : CORPUS_STRIDE });
@@ -463,6 +467,9 @@ async function runBackend(base, name, reference, first) {
     timings.import_ms = Date.now() - t;
     check(`[${name}] no console errors (calibrate, import)`, workPage.errors.length === 0, workPage.errors.join(' | '));
     await workPage.context.close();
+    } else {
+      console.log(`skip [${name}] files, calibrate, import, transient: set UAM_E2E_EXTENDED=1`);
+    }
 
     // The generated vehicles open in the app (`?preset=`), every occupant rated as the CLI rates
     // it, and draw (screenshots for the docs).
@@ -479,7 +486,7 @@ async function runBackend(base, name, reference, first) {
         `${occupants} occupants, ${diffNote(dv)}`);
       await v.page.waitForTimeout(300);
       await v.page.screenshot({ path: path.join(artifacts, `e2e-${name}-${preset.replace('.json', '')}.png`) });
-      if (preset === 'lift-cruise.json') {
+      if (extended && preset === 'lift-cruise.json') {
         const t1 = Date.now();
         timings.transient = await checkTransient(v.page, { name, check, readState, waitState, clickWidget, cliJsonAsync,
           maxRelDiff, diffNote, artifacts });

@@ -22,7 +22,6 @@ use super::response::{
 };
 use super::seat_response::{CoupledMode, seat_comfort_factors};
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::adaptive_grid::AdaptiveGrid;
 use crate::dynamics::frf::log_grid;
 use crate::iso2631::comfort::{IsoComfort, PaperLevel, STANDARD_GRAVITY_M_S2};
 use crate::iso2631::evaluation::{AxisFactors, SpectralLine, vector_sum, weighted_rms};
@@ -177,27 +176,6 @@ pub fn evaluate(
     evaluate_with(spec, &response, modes, &op, true)
 }
 
-/// Points per half-power half-bandwidth at every resonance of the spectra
-/// ([`AdaptiveGrid`]): each peak is sampled to within 0.77 % of its modal term's maximum.
-pub const SPECTRA_POINTS_PER_HALF_WIDTH: usize = 4;
-
-/// The frequencies of the spectra: the analysis's log grid (`points` from `freq_min_hz` to
-/// `freq_max_hz`), refined around every lightly damped pole the log grid would not resolve
-/// ([`AdaptiveGrid`]) when the response is modal; the log grid alone on the Hessenberg path.
-pub fn spectra_grid(op: &OperationSpec, response: &RotorResponse) -> Result<Vec<f64>, AnalysesError> {
-    let a = &op.analysis;
-    Ok(match response.poles() {
-        Some(poles) => AdaptiveGrid {
-            f_min_hz: a.freq_min_hz,
-            f_max_hz: a.freq_max_hz,
-            base_points: a.points,
-            points_per_half_width: SPECTRA_POINTS_PER_HALF_WIDTH,
-        }
-        .frequencies_hz(&poles)?,
-        None => log_grid(a.freq_min_hz, a.freq_max_hz, a.points)?,
-    })
-}
-
 /// The report (and with `with_spectra` the spectra) of `op` from a response model already
 /// factorised for it; its occupants are the ones rated.
 pub fn evaluate_with(
@@ -209,7 +187,11 @@ pub fn evaluate_with(
 ) -> Result<Evaluation, AnalysesError> {
     let contact = op.analysis.contact;
     let grid = if with_spectra {
-        spectra_grid(op, response)?
+        log_grid(
+            op.analysis.freq_min_hz,
+            op.analysis.freq_max_hz,
+            op.analysis.points,
+        )?
     } else {
         Vec::new()
     };

@@ -292,7 +292,13 @@ impl UamComfortApp {
                 self.selected_mode = 0;
                 self.status = format!("opened {origin}");
             }
-            Err(e) => self.status = format!("not opened (your work is kept): {e}"),
+            // Echoed names are escaped as the CLI escapes them (control and bidi characters).
+            Err(e) => {
+                self.status = format!(
+                    "not opened (your work is kept): {}",
+                    crate::model::message::sanitize(&e.to_string())
+                )
+            }
         }
     }
 
@@ -343,7 +349,12 @@ impl UamComfortApp {
                     self.status = self.calibrate.load(name, &text);
                 }
                 Ok(text) => self.open_scenario(name, &text),
-                Err(e) => self.status = format!("not opened (your work is kept): {name}: {e}"),
+                Err(e) => {
+                    self.status = format!(
+                        "not opened (your work is kept): {}",
+                        crate::model::message::sanitize(&format!("{name}: {e}"))
+                    )
+                }
             }
             return;
         }

@@ -179,7 +179,12 @@ mod tests {
         let adaptive = g.frequencies_hz(&[pole(f_n, zeta)]).unwrap();
         let log = log_grid(0.5, 80.0, adaptive.len()).unwrap();
         let peak = |f: &[f64]| f.iter().map(|&x| sdof(f_n, zeta, x)).fold(0.0, f64::max);
-        assert!(peak(&log) < 0.5 * peak(&adaptive), "{} {}", peak(&log), peak(&adaptive));
+        assert!(
+            peak(&log) < 0.5 * peak(&adaptive),
+            "{} {}",
+            peak(&log),
+            peak(&adaptive)
+        );
     }
 
     #[test]
@@ -196,7 +201,9 @@ mod tests {
         ];
         assert_eq!(g.frequencies_hz(&none).unwrap(), base);
         // an undamped pole: a cluster, never the singular frequency itself
-        let f = g.frequencies_hz(&[Complex64::new(0.0, TWO_PI * 10.0)]).unwrap();
+        let f = g
+            .frequencies_hz(&[Complex64::new(0.0, TWO_PI * 10.0)])
+            .unwrap();
         assert!(f.len() > base.len());
         assert!(f.iter().all(|&x| (x - 10.0).abs() > 1e-5 * 10.0));
         // conjugates give the same grid
@@ -211,7 +218,12 @@ mod tests {
     fn grid_is_ascending_within_range_and_refuses_zero_density() {
         let g = grid(10);
         let f = g
-            .frequencies_hz(&[pole(0.5, 0.1), pole(80.0, 0.02), pole(10.0, 0.02), pole(10.1, 0.02)])
+            .frequencies_hz(&[
+                pole(0.5, 0.1),
+                pole(80.0, 0.02),
+                pole(10.0, 0.02),
+                pole(10.1, 0.02),
+            ])
             .unwrap();
         assert_eq!(f.first().copied(), Some(0.5));
         assert_eq!(f.last().copied(), Some(80.0));

@@ -194,7 +194,8 @@ pub fn beam_rigid_mass(fe: &FeModel, p: Vec3) -> Mat<f64> {
 /// The main mass that completes the secondary masses to the targets exactly:
 /// `(mass kg, offset from the hub station m, own inertia kg m²)`.
 pub fn main_mass() -> Result<(f64, Vec3, Mat3), PresetError> {
-    let fe0 = build_beam(&stick_with(1.0, None, ELEMENTS_PER_SEGMENT)).map_err(PresetError::beam)?;
+    let fe0 =
+        build_beam(&stick_with(1.0, None, ELEMENTS_PER_SEGMENT)).map_err(PresetError::beam)?;
     let r0 = beam_rigid_mass(&fe0, CG_M);
     let (m0, c0, _) = mass_properties(&r0, CG_M);
     let mm = MASS_KG - m0;
@@ -288,7 +289,10 @@ pub fn stick_model(first_bending_hz: f64) -> Result<StickModel, PresetError> {
 }
 
 /// [`stick_model`] at the discretisation and mode count of `r`.
-pub fn stick_model_refined(first_bending_hz: f64, r: Refinement) -> Result<StickModel, PresetError> {
+pub fn stick_model_refined(
+    first_bending_hz: f64,
+    r: Refinement,
+) -> Result<StickModel, PresetError> {
     if !(first_bending_hz.is_finite() && first_bending_hz > 0.0) {
         return Err(PresetError::Tuning(format!(
             "first bending frequency must be > 0, got {first_bending_hz}"
@@ -312,7 +316,9 @@ pub fn stick_model_refined(first_bending_hz: f64, r: Refinement) -> Result<Stick
             r.n_elastic
         )));
     }
-    let kinds = (6..6 + r.n_elastic).map(|k| classify(&fe, &phi, k)).collect();
+    let kinds = (6..6 + r.n_elastic)
+        .map(|k| classify(&fe, &phi, k))
+        .collect();
     Ok(StickModel {
         beam,
         stiffness_scale: s,

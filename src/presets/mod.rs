@@ -10,8 +10,8 @@
 
 pub mod bo105;
 pub mod calibrated;
-pub mod lift_cruise;
 pub mod large;
+pub mod lift_cruise;
 pub mod multicopter;
 pub mod parts;
 pub mod tiltrotor;

@@ -510,14 +510,12 @@ fn wtmass_is_applied_to_the_weight_generator_only() {
                 .sum();
             let sign = dot.signum();
             for (n, u) in &ma.shape {
-                for k in 0..6 {
-                    let d = (u[k] - sign * mb.shape[n][k]).abs();
+                for (k, (&a, &b)) in u.iter().zip(&mb.shape[n]).enumerate() {
+                    let d = (a - sign * b).abs();
                     assert!(
                         d < 1e-5 * big,
-                        "{label}: {} Hz mode at {n}[{k}]: {} vs {}",
-                        ma.freq_hz,
-                        u[k],
-                        mb.shape[n][k]
+                        "{label}: {} Hz mode at {n}[{k}]: {a} vs {b}",
+                        ma.freq_hz
                     );
                 }
             }

@@ -168,7 +168,9 @@ enum WebJob {
 /// Multiply-adds per frame of a run stepped on the UI thread (≈ 10–20 ms in WebAssembly).
 const FRAME_BUDGET: usize = 20_000_000;
 
-/// A job ready to step, or a result at once (a PSD needs no time stepping).
+/// A job ready to step, or a result at once (a PSD needs no time stepping). One lives per run,
+/// so the size difference of the variants does not matter.
+#[allow(clippy::large_enum_variant)]
 enum Prepared {
     Job(String, Box<SeatTransientJob>),
     Done(Computed),
@@ -177,6 +179,7 @@ enum Prepared {
 /// Index of the loaded file among the sources.
 const FILE_SOURCE: usize = PresetEvent::ALL.len();
 
+#[allow(clippy::large_enum_variant)]
 enum Computed {
     /// A time history.
     Transient(TransientRun),
@@ -267,6 +270,7 @@ fn chunk(job: &SeatTransientJob) -> usize {
 }
 
 /// Advances `job` by one chunk: `Ok(job)` to go on, `Err(result)` at the end.
+#[allow(clippy::result_large_err)]
 fn step(
     label: &str,
     mut job: Box<SeatTransientJob>,
@@ -414,7 +418,7 @@ fn source_label(state: &TransientState, i: usize) -> String {
 
 /// Takes up the files routed to the tab (the last one wins) and selects it.
 fn take_pending(state: &mut TransientState) {
-    if let Some((name, text)) = PENDING.with(|p| p.borrow_mut().drain(..).last()) {
+    if let Some((name, text)) = PENDING.with(|p| p.borrow_mut().drain(..).next_back()) {
         let kind = FileKind::of(&name, &text);
         state.file = Some(Arc::new(LoadedFile { name, text, kind }));
         state.event = FILE_SOURCE;

@@ -187,6 +187,7 @@ pub fn build_superelement(spec: &SuperelementSpec) -> Result<ReducedComponent, S
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used, clippy::expect_used)]
 mod tests {
     use super::*;
     use crate::model::components::ModalNodeSpec;

@@ -799,6 +799,66 @@ pub fn check_matrix(
     Ok(())
 }
 
+/// The matrices of one file: a MatrixMarket file (it starts with its banner) or an OP4 ASCII
+/// file (possibly several matrices).
+pub fn read_matrix_file(file: &str, text: &str) -> Result<Vec<NamedMatrix>, MatrixFileError> {
+    if text.trim_start().starts_with("%%MatrixMarket") {
+        return Ok(vec![read_matrix_market(file, text)?]);
+    }
+    read_op4(file, text)
+}
+
+/// The matrix of `all` (read from `file`) that is the stiffness (`letter` `'K'`) or the mass
+/// (`'M'`): the only one, else the only one whose name starts with the letter.
+pub fn pick_matrix(
+    file: &str,
+    mut all: Vec<NamedMatrix>,
+    letter: char,
+) -> Result<NamedMatrix, MatrixFileError> {
+    if all.len() == 1 {
+        return Ok(all.remove(0));
+    }
+    let names: Vec<String> = all.iter().map(|m| m.name.clone()).collect();
+    let mut hits: Vec<NamedMatrix> = all
+        .into_iter()
+        .filter(|m| m.name.to_ascii_uppercase().starts_with(letter))
+        .collect();
+    if hits.len() == 1 {
+        return Ok(hits.remove(0));
+    }
+    Err(MatrixFileError {
+        file: file.to_owned(),
+        line: 0,
+        field: "matrix name".to_owned(),
+        reason: format!(
+            "holds {} matrices ({}); exactly one name must start with {letter}",
+            names.len(),
+            names.join(", ")
+        ),
+    })
+}
+
+/// Whether a matrix is a stiffness (`'K'`) or a mass (`'M'`) by its name: an OP4 matrix name
+/// or a MatrixMarket file stem, split at non-alphanumerics, with a word starting `k` or
+/// `stiff` (K) or `m` (M), e.g. `KAA`, `beam_k`, `stiffness`, `MAA`, `wing_mass`. `None` when
+/// neither or both.
+pub fn matrix_role(name: &str) -> Option<char> {
+    let words: Vec<String> = name
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .map(str::to_ascii_lowercase)
+        .collect();
+    let k = words
+        .iter()
+        .any(|w| w.starts_with('k') || w.starts_with("stiff"));
+    let m = words.iter().any(|w| w.starts_with('m'));
+    match (k, m) {
+        (true, false) => Some('K'),
+        (false, true) => Some('M'),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 #[allow(clippy::unwrap_used)]
 mod tests {
@@ -921,65 +981,5 @@ mod tests {
         );
         let e = check_matrix("k.mtx", "K", &k, &d[..2], "map.csv").unwrap_err();
         assert!(e.reason.contains("DOF map"), "{e}");
-    }
-}
-
-/// The matrices of one file: a MatrixMarket file (it starts with its banner) or an OP4 ASCII
-/// file (possibly several matrices).
-pub fn read_matrix_file(file: &str, text: &str) -> Result<Vec<NamedMatrix>, MatrixFileError> {
-    if text.trim_start().starts_with("%%MatrixMarket") {
-        return Ok(vec![read_matrix_market(file, text)?]);
-    }
-    read_op4(file, text)
-}
-
-/// The matrix of `all` (read from `file`) that is the stiffness (`letter` `'K'`) or the mass
-/// (`'M'`): the only one, else the only one whose name starts with the letter.
-pub fn pick_matrix(
-    file: &str,
-    mut all: Vec<NamedMatrix>,
-    letter: char,
-) -> Result<NamedMatrix, MatrixFileError> {
-    if all.len() == 1 {
-        return Ok(all.remove(0));
-    }
-    let names: Vec<String> = all.iter().map(|m| m.name.clone()).collect();
-    let mut hits: Vec<NamedMatrix> = all
-        .into_iter()
-        .filter(|m| m.name.to_ascii_uppercase().starts_with(letter))
-        .collect();
-    if hits.len() == 1 {
-        return Ok(hits.remove(0));
-    }
-    Err(MatrixFileError {
-        file: file.to_owned(),
-        line: 0,
-        field: "matrix name".to_owned(),
-        reason: format!(
-            "holds {} matrices ({}); exactly one name must start with {letter}",
-            names.len(),
-            names.join(", ")
-        ),
-    })
-}
-
-/// Whether a matrix is a stiffness (`'K'`) or a mass (`'M'`) by its name: an OP4 matrix name
-/// or a MatrixMarket file stem, split at non-alphanumerics, with a word starting `k` or
-/// `stiff` (K) or `m` (M), e.g. `KAA`, `beam_k`, `stiffness`, `MAA`, `wing_mass`. `None` when
-/// neither or both.
-pub fn matrix_role(name: &str) -> Option<char> {
-    let words: Vec<String> = name
-        .split(|c: char| !c.is_ascii_alphanumeric())
-        .filter(|w| !w.is_empty())
-        .map(str::to_ascii_lowercase)
-        .collect();
-    let k = words
-        .iter()
-        .any(|w| w.starts_with('k') || w.starts_with("stiff"));
-    let m = words.iter().any(|w| w.starts_with('m'));
-    match (k, m) {
-        (true, false) => Some('K'),
-        (false, true) => Some('M'),
-        _ => None,
     }
 }

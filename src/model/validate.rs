@@ -715,9 +715,9 @@ fn square_symmetric(a: &[Vec<f64>], n: usize, p: &str) -> Result<(), ScenarioErr
             max = max.max(x.abs());
         }
     }
-    for i in 0..n {
-        for j in 0..i {
-            let (x, y) = (a[i][j], a[j][i]);
+    for (i, row) in a.iter().enumerate().take(n) {
+        for (j, &x) in row.iter().enumerate().take(i) {
+            let y = a[j][i];
             if (x - y).abs() > SYMMETRY_TOL * max {
                 return err(
                     format!("{p}[{i}][{j}]"),

@@ -366,7 +366,7 @@ pub fn airframe(first_bending_hz: f64) -> Result<Airframe, PresetError> {
     airframe_refined(first_bending_hz, Refinement::PAPER)
 }
 
-/// [`airframe`] at the discretisation and mode count of `r` (the large benchmark vehicle).
+/// [`airframe`] at the discretisation and mode count of `r`.
 pub fn airframe_refined(first_bending_hz: f64, r: Refinement) -> Result<Airframe, PresetError> {
     let stick = stick_model_refined(first_bending_hz, r)?;
     let fe = build_beam(&stick.beam).map_err(PresetError::beam)?;

@@ -10,7 +10,6 @@
 
 pub mod bo105;
 pub mod calibrated;
-pub mod large;
 pub mod lift_cruise;
 pub mod multicopter;
 pub mod parts;

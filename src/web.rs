@@ -5,12 +5,15 @@ use eframe::egui_wgpu::{self, wgpu};
 use std::cell::RefCell;
 use wasm_bindgen::prelude::*;
 
+/// A file handed over by the page: its name and its bytes, or why they could not be read.
+type OpenedFile = (String, Result<Vec<u8>, String>);
+
 thread_local! {
     /// The last published state, serialised only when the page asks for it.
     static STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
     /// The state last written to `<pre id="app-state">` (frame counter zeroed).
     static DOM_STATE: RefCell<Option<AppStateReport>> = const { RefCell::new(None) };
-    static OPENED: RefCell<Vec<(String, Result<Vec<u8>, String>)>> = const { RefCell::new(Vec::new()) };
+    static OPENED: RefCell<Vec<OpenedFile>> = const { RefCell::new(Vec::new()) };
     /// The app's egui context, to wake it when a file arrives.
     static CONTEXT: RefCell<Option<eframe::egui::Context>> = const { RefCell::new(None) };
 }
@@ -34,7 +37,7 @@ pub(crate) fn queue_opened_file(name: String, read: Result<Vec<u8>, String>) {
 }
 
 /// Files handed over by [`queue_opened_file`] since the last call.
-pub(crate) fn take_opened_files() -> Vec<(String, Result<Vec<u8>, String>)> {
+pub(crate) fn take_opened_files() -> Vec<OpenedFile> {
     OPENED.with(|o| std::mem::take(&mut *o.borrow_mut()))
 }
 

@@ -4,7 +4,7 @@
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
 use egui_kittest::Harness;
-use egui_kittest::kittest::Queryable;
+use egui_kittest::kittest::{NodeT, Queryable};
 use uam_comfort::analyses::transient::{PresetEvent, seat_transient};
 use uam_comfort::app::UamComfortApp;
 use uam_comfort::dynamics::assembly::assemble;
@@ -13,10 +13,14 @@ use uam_comfort::dynamics::assembly::assemble;
 fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
     let t0 = std::time::Instant::now();
     while h.query_by_label_contains(text).is_none() {
-        assert!(
-            t0.elapsed() < std::time::Duration::from_secs(300),
-            "'{text}' never showed"
-        );
+        if t0.elapsed() > std::time::Duration::from_secs(60) {
+            let head: String = text.chars().take(6).collect();
+            let near: Vec<String> = h
+                .query_all_by_label_contains(&head)
+                .filter_map(|n| n.accesskit_node().value().or(n.accesskit_node().label()))
+                .collect();
+            panic!("'{text}' never showed; labels with '{head}': {near:?}");
+        }
         std::thread::sleep(std::time::Duration::from_millis(20));
         h.run_steps(1);
     }
@@ -26,7 +30,6 @@ fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
 /// z-axis MTVV and VDV exactly as the core computes them for the paper's UAM (the printed
 /// digits; the same code on the same numbers).
 #[test]
-#[ignore = "not yet passing: the Run on a worker thread shows a different a_v than the core (found at the merge, not diagnosed)"]
 fn transient_tab_shows_the_core_rating() {
     let mut h = Harness::builder()
         .with_size([1400.0, 850.0])
@@ -36,7 +39,8 @@ fn transient_tab_shows_the_core_rating() {
     h.get_by_label("Transient").click();
     h.run_steps(2);
     h.get_by_label("Run").click();
-    wait_for(&mut h, "a_v = ");
+    // The verdict panel shows the steady a_v too: wait for the transient's own line.
+    wait_for(&mut h, "lift rotors stop over 10 s at ");
     let spec = h.state().session.spec.clone();
     let sys = assemble(&spec).expect("assembles").system;
     let schedule = PresetEvent::LiftRotorsStop.schedule(&spec.operation_or_default());
@@ -51,6 +55,14 @@ fn transient_tab_shows_the_core_rating() {
         z.metrics.a_w,
         z.metrics.mtvv.unwrap()
     ));
+}
+
+/// Asserts that at least one label holds `text` (the status line and the panel may both).
+fn shows(h: &Harness<'static, UamComfortApp>, text: &str) {
+    assert!(
+        h.query_all_by_label_contains(text).next().is_some(),
+        "no label holds '{text}'"
+    );
 }
 
 /// A file dropped on the window (path and bytes).
@@ -84,7 +96,6 @@ fn drop_file(h: &mut Harness<'static, UamComfortApp>, name: &str, text: &str) {
 /// digits), a load PSD (CSV `f,<input>`) the core's `seat_random` a_v, and a floor acceleration
 /// on a scenario without a base is refused with the reason, the app still running.
 #[test]
-#[ignore = "not yet passing: the Run on a worker thread shows a different a_v than the core (found at the merge, not diagnosed)"]
 fn dropped_load_files_run_in_the_transient_tab() {
     use uam_comfort::analyses::load_csv::read_psd_csv;
     use uam_comfort::analyses::random_response::seat_random;
@@ -141,7 +152,7 @@ fn dropped_load_files_run_in_the_transient_tab() {
         .collect();
     drop_file(&mut h, "floor.csv", &floor);
     h.get_by_label("Run").click();
-    wait_for(&mut h, "floor.csv: the scenario has no base");
+    wait_for(&mut h, "floor.csv: the scenario has no base (`bases`)");
     h.get_by_label_contains("floor.csv: the scenario has no base");
 }
 
@@ -150,7 +161,6 @@ fn dropped_load_files_run_in_the_transient_tab() {
 /// seat nodes) instead of opening the import dialog; an incomplete node map is refused naming
 /// the file, line and node.
 #[test]
-#[ignore = "not yet passing: the Run on a worker thread shows a different a_v than the core (found at the merge, not diagnosed)"]
 fn a_dropped_universal_file_gives_calibration_targets() {
     use eframe::egui::accesskit::Role;
     let mut h = Harness::builder()
@@ -168,23 +178,28 @@ fn a_dropped_universal_file_gives_calibration_targets() {
         "/tests/fixtures/calibration/seat-rig-gvt.unv"
     ))
     .unwrap();
-    h.get_by_role_and_label(Role::TextInput, "Node map").focus();
+    h.get_by_role_and_label(Role::MultilineTextInput, "Node map")
+        .focus();
     h.run_steps(1);
-    h.get_by_role_and_label(Role::TextInput, "Node map")
+    h.get_by_role_and_label(Role::MultilineTextInput, "Node map")
         .type_text("pilot/seat=1\npilot/pelvis=2\npilot/viscera=3\npilot/chest=4");
     h.run_steps(2);
     drop_file(&mut h, "gvt.unv", &gvt);
     assert!(!h.state().import.open, "the import dialog must not open");
-    h.get_by_label_contains("gvt.unv:39: dataset 55 mode 1 node 5: file node 5 is not mapped");
-    h.get_by_role_and_label(Role::TextInput, "Node map").focus();
+    shows(
+        &h,
+        "gvt.unv:39: dataset 55 mode 1 node 5: file node 5 is not mapped",
+    );
+    h.get_by_role_and_label(Role::MultilineTextInput, "Node map")
+        .focus();
     h.run_steps(1);
-    h.get_by_role_and_label(Role::TextInput, "Node map")
+    h.get_by_role_and_label(Role::MultilineTextInput, "Node map")
         .type_text("\npilot/head=5");
     h.run_steps(2);
     h.get_by_label("Re-read gvt.unv with this map")
         .click_accesskit();
     h.run_steps(2);
-    h.get_by_label_contains("gvt.unv: 5 test mode(s) as targets");
+    shows(&h, "gvt.unv: 5 test mode(s) as targets");
     h.get_by_role_and_label(Role::TextInput, "target 5");
 }
 
@@ -193,8 +208,8 @@ fn a_dropped_universal_file_gives_calibration_targets() {
 /// Run is enabled again. The cancelled run is a 600 s load record at 1 kHz on the paper's UAM
 /// (6e5 samples), far longer than the few frames between Run and Cancel.
 #[test]
-#[ignore = "not yet passing: the Run on a worker thread shows a different a_v than the core (found at the merge, not diagnosed)"]
 fn cancel_stops_a_run_and_keeps_the_last_result() {
+    use eframe::egui::accesskit::Role;
     let mut h = Harness::builder()
         .with_size([1400.0, 850.0])
         .wgpu()
@@ -203,10 +218,10 @@ fn cancel_stops_a_run_and_keeps_the_last_result() {
     h.get_by_label("Transient").click();
     h.run_steps(2);
     // The gust event first: its result must survive the cancelled run.
-    h.get_by_label("lift rotors stop over 10 s").click();
-    h.run_steps(1);
+    h.get_by_role_and_label(Role::ComboBox, "Event:").click();
+    h.run_steps(2);
     h.get_by_label("1 − cos gust at a hub").click();
-    h.run_steps(1);
+    h.run_steps(2);
     h.get_by_label("Run").click();
     wait_for(&mut h, "1 − cos gust at a hub at pilot/seat_pad");
     let mut loads = String::from("t,wing_left/engine_inner/fz\n");

@@ -75,6 +75,9 @@ pub enum AnalysesError {
     /// A parameter is out of range.
     #[error("invalid parameter: {0}")]
     InvalidParameter(String),
+    /// The scenario lacks what the analysis needs (a base for a floor acceleration, …).
+    #[error("{0}")]
+    ScenarioLacks(String),
 }
 
 impl AnalysesError {

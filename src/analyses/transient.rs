@@ -362,7 +362,7 @@ pub fn base_accel_inputs(
     base: Option<&str>,
     accel: &AccelRecord,
 ) -> Result<RecordInputs, AnalysesError> {
-    let bad = |e: String| AnalysesError::InvalidParameter(e);
+    let bad = AnalysesError::ScenarioLacks;
     let names: Vec<&str> = spec.bases.iter().map(|b| b.name.as_str()).collect();
     let base = match base {
         Some(b) if names.contains(&b) => b,

@@ -433,7 +433,7 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
     let n_sources = FILE_SOURCE + usize::from(state.file.is_some());
     state.event = state.event.min(n_sources - 1);
     ui.horizontal(|ui| {
-        ui.label("Event:");
+        let l = ui.label("Event:").id;
         egui::ComboBox::from_id_salt("transient_event")
             .selected_text(source_label(&state, state.event))
             .show_ui(ui, |ui| {
@@ -441,7 +441,9 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
                     let label = source_label(&state, i);
                     ui.selectable_value(&mut state.event, i, label);
                 }
-            });
+            })
+            .response
+            .labelled_by(l);
         let idle = state.running.is_none();
         let run = ui.add_enabled(idle, egui::Button::new("Run"));
         super::hook::mark_widget(ui.ctx(), "transient_run", run.rect);

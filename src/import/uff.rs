@@ -76,7 +76,7 @@ pub struct Mode {
     pub damping_hysteretic: f64,
     /// Values per node: 3 (translations) or 6.
     pub values_per_node: usize,
-    /// Line of the dataset number.
+    /// Line of record 8 (frequency, modal mass, damping; record 7's until record 8 is read).
     pub line: usize,
     /// Values at the nodes (rotations 0 when NDV = 3), with the line of record 10.
     pub shape: BTreeMap<u64, ([f64; 6], usize)>,
@@ -486,6 +486,7 @@ impl UffReader {
                 mode.modal_mass = v[1];
                 mode.damping_viscous = v[2];
                 mode.damping_hysteretic = v[3];
+                mode.line = number;
             }
             return Ok(());
         }

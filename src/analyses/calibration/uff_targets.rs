@@ -289,11 +289,10 @@ mod tests {
         );
         let d = read_uff_str("d.unv", &unv("2.50000E+00", "1.00000E+00", &nodes)).unwrap();
         let e = targets_from_uff(&d, &map(&[("pilot/seat", 7), ("pilot/head", 9)])).unwrap_err();
-        // The damping ratio is on line 10 of this file; the reader names line 9 (to be checked:
-        // off by one in the UFF 55 reader's record-8 line, or the test's count).
-        let text = e.to_string();
+        // Record 8 (frequency and damping ratio) is line 10 of this file.
         assert!(
-            text.starts_with("d.unv:") && text.contains("dataset 55 mode 1 record 8"),
+            e.to_string()
+                .starts_with("d.unv:10: dataset 55 mode 1 record 8 (viscous damping ratio)"),
             "{e}"
         );
         assert!(parse_node_map_entry("pilot/seat=x").is_err());

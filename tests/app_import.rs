@@ -5,13 +5,10 @@
 #![cfg(feature = "app")]
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
-use std::path::{Path, PathBuf};
-use std::sync::Arc;
-
-use eframe::egui;
 use eframe::egui::accesskit::Role;
 use egui_kittest::Harness;
 use egui_kittest::kittest::Queryable;
+use std::path::Path;
 use uam_comfort::analyses::report::report;
 use uam_comfort::analyses::seat_response::coupled_modes;
 use uam_comfort::app::UamComfortApp;
@@ -22,22 +19,8 @@ use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
 use uam_comfort::import::uff::read_uff_str;
 
-/// A file dropped on the window: a path and its bytes (the native integration reads the path;
-/// here the bytes are given so that a damaged copy can be dropped under the original name).
-#[derive(Debug)]
-struct Dropped {
-    path: PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl egui::DroppedFile for Dropped {
-    fn path(&self) -> &Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
-}
+mod common;
+use common::app::{drop_files, harness};
 
 fn fixture(name: &str) -> String {
     fixture_in("nastran", name)
@@ -49,27 +32,6 @@ fn fixture_in(dir: &str, name: &str) -> String {
         env!("CARGO_MANIFEST_DIR")
     ))
     .unwrap()
-}
-
-fn harness() -> Harness<'static, UamComfortApp> {
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
-    h
-}
-
-/// Drops files together (one frame).
-fn drop_files(h: &mut Harness<'static, UamComfortApp>, files: &[(&str, String)]) {
-    for (name, text) in files {
-        let f = Dropped {
-            path: PathBuf::from(name),
-            bytes: text.clone().into_bytes(),
-        };
-        h.input_mut().dropped_files.push(Arc::new(f));
-    }
-    h.run_steps(2);
 }
 
 /// The paper's attachment nodes on the stick's grids (wing roots on the wing-root grids,

@@ -19,6 +19,9 @@ use uam_comfort::app::UamComfortApp;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::iso2631::Weighting;
 
+mod common;
+use common::app::harness;
+
 /// A file dropped from the file manager: only its path (the app reads the bytes from disk).
 #[derive(Debug)]
 struct DroppedPath(PathBuf);
@@ -34,15 +37,6 @@ impl egui::DroppedFile for DroppedPath {
 
 fn repo(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
-}
-
-fn harness() -> Harness<'static, UamComfortApp> {
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
-    h
 }
 
 fn drop_path(h: &mut Harness<'static, UamComfortApp>, path: PathBuf) {

@@ -9,6 +9,9 @@ use uam_comfort::analyses::transient::{PresetEvent, seat_transient};
 use uam_comfort::app::UamComfortApp;
 use uam_comfort::dynamics::assembly::assemble;
 
+mod common;
+use common::app::{drop_files, harness};
+
 /// Steps the app until a label containing `text` shows (a run goes on a worker thread).
 fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
     let t0 = std::time::Instant::now();
@@ -31,11 +34,7 @@ fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
 /// digits; the same code on the same numbers).
 #[test]
 fn transient_tab_shows_the_core_rating() {
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
+    let mut h = harness();
     h.get_by_label("Transient").click();
     h.run_steps(2);
     h.get_by_label("Run").click();
@@ -65,30 +64,8 @@ fn shows(h: &Harness<'static, UamComfortApp>, text: &str) {
     );
 }
 
-/// A file dropped on the window (path and bytes).
-#[derive(Debug)]
-struct Dropped {
-    path: std::path::PathBuf,
-    bytes: Vec<u8>,
-}
-
-impl eframe::egui::DroppedFile for Dropped {
-    fn path(&self) -> &std::path::Path {
-        &self.path
-    }
-    fn bytes(&self) -> Result<Vec<u8>, String> {
-        Ok(self.bytes.clone())
-    }
-}
-
 fn drop_file(h: &mut Harness<'static, UamComfortApp>, name: &str, text: &str) {
-    h.input_mut()
-        .dropped_files
-        .push(std::sync::Arc::new(Dropped {
-            path: name.into(),
-            bytes: text.as_bytes().to_vec(),
-        }));
-    h.run_steps(2);
+    drop_files(h, &[(name, text.to_owned())]);
 }
 
 /// Files dropped on the Transient tab run through the CLI's readers: a load record (CSV
@@ -102,11 +79,7 @@ fn dropped_load_files_run_in_the_transient_tab() {
     use uam_comfort::analyses::transient::{
         load_record_inputs, scenario_inputs, seat_transient_record,
     };
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
+    let mut h = harness();
     h.get_by_label("Transient").click();
     h.run_steps(2);
     let mut loads = String::from("t,wing_left/engine_inner/fz\n");
@@ -163,11 +136,7 @@ fn dropped_load_files_run_in_the_transient_tab() {
 #[test]
 fn a_dropped_universal_file_gives_calibration_targets() {
     use eframe::egui::accesskit::Role;
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
+    let mut h = harness();
     h.get_by_label("Calibrate").click_accesskit();
     h.run_steps(2);
     h.get_by_label("Dropped .unv/.uff files give test modes (dataset 55), not a component")
@@ -210,11 +179,7 @@ fn a_dropped_universal_file_gives_calibration_targets() {
 #[test]
 fn cancel_stops_a_run_and_keeps_the_last_result() {
     use eframe::egui::accesskit::Role;
-    let mut h = Harness::builder()
-        .with_size([1400.0, 850.0])
-        .wgpu()
-        .build_eframe(|cc| UamComfortApp::new(cc));
-    h.run_steps(2);
+    let mut h = harness();
     h.get_by_label("Transient").click();
     h.run_steps(2);
     // The gust event first: its result must survive the cancelled run.

@@ -242,14 +242,7 @@ pub fn reduce_beam(name: &str, spec: &BeamSpec) -> Result<ReducedComponent, Asse
                     direct[k] = direct_of[d];
                 }
             }
-            ComponentNode {
-                name: nd.name.clone(),
-                position_m: nd.position_m,
-                recovery,
-                active: [true; 6],
-                direct,
-                carrier: None,
-            }
+            ComponentNode::active(nd.name.clone(), nd.position_m, recovery, direct)
         })
         .collect();
     Ok(ReducedComponent {

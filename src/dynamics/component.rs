@@ -25,6 +25,26 @@ pub struct ComponentNode {
     pub carrier: Option<String>,
 }
 
+impl ComponentNode {
+    /// A node with all six DOFs active and no carrier: `recovery` (`6 × n_c`) and the
+    /// coordinates that are its DOFs.
+    pub fn active(
+        name: String,
+        position_m: [f64; 3],
+        recovery: Mat<f64>,
+        direct: [Option<usize>; 6],
+    ) -> Self {
+        Self {
+            name,
+            position_m,
+            recovery,
+            active: [true; 6],
+            direct,
+            carrier: None,
+        }
+    }
+}
+
 /// A lumped point mass (added at assembly: `M += m R_tᵀ R_t + R_rᵀ J R_r`).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PointMass {
@@ -93,6 +113,27 @@ pub struct ReducedComponent {
 }
 
 impl ReducedComponent {
+    /// A component given by its matrices and nodes only (a modal model, a superelement): one
+    /// mass part (the component itself), no point masses, discrete elements or rigid links.
+    pub fn from_matrices(
+        coords: Vec<String>,
+        [mass, stiffness, damping]: [Mat<f64>; 3],
+        nodes: Vec<ComponentNode>,
+    ) -> Self {
+        Self {
+            coords,
+            mass_parts: vec![(String::new(), mass.clone())],
+            mass,
+            stiffness,
+            damping,
+            nodes,
+            point_masses: vec![],
+            elements: vec![],
+            rigid_links: vec![],
+            report: None,
+        }
+    }
+
     /// Number of coordinates.
     pub fn n_coords(&self) -> usize {
         self.coords.len()

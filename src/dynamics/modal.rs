@@ -156,28 +156,14 @@ pub fn build_modal(spec: &ModalSpec) -> Result<ReducedComponent, ModalError> {
                     }
                 }
             }
-            ComponentNode {
-                name: nd.name.clone(),
-                position_m: nd.position_m,
-                recovery: r,
-                active: [true; 6],
-                direct: [None; 6],
-                carrier: None,
-            }
+            ComponentNode::active(nd.name.clone(), nd.position_m, r, [None; 6])
         })
         .collect();
-    Ok(ReducedComponent {
+    Ok(ReducedComponent::from_matrices(
         coords,
-        mass_parts: vec![(String::new(), mass.clone())],
-        mass,
-        stiffness,
-        damping,
+        [mass, stiffness, damping],
         nodes,
-        point_masses: vec![],
-        elements: vec![],
-        rigid_links: vec![],
-        report: None,
-    })
+    ))
 }
 
 /// Read mode shapes from a CSV table `node,mode,ux,uy,uz,rx,ry,rz` (mode numbered from 1; a

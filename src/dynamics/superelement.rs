@@ -162,28 +162,14 @@ pub fn build_superelement(spec: &SuperelementSpec) -> Result<ReducedComponent, S
                 recovery[(k, 6 * i + k)] = 1.0;
                 *d = Some(6 * i + k);
             }
-            ComponentNode {
-                name: node.name.clone(),
-                position_m: node.position_m,
-                recovery,
-                active: [true; 6],
-                direct,
-                carrier: None,
-            }
+            ComponentNode::active(node.name.clone(), node.position_m, recovery, direct)
         })
         .collect();
-    Ok(ReducedComponent {
+    Ok(ReducedComponent::from_matrices(
         coords,
-        mass_parts: vec![(String::new(), mass.clone())],
-        mass,
-        stiffness,
-        damping,
+        [mass, stiffness, damping],
         nodes,
-        point_masses: vec![],
-        elements: vec![],
-        rigid_links: vec![],
-        report: None,
-    })
+    ))
 }
 
 #[cfg(test)]

@@ -3,6 +3,8 @@
 //! subset.
 #![allow(dead_code)]
 
+#[cfg(feature = "app")]
+pub mod app;
 pub mod import;
 
 use std::os::unix::process::ExitStatusExt as _;

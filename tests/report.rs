@@ -241,3 +241,73 @@ fn consistency_four_mass_occupant_with_table3_values_gives_the_built_in_report()
     let seat_mode = coupled_modes(&sys3).unwrap()[0].frequency_hz;
     assert!(seat_mode < 0.9 * modes[0].frequency_hz, "{seat_mode} Hz");
 }
+
+/// The seat-pad and floor curves and a_v(f) of the first occupant in the first flight on `grid`
+/// (the spectra's own code, `occupant_spectrum`).
+fn curves_on(spec: &VehicleSpec, sys: &SecondOrderSystem, grid: &[f64]) -> Vec<Vec<f64>> {
+    use uam_comfort::analyses::report::occupant_spectrum;
+    use uam_comfort::analyses::response::{RotorResponse, select_occupants};
+    use uam_comfort::model::operation::Harmonic;
+    let op = spec.operation_or_default();
+    let response = RotorResponse::new(sys, &op, &select_occupants(spec, None).unwrap()).unwrap();
+    let one_p: Vec<_> = op
+        .lines_of(&op.rotor_states(0))
+        .into_iter()
+        .filter(|l| l.harmonic == Harmonic::OneP)
+        .collect();
+    let t = response.transfer(grid).unwrap();
+    let o = occupant_spectrum(&response, &t, &one_p, 0, op.analysis.contact).unwrap();
+    let mut c: Vec<Vec<f64>> = o.seat_accel_m_s2.to_vec();
+    c.extend(o.floor_accel_m_s2.iter().cloned());
+    c.push(o.a_v_m_s2);
+    c
+}
+
+/// The spectra's grid (`spectrum_grid`) stays within `analysis.points` and samples every curve's
+/// peak near its top: the largest value of the seat and floor curves and of a_v(f) on the
+/// app's preview (100 points) and full (400) grids against the same curves on a 20 000-point
+/// log grid. Bounds: the single-modal-term bound of the density that fits (module docs of
+/// `adaptive_grid`) does not hold for a sum of modes whose peak sits between two poles, so the
+/// stated figures are the measured ones with a margin of 1.5x: 100 points 9.29e-3 (bound
+/// 1.4e-2; no cluster fits, the narrowest peaks get their damped frequency), 400 points
+/// 1.58e-3 (bound 2.5e-3). The log grid of the same size, which the app drew before, misses
+/// by 1.97e-2 and 2.94e-2 (asserted: at least 1.5x the adaptive shortfall).
+#[test]
+fn spectra_grid_keeps_the_budget_and_samples_the_peaks() {
+    use uam_comfort::analyses::report::spectrum_grid;
+    use uam_comfort::analyses::response::{RotorResponse, select_occupants};
+    use uam_comfort::dynamics::frf::log_grid;
+    let (mut spec, sys, _) = load("paper-uam.json");
+    let peak = |v: &[f64]| v.iter().copied().fold(0.0, f64::max);
+    let shortfall = |dense: &[Vec<f64>], c: &[Vec<f64>]| {
+        dense
+            .iter()
+            .zip(c)
+            .map(|(d, a)| 1.0 - peak(a) / peak(d))
+            .fold(0.0, f64::max)
+    };
+    let dense = curves_on(&spec, &sys, &log_grid(0.5, 80.0, 20_000).unwrap());
+    let mut op = spec.operation_or_default();
+    for (points, bound) in [(100, 1.4e-2), (400, 2.5e-3)] {
+        op.analysis.points = points;
+        spec.operation = Some(op.clone());
+        let response =
+            RotorResponse::new(&sys, &op, &select_occupants(&spec, None).unwrap()).unwrap();
+        let grid = spectrum_grid(&op, &response).unwrap();
+        assert!(grid.len() <= points, "{} > {points}", grid.len());
+        let adaptive = shortfall(&dense, &curves_on(&spec, &sys, &grid));
+        let log = shortfall(
+            &dense,
+            &curves_on(&spec, &sys, &log_grid(0.5, 80.0, points).unwrap()),
+        );
+        eprintln!(
+            "{points} points ({} used): peak shortfall {adaptive:.3e}, log grid {log:.3e}",
+            grid.len()
+        );
+        assert!(adaptive <= bound, "{points}: {adaptive:e} > {bound:e}");
+        assert!(
+            log >= 1.5 * adaptive,
+            "{points}: log grid {log:e}, adaptive {adaptive:e}"
+        );
+    }
+}

@@ -22,6 +22,7 @@ use super::response::{
 };
 use super::seat_response::{CoupledMode, seat_comfort_factors};
 use crate::dynamics::SecondOrderSystem;
+use crate::dynamics::adaptive_grid::AdaptiveGrid;
 use crate::dynamics::frf::log_grid;
 use crate::iso2631::comfort::{IsoComfort, PaperLevel, STANDARD_GRAVITY_M_S2};
 use crate::iso2631::evaluation::{AxisFactors, SpectralLine, vector_sum, weighted_rms};
@@ -187,11 +188,7 @@ pub fn evaluate_with(
 ) -> Result<Evaluation, AnalysesError> {
     let contact = op.analysis.contact;
     let grid = if with_spectra {
-        log_grid(
-            op.analysis.freq_min_hz,
-            op.analysis.freq_max_hz,
-            op.analysis.points,
-        )?
+        spectrum_grid(op, response)?
     } else {
         Vec::new()
     };
@@ -246,6 +243,32 @@ pub fn evaluate_with(
         frequencies_hz: grid,
         spectra,
     })
+}
+
+/// Points per half-power half-bandwidth at each resonance of the spectra (peak shortfall of a
+/// single modal term at most 0.125 %, [`AdaptiveGrid::peak_shortfall_bound`]).
+pub const SPECTRUM_POINTS_PER_HALF_WIDTH: usize = 10;
+
+/// The spectra's grid: `analysis.points` frequencies at most, placed by the adaptive grid
+/// around the vehicle's poles ([`AdaptiveGrid::frequencies_within`]: every lightly damped peak
+/// is sampled near its top instead of between two log points); the log grid when the response
+/// has no modal form (no poles to place points by).
+pub fn spectrum_grid(
+    op: &OperationSpec,
+    response: &RotorResponse,
+) -> Result<Vec<f64>, AnalysesError> {
+    let a = &op.analysis;
+    match response.poles() {
+        Some(poles) => Ok(AdaptiveGrid {
+            f_min_hz: a.freq_min_hz,
+            f_max_hz: a.freq_max_hz,
+            base_points: a.points,
+            points_per_half_width: SPECTRUM_POINTS_PER_HALF_WIDTH,
+        }
+        .frequencies_within(&poles, a.points)?
+        .0),
+        None => Ok(log_grid(a.freq_min_hz, a.freq_max_hz, a.points)?),
+    }
 }
 
 /// Relative difference of two a_v below which seats count as equally bad (round-off: mirror-image

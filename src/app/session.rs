@@ -497,12 +497,13 @@ mod tests {
         s.refresh_with(&now, true);
         let r = s.results.as_ref().unwrap();
         assert!(r.coarse);
-        assert_eq!(r.evaluation.frequencies_hz.len(), PREVIEW_POINTS);
+        assert!(r.evaluation.frequencies_hz.len() <= PREVIEW_POINTS);
         let coarse_report = r.evaluation.report.clone();
         s.refresh_with(&now, false);
         let r = s.results.as_ref().unwrap();
         assert!(!r.coarse);
-        assert_eq!(r.evaluation.frequencies_hz.len(), 400);
+        assert!(r.evaluation.frequencies_hz.len() > PREVIEW_POINTS);
+        assert!(r.evaluation.frequencies_hz.len() <= 400);
         assert_eq!(
             r.evaluation.report, coarse_report,
             "the verdict does not depend on the grid"

@@ -73,6 +73,75 @@ impl AdaptiveGrid {
         Ok(f)
     }
 
+    /// The finest grid of at most `max_points` points for these poles: the densities
+    /// `points_per_half_width`, then half of it, … down to 1, each on a base grid of half the
+    /// budget whose points the clusters leave unused are handed back to the base grid (a finer
+    /// base only shortens the clusters, so the total stays within the budget). If no density
+    /// fits, a log grid with the damped frequency of each peak added, narrowest first, up to half
+    /// the budget. Returns the grid and the density used (0: that last grid, which samples a
+    /// modal term's top only at the peaks it holds).
+    pub fn frequencies_within(
+        &self,
+        poles: &[Complex64],
+        max_points: usize,
+    ) -> Result<(Vec<f64>, usize), AnalysisError> {
+        let max_points = max_points.max(2);
+        let mut p = self.points_per_half_width;
+        while p >= 1 {
+            let half = Self {
+                base_points: (max_points / 2).max(2),
+                points_per_half_width: p,
+                ..*self
+            };
+            let first = half.frequencies_hz(poles)?;
+            if first.len() <= max_points {
+                let spare = max_points - first.len();
+                let finer = Self {
+                    base_points: half.base_points + spare,
+                    ..half
+                }
+                .frequencies_hz(poles)?;
+                return Ok(if finer.len() <= max_points {
+                    (finer, p)
+                } else {
+                    (first, p)
+                });
+            }
+            p /= 2;
+        }
+        Ok((self.peaks_only(poles, max_points)?, 0))
+    }
+
+    /// The last resort of [`Self::frequencies_within`]: a log grid plus the damped frequency of
+    /// each in-range peak, the narrowest peaks first, up to half the budget (each such peak is
+    /// then sampled at `f_d`, where its modal term is largest).
+    fn peaks_only(
+        &self,
+        poles: &[Complex64],
+        max_points: usize,
+    ) -> Result<Vec<f64>, AnalysisError> {
+        let two_pi = 2.0 * std::f64::consts::PI;
+        let mut peaks: Vec<(f64, f64)> = poles
+            .iter()
+            .map(|s| (s.im.abs() / two_pi, (-s.re).max(0.0) / two_pi))
+            .filter(|&(f_d, sigma)| {
+                f_d.is_finite()
+                    && sigma.is_finite()
+                    && f_d > sigma
+                    && f_d >= self.f_min_hz
+                    && f_d <= self.f_max_hz
+            })
+            .collect();
+        peaks.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
+        peaks.dedup_by(|b, a| (b.0 - a.0).abs() <= MERGE_RELATIVE * a.0);
+        let k = peaks.len().min(max_points / 2);
+        let mut f = log_grid(self.f_min_hz, self.f_max_hz, max_points - k)?;
+        f.extend(peaks[..k].iter().map(|p| p.0));
+        f.sort_by(f64::total_cmp);
+        f.dedup_by(|b, a| (*b - *a).abs() <= MERGE_RELATIVE * a.abs());
+        Ok(f)
+    }
+
     /// `r − 1` of the base grid's ratio `r` between neighbours: its spacing at `f` is `f (r − 1)`.
     fn base_step_relative(&self) -> f64 {
         let span = (self.f_max_hz / self.f_min_hz).ln();
@@ -212,6 +281,57 @@ mod tests {
         assert_eq!(
             g.frequencies_hz(&[p]).unwrap(),
             g.frequencies_hz(&[p, p.conj()]).unwrap()
+        );
+    }
+
+    /// Within a budget the grid never exceeds it, keeps the full density when it fits, lowers
+    /// it when it does not (the peak bound then that of the lower density), and falls back to
+    /// the plain log grid when even one point per half-bandwidth does not fit.
+    #[test]
+    fn a_budget_is_never_exceeded_and_the_density_drops_to_fit() {
+        let g = grid(10);
+        let poles: Vec<Complex64> = [2.1, 4.3, 9.1, 14.7, 31.0, 62.0]
+            .iter()
+            .map(|&f| pole(f, 2e-3))
+            .collect();
+        let (wide, p_wide) = g.frequencies_within(&poles, 2000).unwrap();
+        assert_eq!(p_wide, 10);
+        assert!(wide.len() <= 2000);
+        let (tight, p_tight) = g.frequencies_within(&poles, 120).unwrap();
+        assert!(tight.len() <= 120, "{}", tight.len());
+        assert!((1..10).contains(&p_tight), "density {p_tight}");
+        // every peak still resolved to the lower density's bound (ζ² added, as above)
+        let bound = AdaptiveGrid {
+            points_per_half_width: p_tight,
+            ..g
+        }
+        .peak_shortfall_bound()
+            + 4e-6;
+        for &f_n in &[2.1, 4.3, 9.1, 14.7, 31.0, 62.0] {
+            let sampled = tight
+                .iter()
+                .map(|&x| sdof(f_n, 2e-3, x))
+                .fold(0.0, f64::max);
+            let wn = TWO_PI * f_n;
+            let peak = 1.0 / (2.0 * 2e-3 * (1.0f64 - 4e-6).sqrt()) / (wn * wn);
+            assert!(
+                1.0 - sampled / peak <= bound,
+                "{f_n} Hz: {}",
+                1.0 - sampled / peak
+            );
+        }
+        // 12 points: no cluster fits; 6 log points and the six damped frequencies
+        let (last, p0) = g.frequencies_within(&poles, 12).unwrap();
+        assert_eq!((last.len(), p0), (12, 0));
+        for s in &poles {
+            let f_d = s.im / TWO_PI;
+            assert!(last.iter().any(|&x| (x - f_d).abs() < 1e-12 * f_d), "{f_d}");
+        }
+        let (few, _) = g.frequencies_within(&poles, 6).unwrap();
+        assert_eq!(
+            few.len(),
+            6,
+            "three log points and the three narrowest peaks"
         );
     }
 

@@ -319,7 +319,8 @@ pub struct AnalysisSpec {
     pub freq_min_hz: f64,
     /// Highest frequency, Hz.
     pub freq_max_hz: f64,
-    /// Number of points, logarithmically spaced.
+    /// Most points of the response views (`analyses::report::spectrum_grid`: log-spaced plus
+    /// clusters at the resonances).
     pub points: usize,
     /// Daily exposure for the vibration dose value, s.
     pub exposure_s: f64,

@@ -555,3 +555,24 @@ fn random_load_psd_matches_time_simulation() {
         "a_w {aw_sim} vs {aw_theory}: {rel_w}, ε {eps_w}"
     );
 }
+
+/// The app's "lift rotors stop over 10 s" event on the lift+cruise preset is the documented
+/// asset schedule `assets/schedules/lift-cruise-transition.json` (the same load history: every
+/// track, line and amplitude law), so the tab and `uam-comfort simulate --schedule` run the
+/// same event.
+#[test]
+fn the_tabs_lift_rotor_stop_is_the_asset_schedule() {
+    use uam_comfort::analyses::transient::PresetEvent;
+    let text = std::fs::read_to_string("assets/scenarios/lift-cruise.json").unwrap();
+    let (spec, _, _) = load_and_assemble(&text).unwrap();
+    let op = spec.operation_or_default();
+    let asset = parse_schedule(
+        &std::fs::read_to_string("assets/schedules/lift-cruise-transition.json").unwrap(),
+    )
+    .unwrap();
+    let event = PresetEvent::LiftRotorsStop.schedule(&op);
+    assert_eq!(
+        LoadHistory::new(&op, &event).unwrap(),
+        LoadHistory::new(&op, &asset).unwrap()
+    );
+}

@@ -442,9 +442,8 @@ async function runBackend(base, name, reference, first) {
     // Files: the bad-input corpus refused without losing an edit, a dropped CSV rated on the
     // Measured tab, Export PNG (fresh page). The whole corpus on the first backend, every
     // CORPUS_STRIDE-th file on the others (UAM_E2E_FULL_CORPUS=1: all on every backend).
-    // Opt-in (UAM_E2E_EXTENDED=1) until they have passed a full run: the files, Calibrate,
-    // import and Transient checks below were written against the app but not yet run end to end.
-    const extended = !!process.env.UAM_E2E_EXTENDED;
+    // UAM_E2E_QUICK=1 skips the files, Calibrate, import and Transient checks (local runs).
+    const extended = !process.env.UAM_E2E_QUICK;
     let t = Date.now();
     if (extended) {
     const filePage = await openApp(browser, url, cfg);
@@ -468,7 +467,7 @@ async function runBackend(base, name, reference, first) {
     check(`[${name}] no console errors (calibrate, import)`, workPage.errors.length === 0, workPage.errors.join(' | '));
     await workPage.context.close();
     } else {
-      console.log(`skip [${name}] files, calibrate, import, transient: set UAM_E2E_EXTENDED=1`);
+      console.log(`skip [${name}] files, calibrate, import, transient (UAM_E2E_QUICK is set)`);
     }
 
     // The generated vehicles open in the app (`?preset=`), every occupant rated as the CLI rates

@@ -165,7 +165,7 @@ pub fn output_is_zero(ss: &StateSpace, o: usize) -> bool {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum PresetEvent {
     /// The rotors of group `lift` (every rotor if there is no such group) stop over 10 s, from
-    /// 2 s to 12 s, loads ∝ speed², in the `transition` flight (else the first); 20 s.
+    /// 4 s to 14 s (as `assets/schedules/lift-cruise-transition.json`), loads ∝ speed², in the `transition` flight (else the first); 20 s.
     LiftRotorsStop,
     /// Every rotor spins up from 0 to its flight speed over 10 s, loads ∝ speed²; 15 s.
     SpinUp,
@@ -215,7 +215,7 @@ impl PresetEvent {
                     .filter(|(r, _)| !has_lift || r.group == "lift")
                     .map(|(r, f)| RotorSpeedSchedule {
                         select: r.name.clone(),
-                        speed_hz: vec![[0.0, *f], [2.0, *f], [12.0, 0.0]],
+                        speed_hz: vec![[0.0, *f], [4.0, *f], [14.0, 0.0]],
                     })
                     .collect();
                 ScheduleSpec {

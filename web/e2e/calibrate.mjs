@@ -15,7 +15,7 @@
 // calibrated scenario (1e-9, as for the paper's report), and Undo restores the paper's report.
 import fs from 'node:fs';
 import path from 'node:path';
-import { reveal, dropFiles } from './ui.mjs';
+import { reveal, settled, dropFiles } from './ui.mjs';
 
 const PATH = 'components[3].seat.cushion_stiffness_n_m';
 const K0 = 37_700; // the paper's cushion stiffness, N/m (assets/scenarios/paper-uam.json)
@@ -79,6 +79,8 @@ export async function checkCalibrate(page, env) {
   check(`[${name}] Accept: browser report = CLI 'report --json' of the CLI's calibrated scenario (1e-9)`, da <= 1e-9 && !st.error,
     `pilot a_v ${st.report.conditions[0].occupants[0].a_v_m_s2} m/s², ${diffNote(da)}`);
 
+  // The top bar lays out again after Accept (a frame later): click Undo where it settled.
+  st = await settled(page, 'undo', ctx);
   const undoRecomputes = st.recomputes;
   await clickWidget(page, st, 'undo');
   st = await waitState(page, (s) => s.recomputes > undoRecomputes && !!s.report);

@@ -20,7 +20,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { dropFiles } from './ui.mjs';
+import { dropFiles, settled } from './ui.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const corpus = path.join(here, '..', '..', 'tests', 'fixtures', 'bad');
@@ -99,8 +99,9 @@ export async function checkFiles(page, ctx) {
   check(`[${name}] bad CSV dropped: refused with its message, the rated record kept`,
     sb.status.includes('not rated') && sb.status.includes(badExpected) && sb.measured_a_v_m_s2 === aV, sb.status);
 
-  // Export PNG of the current plot.
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 15_000 }), clickWidget(page, sb, 'export_png')]);
+  // Export PNG of the current plot (clicked where the top bar settled after the status change).
+  const se = await settled(page, 'export_png', { readState, waitState, canvasBox: box });
+  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 15_000 }), clickWidget(page, se, 'export_png')]);
   const pngPath = path.join(artifacts, `e2e-${name}-export.png`);
   await download.saveAs(pngPath);
   const png = decodePng(fs.readFileSync(pngPath));

@@ -91,6 +91,7 @@ export async function checkImport(page, env) {
     !st.panels.import.open && !st.error && d <= 1e-9,
     `${st.status}; ${st.panels.import.error || ''} pilot a_v ${st.report.conditions[0].occupants[0].a_v_m_s2} m/s², ${diffNote(d)}`);
 
+  st = await settled(page, 'undo', ctx);
   const undoFrom = st.recomputes;
   await clickWidget(page, st, 'undo');
   st = await waitState(page, (s) => s.recomputes > undoFrom && !!s.report);

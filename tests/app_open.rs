@@ -146,3 +146,26 @@ fn a_dropped_csv_is_rated_on_the_measured_tab() {
     assert!((Weighting::Wk.magnitude(4.0) - 0.967).abs() < 6e-4);
     std::fs::remove_dir_all(&dir).ok();
 }
+
+/// A universal file of measured functions (pyuff's dataset 58: a 4 Hz, 1 m/s² sine on +Z and
+/// a transmissibility, no modes) dropped on the window is a record to rate, not a component to
+/// import: the Measured tab opens with the a_v `rate-signal FILE.unv` prints (the same reader
+/// and rating: equal to the last digit) and |Wk(4 Hz)|·A/√2 = 0.967/√2 (ISO 2631-1 Table 3,
+/// 0.1 %); the import dialog stays closed.
+#[test]
+fn a_dropped_universal_time_record_is_rated_on_the_measured_tab() {
+    let mut h = harness();
+    drop_path(&mut h, repo("tests/fixtures/uff/record58.unv"));
+    assert!(!h.state().import.open, "not an import");
+    assert_eq!(h.state().tab.name(), "measured");
+    let a_v = h.state().measured.as_ref().expect("rated").rating.a_v_m_s2;
+    let iso = 0.967 / std::f64::consts::SQRT_2;
+    assert!((a_v - iso).abs() <= 1e-3 * iso, "a_v {a_v} vs {iso}");
+    assert!(
+        h.state()
+            .status
+            .starts_with("rated record58.unv: a_v = 0.684"),
+        "{}",
+        h.state().status
+    );
+}

@@ -145,11 +145,16 @@ fn cli_errors_name_file_line_field() {
     assert!(err.contains("unknown format"), "{err}");
 }
 
-/// `rate-signal` reads a universal file's dataset 58 time record like a CSV.
+/// `rate-signal` reads a universal file's dataset 58 time record like a CSV: pyuff's 4 s,
+/// 1 m/s² sine at 4 Hz on +Z rates as |Wk(4 Hz)|·A/√2 with Wk(4 Hz) = 0.967 (ISO 2631-1
+/// Table 3), within 0.1 % (the table's 3 digits: 5e-4; 16 whole periods, so the record's ends
+/// add little). Measured: 0.68393 against 0.68377 (2.2e-4).
 #[test]
 fn rate_signal_reads_a_universal_file() {
     let (ok, out, err) = run(&["rate-signal", &fixture("uff/record58.unv"), "--json"]);
     assert!(ok, "{err}");
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
-    assert!(v.is_object());
+    let a_v = v["a_v"].as_f64().unwrap();
+    let iso = 0.967 / std::f64::consts::SQRT_2;
+    assert!((a_v - iso).abs() <= 1e-3 * iso, "a_v {a_v} vs {iso}");
 }

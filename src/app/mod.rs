@@ -311,13 +311,27 @@ impl UamComfortApp {
     }
 
     fn open_csv(&mut self, name: &str, text: &str) {
-        let rated = read_accel_csv_str(text, &CsvOptions::default())
-            .map_err(|e| e.to_string())
-            .and_then(|rec| {
-                rate_record(&rec, &RatingOptions::default())
-                    .map(|r| (rec, r))
-                    .map_err(|e| e.to_string())
-            });
+        let record = read_accel_csv_str(text, &CsvOptions::default()).map_err(|e| e.to_string());
+        self.rate_measured(name, record);
+    }
+
+    /// A universal file of measured functions only (dataset 58, no dataset 55 modes): its time
+    /// responses rated on the Measured tab as `rate-signal FILE.unv` rates them.
+    fn open_measured_uff(&mut self, name: &str, uff: &crate::import::uff::Uff) {
+        let record = crate::import::uff::accel_record(uff).map_err(|e| e.to_string());
+        self.rate_measured(name, record);
+    }
+
+    fn rate_measured(
+        &mut self,
+        name: &str,
+        record: Result<crate::iso2631::signal_csv::AccelRecord, String>,
+    ) {
+        let rated = record.and_then(|rec| {
+            rate_record(&rec, &RatingOptions::default())
+                .map(|r| (rec, r))
+                .map_err(|e| e.to_string())
+        });
         match rated {
             Ok((rec, rating)) => {
                 self.status = format!(
@@ -366,6 +380,8 @@ impl UamComfortApp {
             self.status = transient::queue_file(name, text);
         } else if to_calibrate {
             self.status = self.calibrate.load_uff(name, text);
+        } else if let Some(uff) = measured_functions(name, text) {
+            self.open_measured_uff(name, &uff);
         } else if import::is_import_file(name) || self.import.takes_csv(name, text) {
             self.import.add_file(name, text);
         } else {
@@ -1296,4 +1312,16 @@ impl eframe::App for UamComfortApp {
         self.frame_count += 1;
         hook::publish(&hook::with_marks(self.report(ctx.pixels_per_point()), &ctx));
     }
+}
+
+/// The universal file `name` read, if it holds measured functions (dataset 58) and no normal
+/// modes (dataset 55): a record to rate rather than a component to import. A file that does not
+/// read goes to the import dialog, which shows the reader's error.
+fn measured_functions(name: &str, text: &str) -> Option<crate::import::uff::Uff> {
+    use crate::import::inspect::Format;
+    if Format::of_name(name) != Some(Format::Uff) {
+        return None;
+    }
+    let uff = crate::import::uff::read_uff_str(name, text).ok()?;
+    (uff.modes.is_empty() && !uff.functions.is_empty()).then_some(uff)
 }

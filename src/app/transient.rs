@@ -397,7 +397,9 @@ fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
                 .desired_width(240.0)
                 .text(format!("simulating… {:.0} %", 100.0 * progress)),
         );
-        if ui.button("Cancel").clicked() {
+        let cancel = ui.button("Cancel");
+        super::hook::mark_widget(ui.ctx(), "transient_cancel", cancel.rect);
+        if cancel.clicked() {
             if let Ok(mut s) = run.shared.lock() {
                 s.cancel = true;
             }

@@ -28,6 +28,7 @@
 //!   (`√(1e-12 λ_max)/2π`) reaches the analysis's lowest frequency can extra zero modes be soft
 //!   modes rather than a mechanism: then they are a warning, not a mechanism error.
 
+use super::linalg::bilinear;
 use faer::Mat;
 use nalgebra::{Point3, Vector6};
 
@@ -127,13 +128,13 @@ pub fn rigid_orthogonality(
         .iter()
         .filter(|m| !m.rigid_body && m.frequency_hz <= max_checked_hz)
     {
-        let norm = quad(&sys.mass, &m.shape, &m.shape).sqrt();
+        let norm = bilinear(&sys.mass, &m.shape, &m.shape).sqrt();
         if norm.is_nan() || norm <= 0.0 {
             continue;
         }
         let c = basis
             .iter()
-            .map(|b| (quad(&sys.mass, b, &m.shape) / norm).abs())
+            .map(|b| (bilinear(&sys.mass, b, &m.shape) / norm).abs())
             .fold(0.0f64, f64::max);
         let limit = (RIGID_COUPLING_ROUNDOFF_FACTOR * f64::EPSILON * lam_max
             / m.eigenvalue_rad2_s2.abs().max(f64::MIN_POSITIVE))
@@ -184,7 +185,7 @@ pub fn is_free(spec: &VehicleSpec) -> bool {
 /// (modified Gram-Schmidt).
 fn project_out(m: &Mat<f64>, basis: &[Vec<f64>], v: &mut [f64]) {
     for b in basis {
-        let a = quad(m, b, v);
+        let a = bilinear(m, b, v);
         v.iter_mut().zip(b).for_each(|(x, y)| *x -= a * y);
     }
 }
@@ -193,28 +194,12 @@ fn project_out(m: &Mat<f64>, basis: &[Vec<f64>], v: &mut [f64]) {
 /// (`vᵀ M v ≤ 1e-12` after the projection).
 fn push_mass_orthonormal(m: &Mat<f64>, basis: &mut Vec<Vec<f64>>, mut v: Vec<f64>) {
     project_out(m, basis, &mut v);
-    let nn = quad(m, &v, &v);
+    let nn = bilinear(m, &v, &v);
     if nn > 1e-12 {
         let s = nn.sqrt();
         v.iter_mut().for_each(|x| *x /= s);
         basis.push(v);
     }
-}
-
-fn quad(m: &Mat<f64>, a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len();
-    let mut s = 0.0;
-    for j in 0..n {
-        if b[j] == 0.0 {
-            continue;
-        }
-        let mut t = 0.0;
-        for i in 0..n {
-            t += a[i] * m[(i, j)];
-        }
-        s += t * b[j];
-    }
-    s
 }
 
 /// A non-finite entry of the assembled `M`, `C` or `K` (each value finite, their products not:
@@ -453,7 +438,7 @@ fn check_modes(
         }
     }
     for m in modes.iter().filter(|m| !m.rigid_body) {
-        let cphi = quad(&sys.damping, &m.shape, &m.shape);
+        let cphi = bilinear(&sys.damping, &m.shape, &m.shape);
         let f = m.frequency_hz;
         if cphi <= 0.0 && (f_lo..=f_hi).contains(&f) {
             w.push(Warning {

@@ -82,6 +82,24 @@ pub fn symmetrize_in_place(a: &mut Mat<f64>) {
     }
 }
 
+/// `aᵀ M b` for an `n × n` `M` (`n` = the shorter of `a`, `b` and `M`'s size; columns `j` with
+/// `b_j = 0` skipped), through `M`'s contiguous columns: plain slice arithmetic, fast even in a
+/// debug build (the mode labels and the assembly checks call it per mode and part).
+pub fn bilinear(m: &Mat<f64>, a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len().min(b.len()).min(m.nrows()).min(m.ncols());
+    let a = &a[..n];
+    let mut s = 0.0;
+    for (j, &bj) in b[..n].iter().enumerate() {
+        if bj == 0.0 {
+            continue;
+        }
+        let col = &m.col_as_slice(j)[..n];
+        let t: f64 = col.iter().zip(a).map(|(mij, ai)| mij * ai).sum();
+        s += t * bj;
+    }
+    s
+}
+
 /// Solve `A X = B` for symmetric positive definite `A` (Cholesky). `what` names `A` in the error.
 pub fn solve_spd(
     a: MatRef<'_, f64>,

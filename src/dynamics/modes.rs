@@ -63,6 +63,7 @@
 //! `s² + 2ζω_n s + ω_n²`). The share of the pairing is reported (`pole_share`), so a weak pairing
 //! (strongly coupled, non-proportionally damped modes) is visible.
 
+use super::linalg::bilinear;
 use faer::linalg::solvers::Solve;
 use faer::{Mat, Side};
 use num_complex::Complex64;
@@ -204,23 +205,6 @@ pub struct ModalAnalysis {
 /// `φᵀ M φ`.
 fn quad(m: &Mat<f64>, v: &[f64]) -> f64 {
     bilinear(m, v, v)
-}
-
-/// `aᵀ M b`.
-fn bilinear(m: &Mat<f64>, a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len();
-    let mut s = 0.0;
-    for j in 0..n {
-        if b[j] == 0.0 {
-            continue;
-        }
-        let mut t = 0.0;
-        for i in 0..n {
-            t += m[(i, j)] * a[i];
-        }
-        s += t * b[j];
-    }
-    s
 }
 
 /// Label from energy shares (see the module docs): shares are first summed per component (the
@@ -529,7 +513,6 @@ fn build_mode(
     shape: Vec<f64>,
     kind: ModeKind,
 ) -> Mode {
-    let n = shape.len();
     let frequency_hz = match kind {
         ModeKind::Elastic => lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
         ModeKind::RigidBody | ModeKind::Mechanism => 0.0,
@@ -538,9 +521,14 @@ fn build_mode(
         .nodes
         .iter()
         .map(|nd| {
+            // u = R φ through R's 6-entry columns (R is 6 × n, column-major)
             let mut out = [0.0; 6];
-            for (a, o) in out.iter_mut().enumerate() {
-                *o = (0..n).map(|j| nd.from_coords[(a, j)] * shape[j]).sum();
+            for (j, &x) in shape.iter().enumerate().take(nd.from_coords.ncols()) {
+                if x != 0.0 {
+                    for (o, r) in out.iter_mut().zip(nd.from_coords.col_as_slice(j)) {
+                        *o += r * x;
+                    }
+                }
             }
             out
         })

@@ -78,10 +78,13 @@ impl PartMass {
             if bj == 0.0 {
                 continue;
             }
-            let mut t = 0.0;
-            for (i, &ci) in self.coords.iter().enumerate() {
-                t += a.get(ci).copied().unwrap_or(0.0) * self.block[(i, j)];
-            }
+            let t: f64 = self
+                .block
+                .col_as_slice(j)
+                .iter()
+                .zip(&self.coords)
+                .map(|(m, &ci)| a.get(ci).copied().unwrap_or(0.0) * m)
+                .sum();
             s += t * bj;
         }
         s

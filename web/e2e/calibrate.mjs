@@ -15,7 +15,7 @@
 // calibrated scenario (1e-9, as for the paper's report), and Undo restores the paper's report.
 import fs from 'node:fs';
 import path from 'node:path';
-import { reveal, settled, dropFiles } from './ui.mjs';
+import { reveal, clickUntil, dropFiles } from './ui.mjs';
 
 const PATH = 'components[3].seat.cushion_stiffness_n_m';
 const K0 = 37_700; // the paper's cushion stiffness, N/m (assets/scenarios/paper-uam.json)
@@ -40,7 +40,7 @@ function cliReference(artifacts, cliJsonAsync, cliReportOf) {
 export async function checkCalibrate(page, env) {
   const { name, check, readState, waitState, clickWidget, cliJsonAsync, cliReportOf, maxRelDiff, diffNote, artifacts, paper } = env;
   const canvasBox = await page.locator('#the_canvas_id').boundingBox();
-  const ctx = { readState, waitState, canvasBox };
+  const ctx = { readState, waitState, canvasBox, clickWidget };
   const reference = cliReference(artifacts, cliJsonAsync, cliReportOf);
 
   await dropFiles(page, [{ name: 'targets.json', text: JSON.stringify(TARGETS), type: 'application/json' }]);
@@ -49,9 +49,9 @@ export async function checkCalibrate(page, env) {
 
   st = await reveal(page, 'header_calibrate', ctx);
   await clickWidget(page, st, 'header_calibrate');
-  st = await reveal(page, 'calibrate_run', ctx);
   const t0 = Date.now();
-  await clickWidget(page, st, 'calibrate_run');
+  await clickUntil(page, 'calibrate_run', (s) => s.panels && s.panels.calibrate && (s.panels.calibrate.running
+    || !!s.panels.calibrate.result || /not calibrated/.test(s.panels.calibrate.message || '')), ctx, { find: reveal });
   st = await waitState(page, (s) => s.panels && s.panels.calibrate && !s.panels.calibrate.running
     && (s.panels.calibrate.result || /not calibrated/.test(s.panels.calibrate.message || '')), 120_000);
   const runMs = Date.now() - t0;
@@ -71,19 +71,16 @@ export async function checkCalibrate(page, env) {
   await page.screenshot({ path: path.join(artifacts, `e2e-${name}-calibrate.png`) });
   if (!got) return { run_ms: runMs };
 
-  st = await reveal(page, 'calibrate_accept', ctx);
   const before = st.recomputes;
-  await clickWidget(page, st, 'calibrate_accept');
+  await clickUntil(page, 'calibrate_accept', (s) => !s.panels.calibrate.result, ctx, { find: reveal });
   st = await waitState(page, (s) => s.recomputes > before && !!s.report && !s.panels.calibrate.result);
   const da = maxRelDiff(st.report, cliReport, new Set(), '$', 1e-12);
   check(`[${name}] Accept: browser report = CLI 'report --json' of the CLI's calibrated scenario (1e-9)`, da <= 1e-9 && !st.error,
     `pilot a_v ${st.report.conditions[0].occupants[0].a_v_m_s2} m/s², ${diffNote(da)}`);
 
-  // The top bar lays out again after Accept (a frame later): click Undo where it settled.
-  st = await settled(page, 'undo', ctx);
+  // The top bar lays out again after Accept (a frame later): Undo is clicked where it settled.
   const undoRecomputes = st.recomputes;
-  await clickWidget(page, st, 'undo');
-  st = await waitState(page, (s) => s.recomputes > undoRecomputes && !!s.report);
+  ({ st } = await clickUntil(page, 'undo', (s) => s.recomputes > undoRecomputes && !!s.report, ctx));
   const du = maxRelDiff(st.report, paper);
   check(`[${name}] Undo after the calibration restores the paper's model (report = CLI's of paper-uam.json, 1e-9)`, du <= 1e-9, diffNote(du));
   return { run_ms: runMs, iterations: got.iterations };

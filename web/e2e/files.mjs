@@ -99,9 +99,15 @@ export async function checkFiles(page, ctx) {
   check(`[${name}] bad CSV dropped: refused with its message, the rated record kept`,
     sb.status.includes('not rated') && sb.status.includes(badExpected) && sb.measured_a_v_m_s2 === aV, sb.status);
 
-  // Export PNG of the current plot (clicked where the top bar settled after the status change).
-  const se = await settled(page, 'export_png', { readState, waitState, canvasBox: box });
-  const [download] = await Promise.all([page.waitForEvent('download', { timeout: 15_000 }), clickWidget(page, se, 'export_png')]);
+  // Export PNG of the current plot, clicked where the top bar settled after the status change
+  // (again if the click was lost: `clickUntil` in ui.mjs says why a click can be).
+  let download = null;
+  for (let attempt = 1; !download && attempt <= 3; attempt++) {
+    const se = await settled(page, 'export_png', { readState, waitState, canvasBox: box });
+    [download] = await Promise.all([page.waitForEvent('download', { timeout: 8_000 }).catch(() => null),
+      clickWidget(page, se, 'export_png')]);
+  }
+  if (!download) throw new Error('Export PNG: no download after 3 clicks');
   const pngPath = path.join(artifacts, `e2e-${name}-export.png`);
   await download.saveAs(pngPath);
   const png = decodePng(fs.readFileSync(pngPath));

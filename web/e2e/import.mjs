@@ -15,7 +15,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { settled, dropFiles } from './ui.mjs';
+import { settled, clickUntil, dropFiles } from './ui.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const repo = path.join(here, '..', '..');
@@ -82,19 +82,16 @@ export async function checkImport(page, env) {
   await page.mouse.move(2, 2);
   await page.waitForTimeout(300);
   await page.screenshot({ path: path.join(artifacts, `e2e-${name}-import.png`) });
-  st = await settled(page, 'import_apply', ctx);
   const before = st.recomputes;
-  await clickWidget(page, st, 'import_apply');
-  st = await waitState(page, (s) => (s.recomputes > before && !s.panels.import.open) || !!s.panels.import.error, 30_000);
+  ({ st } = await clickUntil(page, 'import_apply', (s) => (s.recomputes > before && !s.panels.import.open)
+    || !!s.panels.import.error, ctx, { ms: 30_000 }));
   const d = maxRelDiff(st.report, ref.report, new Set(), '$', 1e-12);
   check(`[${name}] Apply import: browser report = CLI 'import nastran' + 'report --json' of the same scenario (1e-9)`,
     !st.panels.import.open && !st.error && d <= 1e-9,
     `${st.status}; ${st.panels.import.error || ''} pilot a_v ${st.report.conditions[0].occupants[0].a_v_m_s2} m/s², ${diffNote(d)}`);
 
-  st = await settled(page, 'undo', ctx);
   const undoFrom = st.recomputes;
-  await clickWidget(page, st, 'undo');
-  st = await waitState(page, (s) => s.recomputes > undoFrom && !!s.report);
+  ({ st } = await clickUntil(page, 'undo', (s) => s.recomputes > undoFrom && !!s.report, ctx));
   const du = maxRelDiff(st.report, paper);
   check(`[${name}] Undo after the import restores the paper's model (report = CLI's of paper-uam.json, 1e-9)`, du <= 1e-9, diffNote(du));
 }

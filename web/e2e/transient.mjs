@@ -18,7 +18,7 @@
 // (measured: see the check's detail line).
 import fs from 'node:fs';
 import path from 'node:path';
-import { settled } from './ui.mjs';
+import { clickUntil } from './ui.mjs';
 
 // The rating fields both sides print (the CLI's `rating` has more: labels, health guidance).
 function ratingSubset(r) {
@@ -33,15 +33,12 @@ const cliRuns = new Map();
 
 export async function checkTransient(page, env) {
   const { name, check, readState, waitState, clickWidget, cliJsonAsync, maxRelDiff, diffNote, artifacts } = env;
-  const ctx = { readState, waitState, canvasBox: await page.locator('#the_canvas_id').boundingBox() };
+  const ctx = { readState, waitState, clickWidget, canvasBox: await page.locator('#the_canvas_id').boundingBox() };
   // The first frames' layout is not final: click only a rectangle that has settled.
-  let st = await settled(page, 'tab_transient', ctx);
-  await clickWidget(page, st, 'tab_transient');
-  await waitState(page, (s) => s.tab === 'transient' && !!s.widgets.transient_run);
-  st = await settled(page, 'transient_run', ctx);
+  await clickUntil(page, 'tab_transient', (s) => s.tab === 'transient' && !!s.widgets.transient_run, ctx);
   const t0 = Date.now();
-  await clickWidget(page, st, 'transient_run');
-  st = await waitState(page, (s) => !!(s.panels && s.panels.transient), 300_000);
+  await clickUntil(page, 'transient_run', (s) => !!((s.widgets && s.widgets.transient_cancel) || (s.panels && s.panels.transient)), ctx);
+  let st = await waitState(page, (s) => !!(s.panels && s.panels.transient), 300_000);
   const browserMs = Date.now() - t0;
   const tr = st.panels.transient;
   const lift = (tr.schedule && tr.schedule.rotors) || [];

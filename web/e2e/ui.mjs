@@ -50,3 +50,22 @@ export async function dropFiles(page, files) {
     }
   }, files);
 }
+
+// Clicks widget `key` (where it settled; `find` = `reveal` for a widget in a scrolled panel)
+// until the state satisfies `pred`, at most `tries` times, each given `ms` to show its effect;
+// returns { st, attempts }. egui takes a press and release more than 0.8 s apart for a drag,
+// not a click, and on a loaded machine a software-rendered frame can fall between the two
+// (frames of about 1 s were measured): the click is then lost, and is made again.
+export async function clickUntil(page, key, pred, ctx, { tries = 3, ms = 5_000, find = settled } = {}) {
+  for (let attempt = 1; attempt <= tries; attempt++) {
+    const st = await find(page, key, ctx);
+    await ctx.clickWidget(page, st, key);
+    const deadline = Date.now() + ms;
+    while (Date.now() < deadline) {
+      const s = await ctx.readState(page);
+      if (pred(s)) return { st: s, attempts: attempt };
+      await page.waitForTimeout(100);
+    }
+  }
+  throw new Error(`clicking '${key}' ${tries} times had no effect`);
+}

@@ -413,6 +413,12 @@ fn dropped_matrix_files_replace_the_airframe_by_a_superelement() {
         h.query_by_label_contains("DOF map, 66 rows, 11 grids")
             .is_some()
     );
+    // A superelement's mass is its matrix's: no override is offered (nor silently ignored).
+    assert!(
+        h.query_by_label("override the mass properties").is_none()
+            && h.query_by_label_contains("mass properties: from the mass matrix")
+                .is_some()
+    );
     let boundary: [(&str, u64); 3] = [
         ("pilot_floor", 106),
         ("wing_attach_left", 101),

@@ -247,7 +247,12 @@ impl ImportDialog {
         Ok(Request {
             name: name.to_owned(),
             nodes,
-            mass: self.mass_override.properties()?,
+            // matrix files: the mass is the matrix's (the dialog shows no override for them)
+            mass: if self.matrices.has_matrix() {
+                None
+            } else {
+                self.mass_override.properties()?
+            },
         })
     }
 
@@ -320,6 +325,11 @@ impl ImportDialog {
 
     /// The matrix files reduced to a superelement whose nodes are the mapped grids.
     fn reduce_matrices(&self, req: &Request) -> Result<Imported, String> {
+        if req.mass.is_some() {
+            // A superelement's mass is its reduced M: there are no separate mass properties to
+            // replace, and ignoring the typed ones would be silently wrong.
+            return Err("mass override: matrix files carry their own mass matrix (the superelement's mass properties follow from it); untick \"override the mass properties\" or scale M".to_owned());
+        }
         let boundary: Vec<(String, u64)> =
             req.nodes.iter().map(|n| (n.name.clone(), n.id)).collect();
         let c = self.matrices.component(&req.name, &boundary)?;
@@ -693,7 +703,11 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
             target_ui(ui, d, &modal);
             names_from_ui(ui, d, &all);
             let names = offered_names(d, &modal, &all);
-            mass_override_ui(ui, &mut d.mass_override);
+            if d.matrices.has_matrix() {
+                ui.small("mass properties: from the mass matrix (no override for matrix files)");
+            } else {
+                mass_override_ui(ui, &mut d.mass_override);
+            }
             // The buttons and the refusal above the (scrolling) node list: always in view.
             ui.horizontal(|ui| {
                 let apply_button = ui.button("Apply import");

@@ -633,7 +633,8 @@ fn nodes_ui(ui: &mut egui::Ui, d: &mut ImportDialog, names: &[String]) {
     ui.label("file grid of each attachment node (empty: not imported):");
     let list = egui::ScrollArea::vertical()
         .id_salt("import_nodes")
-        .max_height(150.0)
+        // tall enough for a typical airframe's attachment nodes (the paper's nine) unscrolled
+        .max_height(320.0)
         .min_scrolled_height(150.0)
         .show(ui, |ui| {
             egui::Grid::new("import_node_table").show(ui, |ui| {
@@ -693,9 +694,14 @@ pub fn window(app: &mut UamComfortApp, ctx: &egui::Context) {
     let all = components_with_nodes(&app.session.spec, false);
     let mut open = true;
     let mut apply_now = false;
+    // Files arrive one after another (each widens the contents): a window sized to its first
+    // contents clipped the node list and Apply below its edge, so it is tall from the start
+    // and scrolls when its contents are taller still.
     egui::Window::new("Import")
         .open(&mut open)
         .default_width(520.0)
+        .default_height(720.0)
+        .vscroll(true)
         .show(ctx, |ui| {
             let d = &mut app.import;
             contents_ui(ui, d);

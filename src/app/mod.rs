@@ -176,6 +176,8 @@ pub struct UamComfortApp {
     plot_data: PlotData,
     plot_rect: Option<egui::Rect>,
     screenshot: std::sync::Arc<std::sync::Mutex<Option<std::sync::Arc<egui::ColorImage>>>>,
+    /// When the pending PNG export was requested (`platform::now_ms`), if one is pending.
+    png_requested_ms: Option<f64>,
     /// The Calibrate panel.
     pub calibrate: calibrate::Calibrate,
     /// The import dialog (NASTRAN and universal files).
@@ -236,6 +238,7 @@ impl UamComfortApp {
             plot_data: PlotData::default(),
             plot_rect: None,
             screenshot: Default::default(),
+            png_requested_ms: None,
             calibrate: calibrate::Calibrate::default(),
             import: import::ImportDialog::default(),
         }
@@ -597,6 +600,7 @@ impl UamComfortApp {
                 ctx.request_repaint();
             });
             self.status = "PNG export: waiting for the frame…".to_owned();
+            self.png_requested_ms = Some(platform::now_ms());
         }
     }
 
@@ -1113,6 +1117,34 @@ impl UamComfortApp {
         }
     }
 
+    /// While a PNG export waits for its frame: polls the GPU device, which runs the readback's
+    /// `map_async` callback (the browser does this for WebGPU; wgpu's WebGL2 backend runs
+    /// callbacks only when polled, so without it the export never finished there), and after
+    /// [`PNG_WAIT_MS`] says that the frame did not come instead of waiting silently.
+    fn poll_screenshot(&mut self, ctx: &egui::Context, frame: &eframe::Frame) {
+        let Some(since) = self.png_requested_ms else {
+            return;
+        };
+        let delivered = self.screenshot.lock().map(|s| s.is_some()).unwrap_or(true);
+        if delivered {
+            self.png_requested_ms = None;
+            return;
+        }
+        if let Some(rs) = frame.wgpu_render_state() {
+            let _ = rs.device.poll(eframe::egui_wgpu::wgpu::PollType::Poll);
+        }
+        if platform::now_ms() - since > PNG_WAIT_MS {
+            self.png_requested_ms = None;
+            self.status = format!(
+                "PNG export: the renderer ({}) delivered no frame within {:.0} s; Export CSV has the plotted numbers",
+                self.backend,
+                PNG_WAIT_MS / 1000.0
+            );
+        } else {
+            ctx.request_repaint();
+        }
+    }
+
     fn handle_screenshot(&mut self, ctx: &egui::Context) {
         let shot = self.screenshot.lock().ok().and_then(|mut s| s.take());
         let Some(image) = shot else {
@@ -1255,11 +1287,15 @@ fn backend_name(backend: eframe::egui_wgpu::wgpu::Backend) -> String {
     .to_owned()
 }
 
+/// How long a PNG export waits for the renderer's frame before saying it did not come, ms.
+const PNG_WAIT_MS: f64 = 10_000.0;
+
 impl eframe::App for UamComfortApp {
-    fn ui(&mut self, ui: &mut egui::Ui, _frame: &mut eframe::Frame) {
+    fn ui(&mut self, ui: &mut egui::Ui, frame: &mut eframe::Frame) {
         let ctx = ui.ctx().clone();
         self.widget_rects.clear();
         self.handle_dropped_files(&ctx);
+        self.poll_screenshot(&ctx, frame);
         self.handle_screenshot(&ctx);
         self.shortcuts(&ctx);
         egui::Panel::top("top_bar").show(ui, |ui| self.top_bar(ui));

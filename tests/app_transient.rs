@@ -54,6 +54,13 @@ fn transient_tab_shows_the_core_rating() {
         z.metrics.a_w,
         z.metrics.mtvv.unwrap()
     ));
+    // The results hook publishes the run (what the browser test reads): the schedule in the
+    // CLI's format and the rating, the same numbers.
+    let st = uam_comfort::app::hook::with_marks(h.state().report(1.0), &h.ctx);
+    let tr = &st.panels["transient"];
+    assert_eq!(tr["schedule"], serde_json::to_value(&schedule).unwrap());
+    assert_eq!(tr["rating"]["a_v"].as_f64(), Some(rating.a_v_m_s2));
+    assert_eq!(tr["rating"]["axes"]["z"]["mtvv"].as_f64(), z.metrics.mtvv);
 }
 
 /// Asserts that at least one label holds `text` (the status line and the panel may both).

@@ -188,8 +188,9 @@ pub fn with_marks(mut report: AppStateReport, ctx: &egui::Context) -> AppStateRe
 
 /// The Transient tab's run: the schedule simulated and the rating in the field names of
 /// `uam-comfort simulate --json` (`rating.axes.x|y|z.{a_w, mtvv, vdv, crest_factor}`, `a_v`,
-/// `msdv_z`, `flags`), or the reason it could not be rated.
-pub fn transient_state(run: &SeatTransient, schedule: &ScheduleSpec) -> Value {
+/// `msdv_z`, `flags`), or the reason it could not be rated; `schedule` is `null` for a load
+/// record.
+pub fn transient_state(run: &SeatTransient, schedule: Option<&ScheduleSpec>) -> Value {
     let rating = run.rating.as_ref().map(|r| {
         let axes: serde_json::Map<String, Value> = r
             .axes

@@ -148,6 +148,8 @@ struct Shared {
 /// chunks of about [`FRAME_BUDGET`] multiply-adds per frame.
 struct Running {
     shared: std::sync::Mutex<Shared>,
+    /// The schedule of a preset event (published with the result for tests and scripts).
+    schedule: Option<crate::analyses::schedule::ScheduleSpec>,
     #[cfg(target_arch = "wasm32")]
     web: std::sync::Mutex<WebJob>,
 }
@@ -291,8 +293,13 @@ fn step(
 
 /// Starts a run of `req` on the scenario of `results`.
 fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
+    let schedule = match &req {
+        Request::Event(event) => Some(event.schedule(&results.spec.operation_or_default())),
+        Request::File(_) => None,
+    };
     let running = Arc::new(Running {
         shared: std::sync::Mutex::new(Shared::default()),
+        schedule,
         #[cfg(target_arch = "wasm32")]
         web: std::sync::Mutex::new(WebJob::Pending(Box::new((
             results.spec.clone(),
@@ -387,6 +394,7 @@ fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
         Err(_) => (0.0, Some(Err("the run failed".to_owned()))),
     };
     if let Some(r) = done {
+        super::hook::publish_panel(ui.ctx(), "transient", published(&r, run.schedule.as_ref()));
         state.result = Some(Arc::new(r));
         state.running = None;
         return;
@@ -408,6 +416,21 @@ fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
         }
     });
     ui.ctx().request_repaint();
+}
+
+/// A finished run as the results hook publishes it ([`super::hook::transient_state`]; a load
+/// PSD's a_v; the reason a run failed).
+fn published(
+    r: &Result<Computed, String>,
+    schedule: Option<&crate::analyses::schedule::ScheduleSpec>,
+) -> serde_json::Value {
+    match r {
+        Ok(Computed::Transient(c)) => super::hook::transient_state(&c.run, schedule),
+        Ok(Computed::Random(label, r)) => {
+            serde_json::json!({"random": label, "occupant": r.occupant, "a_v": r.a_v_m_s2})
+        }
+        Err(e) => serde_json::json!({ "error": e }),
+    }
 }
 
 fn source_label(state: &TransientState, i: usize) -> String {

@@ -22,18 +22,37 @@ export async function settled(page, key, { readState, waitState, canvasBox }, ms
 }
 
 // Scrolls the panel under `key` until the widget lies inside the canvas, and returns the state.
+// The wheel goes to the innermost scroll area under the pointer: over an inner list (the
+// Calibrate panel's parameters) it scrolls the list, not the panel, so when the widget did not
+// move the next wheel is given near the top of the canvas.
 export async function reveal(page, key, ctx) {
   const { canvasBox } = ctx;
   let st = await settled(page, key, ctx);
+  let stuck = 0;
   for (let i = 0; i < 12; i++) {
     const w = st.widgets[key];
     if (!w) break;
     const s = st.pixels_per_point / (await page.evaluate(() => window.devicePixelRatio));
     const top = w.y * s, bottom = (w.y + w.h) * s;
-    if (top > 40 && bottom < canvasBox.height - 40) return st;
-    await page.mouse.move(canvasBox.x + (w.x + w.w / 2) * s, canvasBox.y + Math.min(Math.max(top, 60), canvasBox.height - 60));
-    await page.mouse.wheel(0, bottom > canvasBox.height - 40 ? 300 : -300);
-    st = await settled(page, key, ctx);
+    // in view: below the top bar and above the status bar (each about 24 px) with a margin
+    const low = canvasBox.height - 30;
+    if (top > 40 && bottom < low) return st;
+    const y = stuck % 2 === 0 ? Math.min(Math.max(top, 60), canvasBox.height - 60) : 80;
+    // Hover first and stay while egui's smooth scrolling plays out: the scroll goes to the
+    // area under the pointer frame by frame, and `settled` moves the pointer away.
+    await page.mouse.move(canvasBox.x + (w.x + w.w / 2) * s, canvasBox.y + y);
+    await page.waitForTimeout(300);
+    await page.mouse.move(canvasBox.x + (w.x + w.w / 2) * s + 2, canvasBox.y + y);
+    await page.mouse.wheel(0, bottom >= low ? 300 : -300);
+    for (let k = 0; k < 4; k++) {
+      await page.mouse.move(canvasBox.x + (w.x + w.w / 2) * s + 3 + (k % 2), canvasBox.y + y);
+      await page.waitForTimeout(200);
+    }
+    const next = await settled(page, key, ctx);
+    const b = next.widgets[key];
+    stuck = b && b.x === w.x && b.y === w.y ? stuck + 1 : 0;
+    if (process.env.UAM_E2E_DEBUG) console.log('reveal', key, i, y, JSON.stringify(w), JSON.stringify(b), stuck);
+    st = next;
   }
   return st;
 }

@@ -485,7 +485,9 @@ async function runBackend(base, name, reference, first) {
         `${occupants} occupants, ${diffNote(dv)}`);
       await v.page.waitForTimeout(300);
       await v.page.screenshot({ path: path.join(artifacts, `e2e-${name}-${preset.replace('.json', '')}.png`) });
-      if (extended && preset === 'lift-cruise.json') {
+      // The Transient check compares numbers (the same WebAssembly on either backend) and takes
+      // about 30 s in the page: on the first backend only (UAM_E2E_FULL_CORPUS=1: both).
+      if (extended && (first || process.env.UAM_E2E_FULL_CORPUS) && preset === 'lift-cruise.json') {
         const t1 = Date.now();
         timings.transient = await checkTransient(v.page, { name, check, readState, waitState, clickWidget, cliJsonAsync,
           maxRelDiff, diffNote, artifacts });

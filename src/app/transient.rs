@@ -28,6 +28,7 @@ use egui_plot::{HLine, Legend, Line, Plot, PlotPoints};
 use super::session::Results;
 use crate::analyses::load_csv::{read_accel_file, read_psd_csv};
 use crate::analyses::random_response::{SeatRandom, seat_random};
+use crate::analyses::schedule::ScheduleSpec;
 use crate::analyses::transient::{
     PresetEvent, SeatTransient, SeatTransientJob, base_accel_inputs, load_record_inputs,
     scenario_inputs,
@@ -132,7 +133,8 @@ struct TransientState {
 /// What Run was pressed for.
 #[derive(Clone)]
 enum Request {
-    Event(PresetEvent),
+    /// A preset event and its schedule on the scenario of the run.
+    Event(PresetEvent, ScheduleSpec),
     File(Arc<LoadedFile>),
 }
 
@@ -149,7 +151,7 @@ struct Shared {
 struct Running {
     shared: std::sync::Mutex<Shared>,
     /// The schedule of a preset event (published with the result for tests and scripts).
-    schedule: Option<crate::analyses::schedule::ScheduleSpec>,
+    schedule: Option<ScheduleSpec>,
     #[cfg(target_arch = "wasm32")]
     web: std::sync::Mutex<WebJob>,
 }
@@ -236,10 +238,8 @@ fn prepare(
     req: &Request,
 ) -> Result<Prepared, String> {
     let f = match req {
-        Request::Event(event) => {
-            let schedule = event.schedule(&spec.operation_or_default());
-            let job =
-                SeatTransientJob::schedule(spec, sys, &schedule).map_err(|e| e.to_string())?;
+        Request::Event(event, schedule) => {
+            let job = SeatTransientJob::schedule(spec, sys, schedule).map_err(|e| e.to_string())?;
             return Ok(Prepared::Job(event.label().to_owned(), Box::new(job)));
         }
         Request::File(f) => f,
@@ -294,7 +294,7 @@ fn step(
 /// Starts a run of `req` on the scenario of `results`.
 fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
     let schedule = match &req {
-        Request::Event(event) => Some(event.schedule(&results.spec.operation_or_default())),
+        Request::Event(_, schedule) => Some(schedule.clone()),
         Request::File(_) => None,
     };
     let running = Arc::new(Running {
@@ -420,10 +420,7 @@ fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
 
 /// A finished run as the results hook publishes it ([`super::hook::transient_state`]; a load
 /// PSD's a_v; the reason a run failed).
-fn published(
-    r: &Result<Computed, String>,
-    schedule: Option<&crate::analyses::schedule::ScheduleSpec>,
-) -> serde_json::Value {
+fn published(r: &Result<Computed, String>, schedule: Option<&ScheduleSpec>) -> serde_json::Value {
     match r {
         Ok(Computed::Transient(c)) => super::hook::transient_state(&c.run, schedule),
         Ok(Computed::Random(label, r)) => {
@@ -476,7 +473,10 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
             && let Some(r) = results
         {
             let req = match (PresetEvent::ALL.get(state.event), &state.file) {
-                (Some(event), _) => Some(Request::Event(*event)),
+                (Some(event), _) => Some(Request::Event(
+                    *event,
+                    event.schedule(&r.spec.operation_or_default()),
+                )),
                 (None, Some(f)) => Some(Request::File(Arc::clone(f))),
                 (None, None) => None,
             };

@@ -247,7 +247,8 @@ impl ImportDialog {
         Ok(Request {
             name: name.to_owned(),
             nodes,
-            // matrix files: the mass is the matrix's (the dialog shows no override for them)
+            // matrix files: a superelement's mass is its reduced M, so the dialog offers no
+            // override for them ("mass properties: from the mass matrix") and none is passed
             mass: if self.matrices.has_matrix() {
                 None
             } else {
@@ -325,11 +326,6 @@ impl ImportDialog {
 
     /// The matrix files reduced to a superelement whose nodes are the mapped grids.
     fn reduce_matrices(&self, req: &Request) -> Result<Imported, String> {
-        if req.mass.is_some() {
-            // A superelement's mass is its reduced M: there are no separate mass properties to
-            // replace, and ignoring the typed ones would be silently wrong.
-            return Err("mass override: matrix files carry their own mass matrix (the superelement's mass properties follow from it); untick \"override the mass properties\" or scale M".to_owned());
-        }
         let boundary: Vec<(String, u64)> =
             req.nodes.iter().map(|n| (n.name.clone(), n.id)).collect();
         let c = self.matrices.component(&req.name, &boundary)?;

@@ -120,17 +120,10 @@ impl AdaptiveGrid {
         poles: &[Complex64],
         max_points: usize,
     ) -> Result<Vec<f64>, AnalysisError> {
-        let two_pi = 2.0 * std::f64::consts::PI;
         let mut peaks: Vec<(f64, f64)> = poles
             .iter()
-            .map(|s| (s.im.abs() / two_pi, (-s.re).max(0.0) / two_pi))
-            .filter(|&(f_d, sigma)| {
-                f_d.is_finite()
-                    && sigma.is_finite()
-                    && f_d > sigma
-                    && f_d >= self.f_min_hz
-                    && f_d <= self.f_max_hz
-            })
+            .filter_map(|&s| peak_of(s))
+            .filter(|&(f_d, _)| f_d >= self.f_min_hz && f_d <= self.f_max_hz)
             .collect();
         peaks.sort_by(|a, b| a.1.total_cmp(&b.1).then(a.0.total_cmp(&b.0)));
         peaks.dedup_by(|b, a| (b.0 - a.0).abs() <= MERGE_RELATIVE * a.0);
@@ -152,13 +145,9 @@ impl AdaptiveGrid {
     /// than the base grid's there, and within [`CLUSTER_HALF_WIDTHS`] half-bandwidths. A pole the
     /// base grid already resolves (`b h` ≥ its spacing) adds nothing.
     fn push_cluster(&self, s: Complex64, out: &mut Vec<f64>) {
-        let two_pi = 2.0 * std::f64::consts::PI;
-        let f_d = s.im.abs() / two_pi;
-        let sigma_hz = (-s.re).max(0.0) / two_pi;
-        // real (overdamped) and rigid-body poles have no peak on the frequency axis
-        if !(f_d.is_finite() && sigma_hz.is_finite()) || f_d <= sigma_hz || f_d == 0.0 {
+        let Some((f_d, sigma_hz)) = peak_of(s) else {
             return;
-        }
+        };
         let b = sigma_hz.max(MIN_RELATIVE_HALF_WIDTH * f_d);
         let reach = CLUSTER_HALF_WIDTHS * b;
         if f_d + reach < self.f_min_hz || f_d - reach > self.f_max_hz {
@@ -186,6 +175,17 @@ impl AdaptiveGrid {
             }
         }
     }
+}
+
+/// The damped frequency and the half-power half-bandwidth of pole `s` (rad/s), both in Hz,
+/// `(|Im s|/2π, max(−Re s, 0)/2π)`; `None` for a pole without a peak on the frequency axis
+/// (rigid-body, real or overdamped, or not finite).
+fn peak_of(s: Complex64) -> Option<(f64, f64)> {
+    let two_pi = 2.0 * std::f64::consts::PI;
+    let f_d = s.im.abs() / two_pi;
+    let sigma_hz = (-s.re).max(0.0) / two_pi;
+    (f_d.is_finite() && sigma_hz.is_finite() && f_d > sigma_hz && f_d > 0.0)
+        .then_some((f_d, sigma_hz))
 }
 
 #[cfg(test)]
@@ -285,8 +285,9 @@ mod tests {
     }
 
     /// Within a budget the grid never exceeds it, keeps the full density when it fits, lowers
-    /// it when it does not (the peak bound then that of the lower density), and falls back to
-    /// the plain log grid when even one point per half-bandwidth does not fit.
+    /// it when it does not (the peak bound then that of the lower density), and falls back to a
+    /// log grid holding the narrowest peaks' damped frequencies when even one point per
+    /// half-bandwidth does not fit.
     #[test]
     fn a_budget_is_never_exceeded_and_the_density_drops_to_fit() {
         let g = grid(10);

@@ -20,7 +20,7 @@
 import fs from 'node:fs';
 import path from 'node:path';
 import { fileURLToPath } from 'node:url';
-import { dropFiles, settled } from './ui.mjs';
+import { dropFiles, clickUntil } from './ui.mjs';
 
 const here = path.dirname(fileURLToPath(import.meta.url));
 const corpus = path.join(here, '..', '..', 'tests', 'fixtures', 'bad');
@@ -100,14 +100,11 @@ export async function checkFiles(page, ctx) {
     sb.status.includes('not rated') && sb.status.includes(badExpected) && sb.measured_a_v_m_s2 === aV, sb.status);
 
   // Export PNG of the current plot, clicked where the top bar settled after the status change
-  // (again if the click was lost: `clickUntil` in ui.mjs says why a click can be).
-  let download = null;
-  for (let attempt = 1; !download && attempt <= 3; attempt++) {
-    const se = await settled(page, 'export_png', { readState, waitState, canvasBox: box });
-    [download] = await Promise.all([page.waitForEvent('download', { timeout: 8_000 }).catch(() => null),
-      clickWidget(page, se, 'export_png')]);
-  }
-  if (!download) throw new Error('Export PNG: no download after 3 clicks');
+  // and again if the click was lost (`clickUntil`): done when the app says it downloaded it.
+  const downloaded = page.waitForEvent('download', { timeout: 60_000 });
+  await clickUntil(page, 'export_png', (x) => /^downloaded .*\.png$/.test(x.status || ''),
+    { readState, waitState, canvasBox: box, clickWidget }, { ms: 12_000 });
+  const download = await downloaded;
   const pngPath = path.join(artifacts, `e2e-${name}-export.png`);
   await download.saveAs(pngPath);
   const png = decodePng(fs.readFileSync(pngPath));

@@ -63,6 +63,83 @@ fn transient_tab_shows_the_core_rating() {
     assert_eq!(tr["rating"]["axes"]["z"]["mtvv"].as_f64(), z.metrics.mtvv);
 }
 
+/// "Replay in the 3-D view" after a run: the Modes tab shows the transient's replay, playing,
+/// with the frames the core records for the same event (30 per second of record) and its
+/// largest translation about the mean axes (the viewer's scale; the same code on the same
+/// numbers, so equal to 1e-12); switching the rigid-body motion on shows the whole motion's.
+/// An edit of the scenario afterwards drops the replay (its frames belong to the old model).
+#[test]
+fn replay_after_a_run_plays_the_motion_in_the_3d_view() {
+    use uam_comfort::analyses::transient::SeatTransientJob;
+    use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, modal_analysis};
+    let mut h = harness();
+    h.get_by_label("Transient").click();
+    h.run_steps(2);
+    h.get_by_label("Run").click();
+    wait_for(&mut h, "lift rotors stop over 10 s at ");
+    h.get_by_label("Replay in the 3-D view").click();
+    h.run_steps(3);
+    assert_eq!(h.state().tab, uam_comfort::app::Tab::Modes);
+    let view = h.state().mode_viewer.report();
+    assert_eq!(view.kind, uam_comfort::app::view::ShapeKind::Replay);
+    assert!(view.playing);
+
+    let spec = h.state().session.spec.clone();
+    let sys = assemble(&spec).expect("assembles").system;
+    let rigid: Vec<Vec<f64>> = modal_analysis(&sys, &ModeOptions::default())
+        .unwrap()
+        .modes
+        .into_iter()
+        .filter(|m| m.kind == ModeKind::RigidBody)
+        .map(|m| m.shape)
+        .collect();
+    let schedule = PresetEvent::LiftRotorsStop.schedule(&spec.operation_or_default());
+    let mut job = SeatTransientJob::schedule(&spec, &sys, &schedule).unwrap();
+    job.record_motion(&sys, &rigid, 30.0).unwrap();
+    while job.advance(usize::MAX).unwrap() {}
+    let replay = job.finish().motion.unwrap();
+    assert_eq!(view.replay_frames, Some(replay.frames.len()));
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-12 * b.abs();
+    let about_mean_axes = replay.max_translation_m(false);
+    assert!(
+        close(view.max_amplitude, about_mean_axes),
+        "{} vs {about_mean_axes}",
+        view.max_amplitude
+    );
+    let t_first = view.replay_time_s.unwrap();
+    for _ in 0..20 {
+        std::thread::sleep(std::time::Duration::from_millis(20));
+        h.run_steps(1);
+    }
+    let t_later = h.state().mode_viewer.report().replay_time_s.unwrap();
+    assert!(t_later > t_first, "replay time {t_first} → {t_later}");
+
+    h.get_by_label("rigid-body motion").click();
+    h.run_steps(2);
+    let view = h.state().mode_viewer.report();
+    assert_eq!(view.replay_with_rigid, Some(true));
+    let whole = replay.max_translation_m(true);
+    assert!(whole > about_mean_axes);
+    assert!(
+        close(view.max_amplitude, whole),
+        "{} vs {whole}",
+        view.max_amplitude
+    );
+
+    // An edit: the viewer gets the new model and lets the replay go.
+    h.state_mut().session.spec.title.push_str(" (edited)");
+    for _ in 0..200 {
+        h.run_steps(1);
+        if h.state().mode_viewer.report().replay_frames.is_none() {
+            break;
+        }
+        std::thread::sleep(std::time::Duration::from_millis(10));
+    }
+    let view = h.state().mode_viewer.report();
+    assert_eq!(view.replay_frames, None);
+    assert_eq!(view.kind, uam_comfort::app::view::ShapeKind::Undamped);
+}
+
 /// Asserts that at least one label holds `text` (the status line and the panel may both).
 fn shows(h: &Harness<'static, UamComfortApp>, text: &str) {
     assert!(

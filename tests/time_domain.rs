@@ -576,3 +576,171 @@ fn the_tabs_lift_rotor_stop_is_the_asset_schedule() {
         LoadHistory::new(&op, &asset).unwrap()
     );
 }
+
+/// The replay's nodal motion (`dynamics::node_motion`) of a free two-mass oscillator under a
+/// step force on mass 1, against the closed form: the centre of mass moves by `F t²/(2M)` and
+/// the relative coordinate `r = x₁ − x₂` by `F/(m₁ω²)(1 − cos ωt)`, `ω² = k M/(m₁m₂)`; about the
+/// mean axes mass 1 moves by `m₂ r/M` and mass 2 by `−m₁ r/M`. The first-order hold is exact for
+/// a constant input, so only the matrix exponential's round-off remains: 1e-9 of the largest
+/// value.
+#[test]
+fn replay_of_a_free_two_mass_oscillator_matches_the_closed_form() {
+    use uam_comfort::dynamics::node_motion::{MotionRecorder, NodeMotionMap};
+    use uam_comfort::dynamics::state_space::{Axis, Input, Output, state_model};
+    use uam_comfort::dynamics::synthetic::{ChainSpec, Support, chain};
+    let (m1, m2, k, f) = (2.0, 3.0, 1000.0, 10.0);
+    let sys = chain(&ChainSpec {
+        masses_kg: vec![m1, m2],
+        springs_n_m: vec![k],
+        dampers_n_s_m: vec![0.0],
+        extra_dampers: vec![],
+        support: Support::Free,
+        parts: vec![],
+    });
+    let inputs = vec![Input::nodal("chain", "n0", Axis::Z)];
+    let outputs = vec![Output::acceleration("chain", "n1", Axis::Z)];
+    let ss = build_state_space(&sys, &inputs, &outputs).unwrap();
+    let (fs, n) = (1000.0, 2001);
+    let d = discretise_foh(&ss, fs).unwrap();
+    let model = state_model(&sys, &inputs).unwrap();
+    // The rigid-body mode, not normalised: the split must not depend on its scale.
+    let map = NodeMotionMap::new(&sys, &model, &[vec![1.0, 1.0]]).unwrap();
+    let mut rec = MotionRecorder::new(map, (fs, 0.0, n), 50.0);
+    assert_eq!(rec.stride(), 20);
+    let mut sim = uam_comfort::dynamics::time_response::Simulator::new(&d);
+    let mut y = [0.0];
+    for k_sample in 0..n {
+        sim.push(&[f], &mut y).unwrap();
+        rec.sample(k_sample, sim.state(), &[f]);
+    }
+    let replay = rec.finish();
+    assert_eq!(replay.frames.len(), 101);
+    let (mt, w) = (m1 + m2, (k * (m1 + m2) / (m1 * m2)).sqrt());
+    let mut worst = [0.0_f64; 2];
+    for (i, frame) in replay.frames.iter().enumerate() {
+        let t = replay.time_s(i);
+        let r = f / (m1 * w * w) * (1.0 - (w * t).cos());
+        let cm = f * t * t / (2.0 * mt);
+        let elastic = [m2 * r / mt, -m1 * r / mt];
+        let whole = replay.displacements(i, true);
+        for j in 0..2 {
+            worst[0] = worst[0].max((frame.elastic[j][2] - elastic[j]).abs());
+            worst[1] = worst[1].max((whole[j][2] - (cm + elastic[j])).abs());
+        }
+        assert!((frame.rigid[0] - cm).abs() <= 1e-9 * f * 4.0 / (2.0 * mt));
+    }
+    let r_max = 2.0 * f / (m1 * w * w);
+    eprintln!(
+        "elastic error {:.2e} of {r_max:.3e} m; whole {:.2e}",
+        worst[0], worst[1]
+    );
+    assert!(worst[0] <= 1e-9 * r_max, "elastic {worst:?}");
+    assert!(worst[1] <= 1e-9 * (f * 4.0 / (2.0 * mt)), "whole {worst:?}");
+}
+
+/// The mean-axes split on the paper's vehicle, against its own modal analysis: a state that is
+/// one rigid-body mode splits into `η = e_r` and no deformation; a state that is one elastic mode
+/// has `η = 0` and the mode's nodal shape as its deformation (the modes are M-orthogonal, which
+/// is what the split relies on). 1e-9 of the shape's largest entry.
+#[test]
+fn mean_axes_split_of_the_paper_vehicle_separates_its_modes() {
+    use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, modal_analysis};
+    use uam_comfort::dynamics::node_motion::NodeMotionMap;
+    use uam_comfort::dynamics::state_space::state_model;
+    let (_, sys) = scenario_ss("paper-uam");
+    let modal = modal_analysis(&sys, &ModeOptions::default()).unwrap();
+    let rigid: Vec<Vec<f64>> = modal
+        .modes
+        .iter()
+        .filter(|m| m.kind == ModeKind::RigidBody)
+        .map(|m| m.shape.clone())
+        .collect();
+    assert_eq!(rigid.len(), 6);
+    let model = state_model(&sys, &[]).unwrap();
+    let map = NodeMotionMap::new(&sys, &model, &rigid).unwrap();
+    let part = &model.partition;
+    let state_of = |shape: &[f64]| {
+        let mut z = vec![0.0; model.layout.n_states()];
+        for (i, &c) in part.massive.iter().enumerate() {
+            z[i] = shape[c];
+        }
+        let o = 2 * part.massive.len();
+        for (i, &c) in part.damped_massless.iter().enumerate() {
+            z[o + i] = shape[c];
+        }
+        z
+    };
+    let mut rigid_index = 0;
+    for m in modal.modes.iter().take(16) {
+        let frame = map.frame(&state_of(&m.shape), &[]);
+        let scale = m
+            .node_shapes
+            .iter()
+            .flat_map(|d| d.iter().map(|v| v.abs()))
+            .fold(0.0, f64::max);
+        if m.kind == ModeKind::RigidBody {
+            for (r, eta) in frame.rigid.iter().enumerate() {
+                let want = if r == rigid_index { 1.0 } else { 0.0 };
+                assert!((eta - want).abs() < 1e-9, "mode {}: η{r} = {eta}", m.index);
+            }
+            let e = frame
+                .elastic
+                .iter()
+                .flatten()
+                .fold(0.0_f64, |a, v| a.max(v.abs()));
+            assert!(e < 1e-9 * scale, "mode {}: deformation {e:e}", m.index);
+            rigid_index += 1;
+        } else {
+            let eta = frame.rigid.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+            assert!(
+                eta < 1e-9,
+                "mode {} ({} Hz): η {eta:e}",
+                m.index,
+                m.frequency_hz
+            );
+            for (got, want) in frame.elastic.iter().zip(&m.node_shapes) {
+                for (g, w) in got.iter().zip(want) {
+                    assert!((g - w).abs() < 1e-9 * scale, "mode {}: {g} vs {w}", m.index);
+                }
+            }
+        }
+    }
+}
+
+/// A transient run records the motion it simulates: on the seat rig, a constant floor
+/// acceleration `a₀` moves the floor node (which moves with the shaker) by exactly `a₀ t²/2`
+/// (first-order hold exact for a constant), frame by frame at the stated interval; 1e-9 relative.
+#[test]
+fn seat_rig_replay_moves_the_floor_with_the_shaker() {
+    use uam_comfort::analyses::transient::{SeatTransientJob, load_record_inputs};
+    let text = std::fs::read_to_string("assets/scenarios/seat-rig.json").unwrap();
+    let (spec, asm, _) = load_and_assemble(&text).unwrap();
+    let sys = asm.system;
+    let a0 = 0.5;
+    let mut csv = String::from("t,shaker/uz\n");
+    for k in 0..=1000 {
+        csv.push_str(&format!("{},{a0}\n", k as f64 / 1000.0));
+    }
+    let rec = load_record_inputs(&spec, &sys, &csv).unwrap();
+    let mut job = SeatTransientJob::record(&spec, &sys, rec).unwrap();
+    job.record_motion(&sys, &[], 25.0).unwrap();
+    while job.advance(300).unwrap() {}
+    let run = job.finish();
+    let replay = run.motion.expect("motion recorded");
+    assert_eq!(replay.frames.len(), 26);
+    assert!((replay.frame_dt_s - 0.04).abs() < 1e-12);
+    let floor = sys
+        .nodes
+        .iter()
+        .position(|n| n.component == "pilot" && n.node == "floor")
+        .unwrap();
+    for (i, frame) in replay.frames.iter().enumerate() {
+        let t = replay.time_s(i);
+        let want = 0.5 * a0 * t * t;
+        let got = frame.elastic[floor][2];
+        assert!(
+            (got - want).abs() <= 1e-9 * 0.5 * a0,
+            "t {t}: {got} vs {want}"
+        );
+    }
+}

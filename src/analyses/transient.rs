@@ -12,8 +12,9 @@ use super::schedule::{
     AmplitudeScaling, GustSpec, LoadHistory, RotorSpeedSchedule, ScheduleSpec, gust_shape,
 };
 use crate::dynamics::SecondOrderSystem;
+use crate::dynamics::node_motion::{MotionRecorder, MotionReplay, NodeMotionMap};
 use crate::dynamics::signals::{resolve_input, resolve_output};
-use crate::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
+use crate::dynamics::state_space::{Input, Output, StateSpace, build_state_space, state_model};
 use crate::dynamics::time_response::{
     Discretised, Simulator, SimulatorState, discretise_foh, sample_time_s,
 };
@@ -292,6 +293,9 @@ pub struct SeatTransient {
     pub history: Option<LoadHistory>,
     /// Occupant and node rated.
     pub occupant: String,
+    /// Frames of every node's motion, when the job recorded them
+    /// ([`SeatTransientJob::record_motion`]).
+    pub motion: Option<MotionReplay>,
 }
 
 /// Simulates `schedule` on the scenario and rates the first occupant's seat signals exactly as
@@ -461,6 +465,8 @@ pub struct SeatTransientJob {
     data: [Vec<f64>; 3],
     u: Vec<f64>,
     y: Vec<f64>,
+    inputs: Vec<Input>,
+    motion: Option<MotionRecorder>,
 }
 
 impl SeatTransientJob {
@@ -545,7 +551,29 @@ impl SeatTransientJob {
             k: 0,
             times: Vec::with_capacity(n),
             data,
+            inputs: inputs.to_vec(),
+            motion: None,
         })
+    }
+
+    /// Also records every node's motion, about `frames_per_s` frames per second of record
+    /// ([`crate::dynamics::node_motion`]), relative to the mean axes of the rigid-body modes
+    /// `rigid_shapes` (in `sys`' coordinates; none for a grounded model). Call before the first
+    /// [`Self::advance`] (later, the frames start where the run is).
+    pub fn record_motion(
+        &mut self,
+        sys: &SecondOrderSystem,
+        rigid_shapes: &[Vec<f64>],
+        frames_per_s: f64,
+    ) -> Result<(), AnalysesError> {
+        let model = state_model(sys, &self.inputs)?;
+        let map = NodeMotionMap::new(sys, &model, rigid_shapes)?;
+        self.motion = Some(MotionRecorder::new(
+            map,
+            (self.fs, self.t0, self.n),
+            frames_per_s,
+        ));
+        Ok(())
     }
 
     /// Simulates at most `max_samples` more samples; `Ok(true)` while samples remain.
@@ -565,6 +593,9 @@ impl SeatTransientJob {
                 (Source::Record(..), None) => {}
             }
             sim.push(&self.u, &mut self.y)?;
+            if let Some(m) = self.motion.as_mut() {
+                m.sample(self.k, sim.state(), &self.u);
+            }
             self.times.push(t);
             for &(row, axis) in &self.live {
                 self.data[axis].push(self.y[row]);
@@ -582,7 +613,11 @@ impl SeatTransientJob {
     /// Multiply-adds per sample (`n_z² + n_z n_u + n_y (n_z + n_u)`), to size a chunk.
     pub fn cost_per_sample(&self) -> usize {
         let (nz, nu, ny) = (self.disc.n_states(), self.u.len(), self.y.len());
-        nz * nz + nz * nu + ny * (nz + nu)
+        let motion = self
+            .motion
+            .as_ref()
+            .map_or(0, |m| m.cost_per_frame() / m.stride());
+        nz * nz + nz * nu + ny * (nz + nu) + motion
     }
 
     /// Fraction of the samples simulated, 0..1.
@@ -614,6 +649,7 @@ impl SeatTransientJob {
                 Source::Record(..) => None,
             },
             occupant: format!("{}/{}", self.seat.occupant, self.seat.node),
+            motion: self.motion.map(MotionRecorder::finish),
         }
     }
 }

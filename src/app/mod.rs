@@ -16,6 +16,7 @@ pub mod import_matrices;
 pub mod panels;
 pub mod platform;
 pub mod png;
+pub mod replay;
 pub mod session;
 pub mod share;
 pub mod studies;
@@ -1085,7 +1086,13 @@ impl UamComfortApp {
             Tab::Weightings => self.weightings_tab(ui),
             Tab::Modes => self.modes_tab(ui),
             Tab::Measured => self.measured_tab(ui),
-            Tab::Transient => transient::transient_ui(ui, self.session.results.as_ref()),
+            Tab::Transient => {
+                if let Some(r) = transient::transient_ui(ui, self.session.results.as_ref()) {
+                    self.update_viewer();
+                    self.mode_viewer.set_replay(r.data, r.label, r.spec);
+                    self.tab = Tab::Modes;
+                }
+            }
             Tab::Desync | Tab::Phases => self.rotor_study_tab(ui),
             tab => {
                 let Some(results) = &self.session.results else {

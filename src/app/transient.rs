@@ -33,9 +33,13 @@ use crate::analyses::transient::{
     PresetEvent, SeatTransient, SeatTransientJob, base_accel_inputs, load_record_inputs,
     scenario_inputs,
 };
+use crate::dynamics::SecondOrderSystem;
+use crate::dynamics::modes::ModeKind;
+use crate::dynamics::node_motion::MotionReplay;
 use crate::iso2631::Weighting;
 use crate::iso2631::digital_filter::WeightingFilter;
 use crate::iso2631::metrics::RUNNING_RMS_TAU_S;
+use crate::model::VehicleSpec;
 
 /// Most points drawn per curve.
 const MAX_PLOT_POINTS: usize = 4000;
@@ -128,7 +132,22 @@ struct TransientState {
     running: Option<Arc<Running>>,
     /// Shown under the buttons (a cancelled run).
     note: Option<String>,
+    /// The scenario the last result was computed on.
+    result_spec: Option<Arc<VehicleSpec>>,
 }
+
+/// What the tab asks of the app: replay the motion of its last run in the 3-D view.
+pub struct ReplayRequest {
+    /// The recorded frames.
+    pub data: Arc<MotionReplay>,
+    /// What was simulated.
+    pub label: String,
+    /// The scenario it was simulated on.
+    pub spec: Arc<VehicleSpec>,
+}
+
+/// Frames per second of record kept for the replay.
+const REPLAY_FRAMES_PER_S: f64 = 30.0;
 
 /// What Run was pressed for.
 #[derive(Clone)]
@@ -150,21 +169,26 @@ struct Shared {
 /// chunks of about [`FRAME_BUDGET`] multiply-adds per frame.
 struct Running {
     shared: std::sync::Mutex<Shared>,
+    /// The scenario it runs on.
+    spec: Arc<VehicleSpec>,
     /// The schedule of a preset event (published with the result for tests and scripts).
     schedule: Option<ScheduleSpec>,
     #[cfg(target_arch = "wasm32")]
     web: std::sync::Mutex<WebJob>,
 }
 
+/// What a run needs: the scenario, its system, the rigid-body modes of the system (the replay's
+/// mean axes) and the request.
+struct RunInput {
+    spec: VehicleSpec,
+    sys: SecondOrderSystem,
+    rigid: Vec<Vec<f64>>,
+    req: Request,
+}
+
 #[cfg(target_arch = "wasm32")]
 enum WebJob {
-    Pending(
-        Box<(
-            crate::model::VehicleSpec,
-            crate::dynamics::SecondOrderSystem,
-            Request,
-        )>,
-    ),
+    Pending(Box<RunInput>),
     Stepping(String, Box<SeatTransientJob>),
     Finished,
 }
@@ -194,6 +218,8 @@ enum Computed {
 struct TransientRun {
     label: String,
     run: SeatTransient,
+    /// The motion of every node (taken out of `run`).
+    replay: Option<Arc<MotionReplay>>,
     /// 1 s running r.m.s. of the Wk-weighted z acceleration (rectangular window).
     running_rms_z: Vec<f64>,
 }
@@ -219,7 +245,8 @@ fn running_rms(x: &[f64], fs: f64, w: Weighting) -> Vec<f64> {
         .collect()
 }
 
-fn with_running_rms(label: String, run: SeatTransient) -> Computed {
+fn with_running_rms(label: String, mut run: SeatTransient) -> Computed {
+    let replay = run.motion.take().map(Arc::new);
     let running_rms_z = run.axes[2]
         .as_deref()
         .map(|z| running_rms(z, run.sample_rate_hz, Weighting::Wk))
@@ -227,20 +254,24 @@ fn with_running_rms(label: String, run: SeatTransient) -> Computed {
     Computed::Transient(TransientRun {
         label,
         run,
+        replay,
         running_rms_z,
     })
 }
 
-/// Builds the job of `req` on the scenario (reads the file, discretises the state space).
-fn prepare(
-    spec: &crate::model::VehicleSpec,
-    sys: &crate::dynamics::SecondOrderSystem,
-    req: &Request,
-) -> Result<Prepared, String> {
-    let f = match req {
+/// Builds the job of the request on the scenario (reads the file, discretises the state
+/// space), recording the motion for a replay.
+fn prepare(input: &RunInput) -> Result<Prepared, String> {
+    let (spec, sys) = (&input.spec, &input.sys);
+    let with_motion = |mut job: SeatTransientJob| -> Result<Box<SeatTransientJob>, String> {
+        job.record_motion(sys, &input.rigid, REPLAY_FRAMES_PER_S)
+            .map_err(|e| e.to_string())?;
+        Ok(Box::new(job))
+    };
+    let f = match &input.req {
         Request::Event(event, schedule) => {
             let job = SeatTransientJob::schedule(spec, sys, schedule).map_err(|e| e.to_string())?;
-            return Ok(Prepared::Job(event.label().to_owned(), Box::new(job)));
+            return Ok(Prepared::Job(event.label().to_owned(), with_motion(job)?));
         }
         Request::File(f) => f,
     };
@@ -263,7 +294,7 @@ fn prepare(
         }
     };
     let job = SeatTransientJob::record(spec, sys, rec).map_err(|e| in_file(e.to_string()))?;
-    Ok(Prepared::Job(label, Box::new(job)))
+    Ok(Prepared::Job(label, with_motion(job)?))
 }
 
 /// Samples per chunk of `job` within [`FRAME_BUDGET`].
@@ -297,24 +328,32 @@ fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
         Request::Event(_, schedule) => Some(schedule.clone()),
         Request::File(_) => None,
     };
+    let input = RunInput {
+        spec: results.spec.clone(),
+        sys: results.system.clone(),
+        rigid: results
+            .modal
+            .modes
+            .iter()
+            .filter(|m| m.kind == ModeKind::RigidBody)
+            .map(|m| m.shape.clone())
+            .collect(),
+        req,
+    };
     let running = Arc::new(Running {
         shared: std::sync::Mutex::new(Shared::default()),
+        spec: Arc::new(results.spec.clone()),
         schedule,
         #[cfg(target_arch = "wasm32")]
-        web: std::sync::Mutex::new(WebJob::Pending(Box::new((
-            results.spec.clone(),
-            results.system.clone(),
-            req,
-        )))),
+        web: std::sync::Mutex::new(WebJob::Pending(Box::new(input))),
     });
     #[cfg(not(target_arch = "wasm32"))]
     {
-        let (spec, sys) = (results.spec.clone(), results.system.clone());
         let run = Arc::clone(&running);
         let ctx = ctx.clone();
         std::thread::spawn(move || {
             let cancelled = || run.shared.lock().map(|s| s.cancel).unwrap_or(true);
-            let done = match prepare(&spec, &sys, &req) {
+            let done = match prepare(&input) {
                 Err(e) => Err(e),
                 Ok(Prepared::Done(c)) => Ok(c),
                 Ok(Prepared::Job(label, first)) => {
@@ -349,20 +388,17 @@ fn web_step(run: &Running) {
         return;
     };
     let next = match std::mem::replace(&mut *web, WebJob::Finished) {
-        WebJob::Pending(b) => {
-            let (spec, sys, req) = *b;
-            match prepare(&spec, &sys, &req) {
-                Ok(Prepared::Job(label, job)) => WebJob::Stepping(label, job),
-                Ok(Prepared::Done(c)) => {
-                    finish_with(run, Ok(c));
-                    WebJob::Finished
-                }
-                Err(e) => {
-                    finish_with(run, Err(e));
-                    WebJob::Finished
-                }
+        WebJob::Pending(input) => match prepare(&input) {
+            Ok(Prepared::Job(label, job)) => WebJob::Stepping(label, job),
+            Ok(Prepared::Done(c)) => {
+                finish_with(run, Ok(c));
+                WebJob::Finished
             }
-        }
+            Err(e) => {
+                finish_with(run, Err(e));
+                WebJob::Finished
+            }
+        },
         WebJob::Stepping(label, job) => match step(&label, job, &run.shared) {
             Ok(j) => WebJob::Stepping(label, j),
             Err(r) => {
@@ -396,6 +432,7 @@ fn running_ui(ui: &mut egui::Ui, state: &mut TransientState) {
     if let Some(r) = done {
         super::hook::publish_panel(ui.ctx(), "transient", published(&r, run.schedule.as_ref()));
         state.result = Some(Arc::new(r));
+        state.result_spec = Some(Arc::clone(&run.spec));
         state.running = None;
         return;
     }
@@ -447,8 +484,9 @@ fn take_pending(state: &mut TransientState) {
     }
 }
 
-/// The Transient tab.
-pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
+/// The Transient tab; returns a replay the user asked for.
+pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) -> Option<ReplayRequest> {
+    let mut replay = None;
     let id = egui::Id::unique("transient_tab_state");
     let mut state: TransientState = ui.data_mut(|d| d.get_temp(id).unwrap_or_default());
     take_pending(&mut state);
@@ -507,10 +545,48 @@ pub fn transient_ui(ui: &mut egui::Ui, results: Option<&Results>) {
         Some(Err(e)) => {
             ui.colored_label(egui::Color32::from_rgb(200, 60, 60), e);
         }
-        Some(Ok(Computed::Transient(c))) => show(ui, c, results),
+        Some(Ok(Computed::Transient(c))) => {
+            replay = replay_button_ui(ui, c, state.result_spec.as_ref(), results);
+            show(ui, c, results);
+        }
         Some(Ok(Computed::Random(label, r))) => random_ui(ui, label, r),
     }
     ui.data_mut(|d| d.insert_temp(id, state));
+    replay
+}
+
+/// "Replay in the 3-D view", offered while the scenario is the one the run simulated (the frames
+/// belong to its nodes).
+fn replay_button_ui(
+    ui: &mut egui::Ui,
+    c: &TransientRun,
+    run_spec: Option<&Arc<VehicleSpec>>,
+    results: Option<&Results>,
+) -> Option<ReplayRequest> {
+    let data = c.replay.as_ref()?;
+    let run_spec = run_spec?;
+    let current = results.is_some_and(|r| r.spec == **run_spec);
+    let mut request = None;
+    ui.horizontal(|ui| {
+        let b = ui.add_enabled(current, egui::Button::new("Replay in the 3-D view"));
+        super::hook::mark_widget(ui.ctx(), "transient_replay", b.rect);
+        if b.clicked() {
+            request = Some(ReplayRequest {
+                data: Arc::clone(data),
+                label: c.label.clone(),
+                spec: Arc::clone(run_spec),
+            });
+        }
+        ui.label(if current {
+            format!(
+                "the motion of every node, {} frames, on the Modes tab",
+                data.frames.len()
+            )
+        } else {
+            "the scenario changed since this run: Run again to replay it".to_owned()
+        });
+    });
+    request
 }
 
 /// A load PSD's result: weighted r.m.s. per axis, a_v, and the seat PSDs.

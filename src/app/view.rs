@@ -8,9 +8,11 @@
 //! Per frame the CPU only re-expands the nodal motion at the current phase to vertex positions
 //! (`render::scene`) and the GPU buffers are rewritten; nothing is re-solved.
 
+use super::replay::ReplayState;
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::complex_modes::{complex_mode, operating_shape, pole_from};
 use crate::dynamics::modes::ModalAnalysis;
+use crate::dynamics::node_motion::MotionReplay;
 use crate::model::VehicleSpec;
 use crate::render::camera::{OrbitCamera, ViewPreset};
 use crate::render::colormap::{colormap, colormap_u8};
@@ -67,6 +69,8 @@ pub enum ShapeKind {
     DampedComplex,
     /// The operating deflection shape given by [`ModeViewer::set_operating_shape`].
     Operating,
+    /// The replay of a simulated transient given by [`ModeViewer::set_replay`].
+    Replay,
 }
 
 impl ShapeKind {
@@ -75,6 +79,7 @@ impl ShapeKind {
             Self::Undamped => "undamped mode",
             Self::DampedComplex => "damped (complex) mode",
             Self::Operating => "operating deflection shape",
+            Self::Replay => "transient replay",
         }
     }
 }
@@ -128,6 +133,12 @@ pub struct ModeViewReport {
     pub frames_drawn: u64,
     /// Status line (e.g. a damped shape that fell back to the undamped one); empty when fine.
     pub status: String,
+    /// Time of the replay shown, s (None unless `kind` is `replay`).
+    pub replay_time_s: Option<f64>,
+    /// Frames of the loaded replay (None without one).
+    pub replay_frames: Option<usize>,
+    /// Whether the replay draws the rigid-body motion (None without a replay).
+    pub replay_with_rigid: Option<bool>,
 }
 
 /// The 3-D mode viewer widget.
@@ -168,6 +179,8 @@ pub struct ModeViewer {
     /// Projected node positions of the last frame.
     node_screen: Vec<Option<egui::Pos2>>,
     frames_drawn: u64,
+    /// A transient's replay, while one is loaded.
+    replay: Option<ReplayState>,
 }
 
 impl Default for ModeViewer {
@@ -209,6 +222,7 @@ impl ModeViewer {
             rects: Vec::new(),
             node_screen: Vec::new(),
             frames_drawn: 0,
+            replay: None,
         }
     }
 
@@ -273,6 +287,12 @@ impl ModeViewer {
         if self.kind == ShapeKind::Operating && self.ods_loads.is_empty() {
             self.kind = ShapeKind::Undamped;
         }
+        if self.replay.as_ref().is_some_and(|r| !r.fits(spec)) {
+            self.replay = None;
+        }
+        if self.kind == ShapeKind::Replay && self.replay.is_none() {
+            self.kind = ShapeKind::Undamped;
+        }
         self.picked = None;
         self.hovered = None;
         self.color_key = None;
@@ -287,11 +307,35 @@ impl ModeViewer {
         self.color_key = None;
     }
 
+    /// Shows the replay of a transient simulated on `spec`, the scenario of the viewer's current
+    /// model (ignored, with a status line, when the frames do not fit the model's nodes), and
+    /// plays it from its start. A later model of another scenario drops it.
+    pub fn set_replay(&mut self, data: Arc<MotionReplay>, label: String, spec: Arc<VehicleSpec>) {
+        let Some(sys) = self.sys.as_ref() else {
+            return;
+        };
+        let nodes = data.frames.first().map_or(0, |f| f.elastic.len());
+        if nodes == 0
+            || nodes != sys.nodes.len()
+            || nodes != self.scene.as_ref().map_or(0, |s| s.nodes.len())
+        {
+            self.status = "the replay belongs to another model: run the transient again".into();
+            return;
+        }
+        self.replay = Some(ReplayState::new(data, label, spec));
+        self.kind = ShapeKind::Replay;
+        self.playing = true;
+        self.color_key = None;
+    }
+
     /// Chooses the animated shape; `Operating` needs [`Self::set_operating_shape`] or force inputs
-    /// in the scenario (ignored otherwise).
+    /// in the scenario (ignored otherwise), `Replay` a loaded replay (else the undamped mode
+    /// shows: the replay was dropped with its model).
     pub fn set_shape_kind(&mut self, kind: ShapeKind) {
-        if kind != ShapeKind::Operating || self.operating.is_some() || !self.ods_loads.is_empty() {
-            self.kind = kind;
+        match kind {
+            ShapeKind::Operating if self.operating.is_none() && self.ods_loads.is_empty() => {}
+            ShapeKind::Replay if self.replay.is_none() => self.kind = ShapeKind::Undamped,
+            _ => self.kind = kind,
         }
     }
 
@@ -318,7 +362,7 @@ impl ModeViewer {
     pub fn select_mode(&mut self, index: usize) {
         if index < self.modes.len() {
             self.selected = Some(index);
-            if self.kind == ShapeKind::Operating {
+            if matches!(self.kind, ShapeKind::Operating | ShapeKind::Replay) {
                 self.kind = ShapeKind::Undamped;
             }
         }
@@ -352,7 +396,14 @@ impl ModeViewer {
                     .as_ref()
                     .map_or(self.ods_freq_hz, |(_, f)| *f)
             }),
-            max_amplitude: self.amp_max,
+            max_amplitude: match self
+                .replay
+                .as_ref()
+                .filter(|_| self.kind == ShapeKind::Replay)
+            {
+                Some(r) => r.max_translation_m(),
+                None => self.amp_max,
+            },
             vertices: scene.map_or(0, |s| s.vertices.len()),
             triangles: scene.map_or(0, |s| s.indices.len() / 3),
             samples: self.gpu.as_ref().map(|g| g.samples),
@@ -368,6 +419,13 @@ impl ModeViewer {
                 .map(|n| n.path()),
             frames_drawn: self.frames_drawn,
             status: self.status.clone(),
+            replay_time_s: self
+                .replay
+                .as_ref()
+                .filter(|_| self.kind == ShapeKind::Replay)
+                .map(|r| r.t_s),
+            replay_frames: self.replay.as_ref().map(ReplayState::n_frames),
+            replay_with_rigid: self.replay.as_ref().map(|r| r.with_rigid),
         }
     }
 
@@ -407,6 +465,12 @@ impl ModeViewer {
                 .map(|m| m.node_shapes.clone())
                 .unwrap_or_default(),
             ShapeKind::DampedComplex => self.damped_shapes(),
+            ShapeKind::Replay => {
+                // Per-frame colours (`view_ui`); the record's largest translation, m.
+                self.amp_max = self.replay.as_ref().map_or(0.0, |r| r.max_translation_m());
+                self.shapes = Vec::new();
+                return;
+            }
         };
         let amps = scene.vertex_amplitudes(&shapes);
         let max = amps.iter().copied().fold(0.0f32, f32::max);
@@ -494,6 +558,14 @@ impl ModeViewer {
                             ShapeKind::Operating.name(),
                         )
                     });
+                    ui.add_enabled_ui(self.replay.is_some(), |ui| {
+                        ui.selectable_value(
+                            &mut self.kind,
+                            ShapeKind::Replay,
+                            ShapeKind::Replay.name(),
+                        )
+                        .on_disabled_hover_text("run an event on the Transient tab, then Replay")
+                    });
                 });
             if self.kind == ShapeKind::Operating && self.operating.is_none() {
                 ui.add(
@@ -513,17 +585,29 @@ impl ModeViewer {
                     .custom_formatter(|v, _| format!("{:.0} %", v * 100.0)),
             )
             .on_hover_text("largest nodal motion drawn, as a share of the model size");
-            ui.add(
-                egui::Slider::new(&mut self.speed_hz, 0.05..=2.0)
-                    .logarithmic(true)
-                    .text("speed")
-                    .suffix(" cyc/s"),
-            );
+            let replay = self
+                .replay
+                .as_mut()
+                .filter(|_| self.kind == ShapeKind::Replay);
+            let replaying = replay.is_some();
+            match replay {
+                Some(r) => r.controls_ui(ui),
+                None => {
+                    ui.add(
+                        egui::Slider::new(&mut self.speed_hz, 0.05..=2.0)
+                            .logarithmic(true)
+                            .text("speed")
+                            .suffix(" cyc/s"),
+                    );
+                }
+            }
             let play = if self.playing { "pause" } else { "play" };
-            if ui.button(play).clicked() {
+            let r = ui.button(play);
+            self.rects.push(("view_play".to_owned(), r.rect));
+            if r.clicked() {
                 self.playing = !self.playing;
             }
-            if !self.playing {
+            if !self.playing && !replaying {
                 ui.add(
                     egui::DragValue::new(&mut self.phase_rad)
                         .speed(0.05)
@@ -552,6 +636,10 @@ impl ModeViewer {
     fn legend_ui(&mut self, ui: &mut egui::Ui) {
         ui.horizontal(|ui| {
             let what = match self.kind {
+                ShapeKind::Replay => match &self.replay {
+                    Some(r) => r.legend(),
+                    None => String::new(),
+                },
                 ShapeKind::Operating => match &self.operating {
                     Some((_, f)) => format!("ODS at {f:.2} Hz, |u|"),
                     None => format!(
@@ -581,8 +669,9 @@ impl ModeViewer {
                 ui.visuals().widgets.noninteractive.bg_stroke,
                 egui::StrokeKind::Outside,
             );
-            let hi = match self.kind {
-                ShapeKind::Operating => format!("{:.3} mm", self.amp_max * 1e3),
+            let hi = match (self.kind, &self.replay) {
+                (ShapeKind::Replay, Some(r)) => format!("{:.3} mm", r.max_translation_m() * 1e3),
+                (ShapeKind::Operating, _) => format!("{:.3} mm", self.amp_max * 1e3),
                 _ => "1".to_owned(),
             };
             ui.label(format!("0 to {hi}"));
@@ -626,7 +715,7 @@ impl ModeViewer {
                         .on_hover_text(&m.label);
                     if r.clicked() {
                         self.selected = Some(i);
-                        if self.kind == ShapeKind::Operating {
+                        if matches!(self.kind, ShapeKind::Operating | ShapeKind::Replay) {
                             self.kind = ShapeKind::Undamped;
                         }
                     }
@@ -669,8 +758,21 @@ impl ModeViewer {
         self.fit_camera(&scene, aspect);
 
         // This frame's motion.
-        let scale = display_scale(&self.shapes, scene.size_m, self.amplitude);
-        let node_disp = displacement_at_phase(&self.shapes, self.phase_rad, scale);
+        let node_disp = match self
+            .replay
+            .as_mut()
+            .filter(|_| self.kind == ShapeKind::Replay)
+        {
+            Some(r) => {
+                let d = r.frame(scene.size_m, self.amplitude);
+                self.colors = r.colors(&scene);
+                d
+            }
+            None => {
+                let scale = display_scale(&self.shapes, scene.size_m, self.amplitude);
+                displacement_at_phase(&self.shapes, self.phase_rad, scale)
+            }
+        };
         let vertices: Vec<GpuVertex> = scene.deformed_vertices(&node_disp, &self.colors);
         let node_pos = scene.node_positions(&node_disp);
         self.pick_nodes(&response, rect, &node_pos);
@@ -701,9 +803,18 @@ impl ModeViewer {
         let now = ui.input(|i| i.time);
         if self.playing {
             let dt = self.last_time_s.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
-            self.phase_rad = (self.phase_rad
-                + std::f64::consts::TAU * f64::from(self.speed_hz) * dt)
-                .rem_euclid(std::f64::consts::TAU);
+            match self
+                .replay
+                .as_mut()
+                .filter(|_| self.kind == ShapeKind::Replay)
+            {
+                Some(r) => r.advance(dt),
+                None => {
+                    self.phase_rad = (self.phase_rad
+                        + std::f64::consts::TAU * f64::from(self.speed_hz) * dt)
+                        .rem_euclid(std::f64::consts::TAU);
+                }
+            }
             ui.ctx().request_repaint();
         }
         self.last_time_s = Some(now);
@@ -883,6 +994,23 @@ impl ModeViewer {
     /// "component/node" with its displacement amplitude and phase per axis (relative for a mode,
     /// mm for an operating shape).
     fn node_info(&self, i: usize, path: &str, pos: [f64; 3]) -> String {
+        if let Some(r) = self
+            .replay
+            .as_ref()
+            .filter(|_| self.kind == ShapeKind::Replay)
+        {
+            let d = r.current.get(i).copied().unwrap_or([0.0; 6]);
+            return format!(
+                "{path}  at ({:.2}, {:.2}, {:.2}) m, t = {:.2} s\nux {:>9.4} mm\nuy {:>9.4} mm\nuz {:>9.4} mm",
+                pos[0],
+                pos[1],
+                pos[2],
+                r.t_s,
+                d[0] * 1e3,
+                d[1] * 1e3,
+                d[2] * 1e3
+            );
+        }
         let Some(s) = self.shapes.get(i) else {
             return path.to_owned();
         };

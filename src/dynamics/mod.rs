@@ -34,6 +34,7 @@ pub mod expm;
 pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
+pub mod node_motion;
 pub mod signals;
 pub mod sparse;
 pub mod sparse_cb;

@@ -51,6 +51,7 @@ export async function checkTransient(page, env) {
   await page.waitForTimeout(300);
   await page.screenshot({ path: path.join(artifacts, `e2e-${name}-transient.png`) });
   if (!tr.rating) return { browser_ms: browserMs };
+  const replay = await checkReplay(page, name, tr, ctx, env);
 
   const scheduleText = JSON.stringify(tr.schedule, null, 1);
   const file = path.join(artifacts, 'e2e-lift-cruise-rotors-stop.json');
@@ -76,5 +77,26 @@ export async function checkTransient(page, env) {
     d <= 1e-5 && dMsdv <= msdvTol,
     `z: MTVV ${z.mtvv} m/s², VDV ${z.vdv} m/s^1.75; a_v ${got.a_v} m/s²; CLI ${cliMs} ms (debug build, run once); ${note}; `
     + `MSDV ${got.msdv_z} vs ${want.msdv_z} m/s^1.5 (difference ${dMsdv.toExponential(2)}, bound ${msdvTol.toExponential(2)})`);
-  return { browser_ms: browserMs, cli_ms: cliMs, max_rel_diff: d };
+  return { browser_ms: browserMs, cli_ms: cliMs, max_rel_diff: d, replay };
+}
+
+// "Replay in the 3-D view": the Modes tab replays the run's motion, 30 frames per second of
+// record (the app's contract, `REPLAY_FRAMES_PER_S`), playing (the replay time and the frames
+// drawn advance), about the mean axes first (the free vehicle's drift left out).
+async function checkReplay(page, name, tr, ctx, { check, readState, artifacts }) {
+  await clickUntil(page, 'transient_replay', (s) => s.tab === 'modes' && !!s.mode_viewer && s.mode_viewer.kind === 'replay', ctx);
+  const a = (await readState(page)).mode_viewer;
+  await page.waitForTimeout(1500);
+  const b = (await readState(page)).mode_viewer;
+  // One frame per round(fs/30) samples from t = 0: 30 T + 1 frames when fs/30 is an integer.
+  const frames = Math.round(30 * tr.rating.duration_s) + 1;
+  check(`[${name}] Replay in the 3-D view: the transient's motion plays on the Modes tab (30 frames per second of record)`,
+    a.kind === 'replay' && Math.abs(a.replay_frames - frames) <= 1 && a.replay_with_rigid === false
+      && b.replay_time_s !== a.replay_time_s && b.frames_drawn > a.frames_drawn && a.max_amplitude > 0,
+    `${a.replay_frames} frames (expected ${frames}), t ${a.replay_time_s} → ${b.replay_time_s} s, `
+    + `${b.frames_drawn - a.frames_drawn} frames drawn in 1.5 s, largest translation ${(a.max_amplitude * 1e3).toFixed(3)} mm`);
+  await page.mouse.move(2, 2);
+  await page.waitForTimeout(300);
+  await page.screenshot({ path: path.join(artifacts, `e2e-${name}-replay.png`) });
+  return { frames: a.replay_frames, max_translation_m: a.max_amplitude };
 }

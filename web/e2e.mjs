@@ -169,7 +169,7 @@ const BUDGET = {
   edit_ms: Number(process.env.UAM_EDIT_BUDGET_MS || 50),
   load_ms: Number(process.env.UAM_LOAD_BUDGET_MS || 2500),
   min_fps: Number(process.env.UAM_MIN_FPS || 2),
-  wasm_gzip_bytes: Number(process.env.UAM_WASM_GZIP_BUDGET || 4.5e6),
+  wasm_gzip_bytes: Number(process.env.UAM_WASM_GZIP_BUDGET || 3.7e6),
 };
 
 function check(name, ok, detail) {

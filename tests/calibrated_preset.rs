@@ -161,6 +161,28 @@ fn calibrated_presets_differ_from_their_start_only_in_the_fitted_parameters() {
     }
 }
 
+/// The committed files are what `generate_presets` writes now (1e-9 relative, the tolerance of
+/// the other presets' check in `paper_presets.rs`). The fit converges quadratically at the end:
+/// its last two accepted steps move the parameters by 1.3e-7 and 3.8e-11 (published occupant),
+/// so a file written one step early (as the committed one was until this check existed) is
+/// 1.3e-7 off, and a round-off difference that adds or removes the last step moves it by less
+/// than 1e-10, well inside the tolerance.
+#[test]
+fn calibrated_presets_equal_the_generator() {
+    for occupant in [Occupant::Published, Occupant::HeadLink] {
+        let c = calibrated::calibrated(occupant).unwrap();
+        let (file_value, _) = committed(c.file);
+        let generated: Value =
+            serde_json::from_str(&uam_comfort::presets::to_json(&c.spec).unwrap()).unwrap();
+        assert!(
+            close(&file_value, &generated),
+            "{} differs from the generator: run `cargo run --example generate_presets \
+             --no-default-features -- assets/scenarios/`",
+            c.file
+        );
+    }
+}
+
 fn close(a: &Value, b: &Value) -> bool {
     match (a, b) {
         (Value::Number(x), Value::Number(y)) => {

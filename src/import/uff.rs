@@ -20,8 +20,8 @@
 //! - **58** (function at a nodal DOF): records 1–5 text; record 6 `2(I5,I10),2(1X,10A1,I10,I4)`
 //!   (function type: 1 time response, 4 FRF, 5 transmissibility, 6 coherence…; response and
 //!   reference entity, node and direction); record 7 `3I10,3E13.5` (ordinate data type 2/4
-//!   real single/double, 5/6 complex single/double; number of points; abscissa spacing 1 even, 0 uneven; minimum;
-//!   increment; z value); records 8–11 axis descriptions; record 12 the data, `6E13.5` per line
+//!   real single/double, 5/6 complex single/double; number of points; abscissa spacing 1 even,
+//!   0 uneven; minimum; increment; z value); records 8–11 axis descriptions; record 12 the data, `6E13.5` per line
 //!   (single precision) or `4E20.12` (double), `(x, y)` pairs when uneven.
 //!
 //! Not read: coordinate systems (2420: a node in a system other than 0 is refused when used),

@@ -100,6 +100,19 @@ pub fn bilinear(m: &Mat<f64>, a: &[f64], b: &[f64]) -> f64 {
     s
 }
 
+/// `y += A v` through `A`'s contiguous columns (entries `v_j = 0` skipped; entries of `v`
+/// beyond `A`'s columns, and rows of `A` beyond `y`, ignored).
+pub fn mat_vec_add(a: &Mat<f64>, v: &[f64], y: &mut [f64]) {
+    for (j, &vj) in v.iter().enumerate().take(a.ncols()) {
+        if vj == 0.0 {
+            continue;
+        }
+        for (yi, aij) in y.iter_mut().zip(a.col_as_slice(j)) {
+            *yi += aij * vj;
+        }
+    }
+}
+
 /// Solve `A X = B` for symmetric positive definite `A` (Cholesky). `what` names `A` in the error.
 pub fn solve_spd(
     a: MatRef<'_, f64>,

@@ -517,22 +517,7 @@ fn build_mode(
         ModeKind::Elastic => lam.max(0.0).sqrt() / (2.0 * std::f64::consts::PI),
         ModeKind::RigidBody | ModeKind::Mechanism => 0.0,
     };
-    let node_shapes = sys
-        .nodes
-        .iter()
-        .map(|nd| {
-            // u = R φ through R's 6-entry columns (R is 6 × n, column-major)
-            let mut out = [0.0; 6];
-            for (j, &x) in shape.iter().enumerate().take(nd.from_coords.ncols()) {
-                if x != 0.0 {
-                    for (o, r) in out.iter_mut().zip(nd.from_coords.col_as_slice(j)) {
-                        *o += r * x;
-                    }
-                }
-            }
-            out
-        })
-        .collect();
+    let node_shapes = sys.nodes.iter().map(|nd| nd.displacement(&shape)).collect();
     let total = quad(&sys.mass, &shape);
     let energy_fraction: Vec<(String, f64)> = sys
         .mass_by_part

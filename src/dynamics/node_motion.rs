@@ -31,6 +31,7 @@ use faer::Mat;
 use faer::linalg::solvers::Solve;
 
 use super::SecondOrderSystem;
+use super::linalg::mat_vec_add;
 use super::state_space::{AnalysisError, StateModel};
 
 /// Most numbers a [`MotionReplay`] holds (`frames × nodes × 6`): 12 MB of `f64`.
@@ -189,16 +190,7 @@ impl RigidProjector {
         let g_inv = llt.solve(Mat::<f64>::identity(r, r));
         let node_shapes = shapes
             .iter()
-            .map(|s| {
-                sys.nodes
-                    .iter()
-                    .map(|node| {
-                        let mut d = [0.0; 6];
-                        mat_vec_add(&node.from_coords, s, &mut d);
-                        d
-                    })
-                    .collect()
-            })
+            .map(|s| sys.nodes.iter().map(|node| node.displacement(s)).collect())
             .collect();
         Ok(Self {
             phi,
@@ -226,18 +218,6 @@ impl RigidProjector {
             }
         }
         eta
-    }
-}
-
-/// `y += A v` (`v` shorter than the columns of `A` reads as zero-padded).
-fn mat_vec_add(a: &Mat<f64>, v: &[f64], y: &mut [f64]) {
-    for (j, &vj) in v.iter().enumerate().take(a.ncols()) {
-        if vj == 0.0 {
-            continue;
-        }
-        for (yi, aij) in y.iter_mut().zip(a.col_as_slice(j)) {
-            *yi += aij * vj;
-        }
     }
 }
 

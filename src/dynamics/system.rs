@@ -36,6 +36,15 @@ pub struct NodeRecovery {
     pub active: [bool; 6],
 }
 
+impl NodeRecovery {
+    /// The node's motion `from_coords · x` for the coordinates `x`.
+    pub fn displacement(&self, x: &[f64]) -> [f64; 6] {
+        let mut out = [0.0; 6];
+        super::linalg::mat_vec_add(&self.from_coords, x, &mut out);
+        out
+    }
+}
+
 /// One body part's share of a mass matrix, stored on the coordinates it touches:
 /// `M_p[coords[i], coords[j]] = block[(i, j)]`, zero elsewhere. A point mass on a lumped node
 /// touches its node's DOFs (or its carrier's), a beam its own coordinates: storing the full

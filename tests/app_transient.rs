@@ -29,11 +29,13 @@ fn wait_for(h: &mut Harness<'static, UamComfortApp>, text: &str) {
     }
 }
 
-/// Opening the tab and pressing Run (default event: the rotors stop over 10 s) shows a_v and the
-/// z-axis MTVV and VDV exactly as the core computes them for the paper's UAM (the printed
-/// digits; the same code on the same numbers).
-#[test]
-fn transient_tab_shows_the_core_rating() {
+/// Opens the Transient tab, presses Run with the default event (the lift rotors stop over 10 s)
+/// and waits for its verdict; returns the harness, the scenario and its system.
+fn run_rotor_stop() -> (
+    Harness<'static, UamComfortApp>,
+    uam_comfort::model::VehicleSpec,
+    uam_comfort::dynamics::SecondOrderSystem,
+) {
     let mut h = harness();
     h.get_by_label("Transient").click();
     h.run_steps(2);
@@ -42,6 +44,15 @@ fn transient_tab_shows_the_core_rating() {
     wait_for(&mut h, "lift rotors stop over 10 s at ");
     let spec = h.state().session.spec.clone();
     let sys = assemble(&spec).expect("assembles").system;
+    (h, spec, sys)
+}
+
+/// Opening the tab and pressing Run (default event: the rotors stop over 10 s) shows a_v and the
+/// z-axis MTVV and VDV exactly as the core computes them for the paper's UAM (the printed
+/// digits; the same code on the same numbers).
+#[test]
+fn transient_tab_shows_the_core_rating() {
+    let (h, spec, sys) = run_rotor_stop();
     let schedule = PresetEvent::LiftRotorsStop.schedule(&spec.operation_or_default());
     let rating = seat_transient(&spec, &sys, &schedule)
         .unwrap()
@@ -72,11 +83,7 @@ fn transient_tab_shows_the_core_rating() {
 fn replay_after_a_run_plays_the_motion_in_the_3d_view() {
     use uam_comfort::analyses::transient::SeatTransientJob;
     use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, modal_analysis};
-    let mut h = harness();
-    h.get_by_label("Transient").click();
-    h.run_steps(2);
-    h.get_by_label("Run").click();
-    wait_for(&mut h, "lift rotors stop over 10 s at ");
+    let (mut h, spec, sys) = run_rotor_stop();
     h.get_by_label("Replay in the 3-D view").click();
     h.run_steps(3);
     assert_eq!(h.state().tab, uam_comfort::app::Tab::Modes);
@@ -84,8 +91,6 @@ fn replay_after_a_run_plays_the_motion_in_the_3d_view() {
     assert_eq!(view.kind, uam_comfort::app::view::ShapeKind::Replay);
     assert!(view.playing);
 
-    let spec = h.state().session.spec.clone();
-    let sys = assemble(&spec).expect("assembles").system;
     let rigid: Vec<Vec<f64>> = modal_analysis(&sys, &ModeOptions::default())
         .unwrap()
         .modes

@@ -180,7 +180,7 @@ struct Running {
 /// What a run needs: the scenario, its system, the rigid-body modes of the system (the replay's
 /// mean axes) and the request.
 struct RunInput {
-    spec: VehicleSpec,
+    spec: Arc<VehicleSpec>,
     sys: SecondOrderSystem,
     rigid: Vec<Vec<f64>>,
     req: Request,
@@ -328,8 +328,9 @@ fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
         Request::Event(_, schedule) => Some(schedule.clone()),
         Request::File(_) => None,
     };
+    let spec = Arc::new(results.spec.clone());
     let input = RunInput {
-        spec: results.spec.clone(),
+        spec: Arc::clone(&spec),
         sys: results.system.clone(),
         rigid: results
             .modal
@@ -342,7 +343,7 @@ fn start(results: &Results, req: Request, ctx: &egui::Context) -> Arc<Running> {
     };
     let running = Arc::new(Running {
         shared: std::sync::Mutex::new(Shared::default()),
-        spec: Arc::new(results.spec.clone()),
+        spec,
         schedule,
         #[cfg(target_arch = "wasm32")]
         web: std::sync::Mutex::new(WebJob::Pending(Box::new(input))),

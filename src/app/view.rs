@@ -314,11 +314,9 @@ impl ModeViewer {
         let Some(sys) = self.sys.as_ref() else {
             return;
         };
+        // The scene's nodes are `sys.nodes`, in order (`Scene::build`).
         let nodes = data.frames.first().map_or(0, |f| f.elastic.len());
-        if nodes == 0
-            || nodes != sys.nodes.len()
-            || nodes != self.scene.as_ref().map_or(0, |s| s.nodes.len())
-        {
+        if nodes == 0 || nodes != sys.nodes.len() {
             self.status = "the replay belongs to another model: run the transient again".into();
             return;
         }
@@ -380,6 +378,20 @@ impl ModeViewer {
         self.node_screen.get(index).copied().flatten()
     }
 
+    /// The loaded replay while it is the shape shown.
+    fn active_replay(&self) -> Option<&ReplayState> {
+        self.replay
+            .as_ref()
+            .filter(|_| self.kind == ShapeKind::Replay)
+    }
+
+    /// [`Self::active_replay`], mutable.
+    fn active_replay_mut(&mut self) -> Option<&mut ReplayState> {
+        self.replay
+            .as_mut()
+            .filter(|_| self.kind == ShapeKind::Replay)
+    }
+
     /// The state for the hook.
     pub fn report(&self) -> ModeViewReport {
         let m = self.selected.and_then(|i| self.modes.get(i));
@@ -396,14 +408,9 @@ impl ModeViewer {
                     .as_ref()
                     .map_or(self.ods_freq_hz, |(_, f)| *f)
             }),
-            max_amplitude: match self
-                .replay
-                .as_ref()
-                .filter(|_| self.kind == ShapeKind::Replay)
-            {
-                Some(r) => r.max_translation_m(),
-                None => self.amp_max,
-            },
+            max_amplitude: self
+                .active_replay()
+                .map_or(self.amp_max, ReplayState::max_translation_m),
             vertices: scene.map_or(0, |s| s.vertices.len()),
             triangles: scene.map_or(0, |s| s.indices.len() / 3),
             samples: self.gpu.as_ref().map(|g| g.samples),
@@ -419,11 +426,7 @@ impl ModeViewer {
                 .map(|n| n.path()),
             frames_drawn: self.frames_drawn,
             status: self.status.clone(),
-            replay_time_s: self
-                .replay
-                .as_ref()
-                .filter(|_| self.kind == ShapeKind::Replay)
-                .map(|r| r.t_s),
+            replay_time_s: self.active_replay().map(|r| r.t_s),
             replay_frames: self.replay.as_ref().map(ReplayState::n_frames),
             replay_with_rigid: self.replay.as_ref().map(|r| r.with_rigid),
         }
@@ -466,8 +469,7 @@ impl ModeViewer {
                 .unwrap_or_default(),
             ShapeKind::DampedComplex => self.damped_shapes(),
             ShapeKind::Replay => {
-                // Per-frame colours (`view_ui`); the record's largest translation, m.
-                self.amp_max = self.replay.as_ref().map_or(0.0, |r| r.max_translation_m());
+                // Colours per frame (`view_ui`); the scale is the replay's own.
                 self.shapes = Vec::new();
                 return;
             }
@@ -585,12 +587,8 @@ impl ModeViewer {
                     .custom_formatter(|v, _| format!("{:.0} %", v * 100.0)),
             )
             .on_hover_text("largest nodal motion drawn, as a share of the model size");
-            let replay = self
-                .replay
-                .as_mut()
-                .filter(|_| self.kind == ShapeKind::Replay);
-            let replaying = replay.is_some();
-            match replay {
+            let replaying = self.kind == ShapeKind::Replay && self.replay.is_some();
+            match self.active_replay_mut() {
                 Some(r) => r.controls_ui(ui),
                 None => {
                     ui.add(
@@ -669,10 +667,12 @@ impl ModeViewer {
                 ui.visuals().widgets.noninteractive.bg_stroke,
                 egui::StrokeKind::Outside,
             );
-            let hi = match (self.kind, &self.replay) {
-                (ShapeKind::Replay, Some(r)) => format!("{:.3} mm", r.max_translation_m() * 1e3),
-                (ShapeKind::Operating, _) => format!("{:.3} mm", self.amp_max * 1e3),
-                _ => "1".to_owned(),
+            let hi = match self.active_replay() {
+                Some(r) => format!("{:.3} mm", r.max_translation_m() * 1e3),
+                None if self.kind == ShapeKind::Operating => {
+                    format!("{:.3} mm", self.amp_max * 1e3)
+                }
+                None => "1".to_owned(),
             };
             ui.label(format!("0 to {hi}"));
             if !self.status.is_empty() {
@@ -758,14 +758,13 @@ impl ModeViewer {
         self.fit_camera(&scene, aspect);
 
         // This frame's motion.
-        let node_disp = match self
-            .replay
-            .as_mut()
-            .filter(|_| self.kind == ShapeKind::Replay)
-        {
-            Some(r) => {
-                let d = r.frame(scene.size_m, self.amplitude);
-                self.colors = r.colors(&scene);
+        let amplitude = self.amplitude;
+        let replayed = self
+            .active_replay_mut()
+            .map(|r| (r.frame(scene.size_m, amplitude), r.colors(&scene)));
+        let node_disp = match replayed {
+            Some((d, colors)) => {
+                self.colors = colors;
                 d
             }
             None => {
@@ -803,11 +802,7 @@ impl ModeViewer {
         let now = ui.input(|i| i.time);
         if self.playing {
             let dt = self.last_time_s.map_or(0.0, |t| (now - t).clamp(0.0, 0.25));
-            match self
-                .replay
-                .as_mut()
-                .filter(|_| self.kind == ShapeKind::Replay)
-            {
+            match self.active_replay_mut() {
                 Some(r) => r.advance(dt),
                 None => {
                     self.phase_rad = (self.phase_rad
@@ -994,11 +989,7 @@ impl ModeViewer {
     /// "component/node" with its displacement amplitude and phase per axis (relative for a mode,
     /// mm for an operating shape).
     fn node_info(&self, i: usize, path: &str, pos: [f64; 3]) -> String {
-        if let Some(r) = self
-            .replay
-            .as_ref()
-            .filter(|_| self.kind == ShapeKind::Replay)
-        {
+        if let Some(r) = self.active_replay() {
             let d = r.current.get(i).copied().unwrap_or([0.0; 6]);
             return format!(
                 "{path}  at ({:.2}, {:.2}, {:.2}) m, t = {:.2} s\nux {:>9.4} mm\nuy {:>9.4} mm\nuz {:>9.4} mm",

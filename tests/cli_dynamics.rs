@@ -244,3 +244,111 @@ fn bad_scenarios_exit_with_code_2() {
     assert!(stderr.contains("pilot/nose"), "{stderr}");
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+const RIG_FRF: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/tests/fixtures/uff/seat_rig_frf.unv"
+);
+
+fn measured(scenario: &str, output: &str, function: &str) -> Value {
+    let (code, stdout, stderr) = run(&[
+        "frf",
+        scenario,
+        "--input",
+        "shaker/uz",
+        "--output",
+        output,
+        "--measured",
+        RIG_FRF,
+        "--function",
+        function,
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{stderr}");
+    json(&stdout)
+}
+
+/// `frf --measured`: the seat rig's transmissibilities that numpy solved from the published
+/// seat, cushion and occupant parameters alone (`fixtures/uff/gen.py`, written by pyuff with 12
+/// digits) against the model's at the file's frequencies: FRAC 1 to 1e-12, every magnitude to
+/// 1e-9 (measured 6.6e-11 and 3.3e-12: the file's digits), the same peak bin (2.05 Hz for the
+/// pad, the damped series-cushion seat mode). The 0 Hz point is left out and counted. The same
+/// file against the rig with a parallel cushion (seat mode 2.54 Hz undamped) must not match:
+/// FRAC 0.82, model peak at 2.40 Hz (asserted < 0.9 and 2.40).
+#[test]
+fn frf_measured_compares_a_transmissibility_with_the_model() {
+    let v = measured(SEAT_RIG, "pilot/seat_pad/uz", "1");
+    let c = &v["comparison"];
+    let num = |x: &Value| x.as_f64().unwrap_or(f64::NAN);
+    assert_eq!(
+        (c["points"].as_u64(), c["excluded_points"].as_u64()),
+        (Some(400), Some(1))
+    );
+    assert!((num(&c["frac"]) - 1.0).abs() < 1e-12, "{c}");
+    assert!(num(&c["max_magnitude_rel_diff"]) < 1e-9, "{c}");
+    assert!((num(&c["peak_measured_hz"]) - 2.05).abs() < 1e-9, "{c}");
+    assert_eq!(c["peak_model_hz"], c["peak_measured_hz"]);
+    assert_eq!(v["measured"]["type"], "FRF");
+    assert_eq!(v["measured"]["response"]["node"], 2);
+    assert_eq!(v["frequencies_hz"].as_array().map(Vec::len), Some(400));
+    assert_eq!(v["responses"][0]["output"], "pilot/seat_pad/az");
+    let seat = measured(SEAT_RIG, "pilot/seat/uz", "2");
+    assert_eq!(seat["measured"]["type"], "transmissibility");
+    assert!((num(&seat["comparison"]["frac"]) - 1.0).abs() < 1e-12);
+    assert!(num(&seat["comparison"]["max_magnitude_rel_diff"]) < 1e-9);
+
+    let dir = std::env::temp_dir().join(format!("uam-frf-measured-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let parallel = dir.join("seat-rig-parallel.json");
+    let text = std::fs::read_to_string(SEAT_RIG)
+        .unwrap()
+        .replace("\"series\"", "\"parallel\"");
+    std::fs::write(&parallel, text).unwrap();
+    let p = measured(parallel.to_str().unwrap(), "pilot/seat_pad/uz", "1");
+    let pc = &p["comparison"];
+    assert!(num(&pc["frac"]) < 0.9, "{pc}");
+    assert!((num(&pc["peak_model_hz"]) - 2.40).abs() < 1e-9, "{pc}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// `frf --measured` refusals: a displacement output against an acceleration numerator names
+/// record 9 and its line; two functions and no `--function` lists both; a grid option with
+/// `--measured` is a usage error (the grid is the file's).
+#[test]
+fn frf_measured_refuses_mismatched_units_and_ambiguous_files() {
+    let base = [
+        "frf",
+        SEAT_RIG,
+        "--input",
+        "shaker/uz",
+        "--measured",
+        RIG_FRF,
+    ];
+    let with = |extra: &[&str]| {
+        let mut a = base.to_vec();
+        a.extend_from_slice(extra);
+        run(&a)
+    };
+    let (code, _, e) = with(&["--output", "pilot/seat_pad/uz:disp", "--function", "1"]);
+    assert_eq!(code, 2);
+    assert!(
+        e.contains("seat_rig_frf.unv:11: dataset 58 record 9") && e.contains("displacement (8)"),
+        "{e}"
+    );
+    let (code, _, e) = with(&["--output", "pilot/seat_pad/uz"]);
+    assert_eq!(code, 2);
+    assert!(
+        e.contains("--function") && e.contains("1: FRF") && e.contains("2: transmissibility"),
+        "{e}"
+    );
+    let (code, _, e) = with(&[
+        "--output",
+        "pilot/seat_pad/uz",
+        "--function",
+        "1",
+        "--points",
+        "8",
+    ]);
+    assert_ne!(code, 0);
+    assert!(e.contains("cannot be used with"), "{e}");
+}

@@ -9,7 +9,7 @@ use uam_comfort::import::component::{
 use uam_comfort::import::nastran::f06::read_f06_str;
 use uam_comfort::import::nastran::pch::read_pch_str;
 use uam_comfort::import::rigid::properties_difference;
-use uam_comfort::import::uff::{accel_record, read_uff_str};
+use uam_comfort::import::uff::{accel_record, frequency_functions, read_uff_str};
 use uam_comfort::iso2631::rating::{RatingOptions, rate_record};
 use uam_comfort::iso2631::signal_csv::{CsvOptions, read_accel_csv_str};
 use uam_comfort::model::ComponentSpec;
@@ -17,6 +17,7 @@ use uam_comfort::model::ComponentSpec;
 const STICK_UNV: &str = include_str!("fixtures/uff/stick.unv");
 const NODES15: &str = include_str!("fixtures/uff/nodes15.unv");
 const REC58: &str = include_str!("fixtures/uff/record58.unv");
+const RIG_FRF: &str = include_str!("fixtures/uff/seat_rig_frf.unv");
 const STICK_F06: &str = include_str!("fixtures/nastran/stick.f06");
 const STICK_PCH: &str = include_str!("fixtures/nastran/stick.pch");
 
@@ -151,5 +152,54 @@ fn dataset_58_time_record_rates_like_a_csv() {
         "{} vs {}",
         a.a_v_m_s2,
         b.a_v_m_s2
+    );
+}
+
+/// pyuff's two seat-rig transmissibilities (`fixtures/uff/gen.py`: an FRF of acceleration over
+/// acceleration, function type 4, and a type 5 transmissibility, both complex double) read as
+/// frequency functions: types, nodes, directions, specific data types, the 0–20 Hz grid, and
+/// the values against the ones numpy solved for the script: |T(0)| = 1 exactly (the whole rig
+/// moves with the floor) and T_pad(2 Hz) = 1.741150083117379 − 1.9968422813055262i, printed by
+/// the script's `rig_transmissibility(2.0, 1)`, to 1e-11 (the file's 12 digits).
+#[test]
+fn dataset_58_transmissibilities_read_as_frequency_functions() {
+    let u = read_uff_str("seat_rig_frf.unv", RIG_FRF).unwrap();
+    let f = frequency_functions(&u).unwrap();
+    assert_eq!(f.len(), 2);
+    let (pad, seat) = (&f[0], &f[1]);
+    assert_eq!((pad.function_type, seat.function_type), (4, 5));
+    assert_eq!((pad.kind(), seat.kind()), ("FRF", "transmissibility"));
+    assert_eq!((pad.response, pad.reference), ((2, 3), (1, 3)));
+    assert_eq!((seat.response, seat.reference), ((3, 3), (1, 3)));
+    assert_eq!((pad.numerator_spec, pad.denominator_spec), (12, 12));
+    assert_eq!((pad.line, seat.line), (3, 218));
+    assert_eq!(pad.frequencies_hz.len(), 401);
+    assert_eq!(seat.frequencies_hz.len(), 39);
+    assert!((pad.frequencies_hz[400] - 20.0).abs() < 1e-12);
+    assert!((seat.frequencies_hz[0] - 0.5).abs() < 1e-12);
+    assert_eq!(pad.values[0], num_complex::Complex64::new(1.0, 0.0));
+    let want = num_complex::Complex64::new(1.741150083117379, -1.9968422813055262);
+    assert!((pad.frequencies_hz[40] - 2.0).abs() < 1e-12);
+    assert!(
+        (pad.values[40] - want).norm() < 1e-11 * want.norm(),
+        "{}",
+        pad.values[40]
+    );
+}
+
+/// A time record is not a frequency function, and a real (magnitude-only) FRF is refused with
+/// the record and line: its phase is part of the response.
+#[test]
+fn a_real_frf_is_refused_with_its_line() {
+    let u = read_uff_str("record58.unv", REC58).unwrap();
+    assert_eq!(frequency_functions(&u).unwrap().len(), 1);
+    let mut real = u.clone();
+    real.functions[1].ordinate_type = 4;
+    let e = frequency_functions(&real).unwrap_err().to_string();
+    assert!(
+        e.contains("record58.unv")
+            && e.contains("record 7 (ordinate data type)")
+            && e.contains("must be complex"),
+        "{e}"
     );
 }

@@ -12,7 +12,8 @@
 //! Beyond the paper: [`speed_sweep`] (comfort vs rotor speed, Campbell-like), [`phases`] (relative
 //! rotor phases), [`harmonics`] (N_b/rev blade passage), [`seat_map`] (seat locations),
 //! [`loads`] (1P loads from the flight condition), [`spectrum`] (the amplitude spectrum of a
-//! measured record), [`operating`] (the loads of the operating deflection shape).
+//! measured record), [`operating`] (the loads of the operating deflection shape),
+//! [`measured_frf`] (a measured FRF or transmissibility against the model's).
 //!
 //! All responses are steady-state sinusoidal: complex peak accelerations (m/s²).
 
@@ -21,6 +22,7 @@ pub mod desync;
 pub mod harmonics;
 pub mod load_csv;
 pub mod loads;
+pub mod measured_frf;
 pub mod operating;
 pub mod phases;
 pub mod random_response;

@@ -96,15 +96,22 @@ pub struct Function {
     pub reference: (i64, i64),
     /// Ordinate data type (2, 4 real; 5, 6 complex).
     pub ordinate_type: i64,
-    /// Specific data type of the ordinate (record 9 field 1: 12 = acceleration).
+    /// Specific data type of the abscissa (record 8 field 1: 17 = time, 18 = frequency; 0
+    /// unknown).
+    pub abscissa_spec: i64,
+    /// Specific data type of the ordinate (record 9 field 1: 8 displacement, 11 velocity,
+    /// 12 acceleration, 13 excitation force; 0 unknown).
     pub ordinate_spec: i64,
+    /// Specific data type of the ordinate's denominator (record 10 field 1, for a ratio such as
+    /// an FRF; 0 unknown or none).
+    pub denominator_spec: i64,
     /// Abscissa minimum and increment (even spacing).
     pub abscissa: (f64, f64),
     /// Abscissa values when uneven.
     pub x: Option<Vec<f64>>,
     /// Ordinates: real values, or `[re, im]` interleaved when complex.
     pub y: Vec<f64>,
-    /// Line of the dataset number.
+    /// Line of record 1 (record `r` is on line `line + r - 1`).
     pub line: usize,
 }
 
@@ -561,7 +568,9 @@ impl UffReader {
                     response: (0, 0),
                     reference: (0, 0),
                     ordinate_type: 0,
+                    abscissa_spec: 0,
                     ordinate_spec: 0,
+                    denominator_spec: 0,
                     abscissa: (0.0, 0.0),
                     x: None,
                     y: Vec::new(),
@@ -637,13 +646,17 @@ impl UffReader {
                     f.abscissa = (r[0], r[1]);
                 }
             }
-            8 => {}
-            9 => {
+            8..=10 => {
+                let spec = columns(text, 0, 10).trim().parse().unwrap_or(0);
                 if let Some(f) = s.f.as_mut() {
-                    f.ordinate_spec = columns(text, 0, 10).trim().parse().unwrap_or(0);
+                    match rec {
+                        8 => f.abscissa_spec = spec,
+                        9 => f.ordinate_spec = spec,
+                        _ => f.denominator_spec = spec,
+                    }
                 }
             }
-            10 | 11 => {}
+            11 => {}
             _ => {
                 let (ot, even) = (s.f.as_ref().map_or(0, |f| f.ordinate_type), s.even);
                 let per_line = match (ot, even) {
@@ -781,15 +794,7 @@ pub fn read_uff_str(file: &str, text: &str) -> Result<Uff, ImportError> {
 pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord, ImportError> {
     let e =
         |line: usize, field: &str, reason: String| ImportError::new(&uff.file, line, field, reason);
-    if let Some(u) = &uff.units
-        && (u.factors[0] != 1.0 || u.factors[1] != 1.0)
-    {
-        return Err(e(
-            u.line,
-            "dataset 164 (units)",
-            format!("'{}': only SI files are read", u.description),
-        ));
-    }
+    si_units(uff)?;
     let records: Vec<&Function> = uff.functions.iter().filter(|f| f.func_type == 1).collect();
     let Some(first) = records.first() else {
         return Err(e(
@@ -810,14 +815,14 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         }
         if !matches!(f.ordinate_spec, 0 | 12) {
             return Err(e(
-                f.line,
+                f.line + 8,
                 "dataset 58 record 9 (ordinate specific data type)",
                 format!("{}: not an acceleration (12)", f.ordinate_spec),
             ));
         }
         if f.response.0 != first.response.0 {
             return Err(e(
-                f.line,
+                f.line + 5,
                 "dataset 58 record 6 (response node)",
                 format!(
                     "node {}, the first record is at node {}: one measurement point per file",
@@ -827,7 +832,7 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         }
         if f.abscissa != first.abscissa || f.y.len() != first.y.len() {
             return Err(e(
-                f.line,
+                f.line + 6,
                 "dataset 58 record 7",
                 "the records' sampling differs".to_owned(),
             ));
@@ -836,14 +841,14 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         let k = usize::try_from(dir.unsigned_abs()).unwrap_or(0);
         if !(1..=3).contains(&k) {
             return Err(e(
-                f.line,
+                f.line + 5,
                 "dataset 58 record 6 (response direction)",
                 format!("{dir}: expected ±1, ±2, ±3 (X, Y, Z translation)"),
             ));
         }
         if axes[k - 1].is_some() {
             return Err(e(
-                f.line,
+                f.line + 5,
                 "dataset 58 record 6 (response direction)",
                 format!("direction {dir} given twice"),
             ));
@@ -858,5 +863,139 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         axes,
         resampled: false,
         dt_rel_std: 0.0,
+    })
+}
+
+/// Refuses a file whose dataset 164 is not SI (length and force factors 1).
+fn si_units(uff: &Uff) -> Result<(), ImportError> {
+    match &uff.units {
+        Some(u) if u.factors[0] != 1.0 || u.factors[1] != 1.0 => Err(ImportError::new(
+            &uff.file,
+            u.line,
+            "dataset 164 (units)",
+            format!("'{}': only SI files are read", u.description),
+        )),
+        _ => Ok(()),
+    }
+}
+
+/// A measured frequency response of dataset 58: an FRF (function type 4) or a transmissibility
+/// (type 5), `H(f) = response / reference` at the file's frequencies.
+#[derive(Clone, Debug, PartialEq)]
+pub struct FrequencyFunction {
+    /// File name.
+    pub file: String,
+    /// Line of record 1 (record `r` is on line `line + r - 1`).
+    pub line: usize,
+    /// Record 1 (description).
+    pub label: String,
+    /// Function type: 4 FRF, 5 transmissibility.
+    pub function_type: i64,
+    /// Response node and direction (1..3 = +X..+Z, 4..6 rotations, negative: minus).
+    pub response: (i64, i64),
+    /// Reference node and direction.
+    pub reference: (i64, i64),
+    /// Specific data type of the numerator (record 9: 8 displacement, 11 velocity,
+    /// 12 acceleration; 0 unknown).
+    pub numerator_spec: i64,
+    /// Specific data type of the denominator (record 10: 12 acceleration, 13 excitation force;
+    /// 0 unknown).
+    pub denominator_spec: i64,
+    /// Frequencies, Hz, increasing.
+    pub frequencies_hz: Vec<f64>,
+    /// `H` at each frequency.
+    pub values: Vec<num_complex::Complex64>,
+}
+
+impl FrequencyFunction {
+    /// "FRF" or "transmissibility".
+    pub fn kind(&self) -> &'static str {
+        if self.function_type == 5 {
+            "transmissibility"
+        } else {
+            "FRF"
+        }
+    }
+}
+
+/// The file's measured FRFs and transmissibilities (dataset 58, function types 4 and 5), file
+/// order. Each must be complex (ordinate data type 5 or 6: the phase is part of the response),
+/// a function of frequency (record 8 specific data type 18, or 0 unknown), in SI units
+/// (dataset 164), at non-negative increasing frequencies. Other functions (time responses,
+/// coherence, …) are left out.
+pub fn frequency_functions(uff: &Uff) -> Result<Vec<FrequencyFunction>, ImportError> {
+    si_units(uff)?;
+    let mut out = Vec::new();
+    for f in uff
+        .functions
+        .iter()
+        .filter(|f| matches!(f.func_type, 4 | 5))
+    {
+        out.push(frequency_function(&uff.file, f)?);
+    }
+    Ok(out)
+}
+
+fn frequency_function(file: &str, f: &Function) -> Result<FrequencyFunction, ImportError> {
+    let e = |record: usize, what: &str, reason: String| {
+        ImportError::new(
+            file,
+            f.line + record - 1,
+            format!("dataset 58 record {record} ({what})"),
+            reason,
+        )
+    };
+    if !f.is_complex() {
+        return Err(e(
+            7,
+            "ordinate data type",
+            format!(
+                "{}: an FRF or transmissibility must be complex (5 or 6): its phase is part of the response",
+                f.ordinate_type
+            ),
+        ));
+    }
+    if !matches!(f.abscissa_spec, 0 | 18) {
+        return Err(e(
+            8,
+            "abscissa specific data type",
+            format!("{}: not a frequency (18)", f.abscissa_spec),
+        ));
+    }
+    let n = f.y.len() / 2;
+    let frequencies_hz: Vec<f64> = match &f.x {
+        Some(x) => x.clone(),
+        None => (0..n)
+            .map(|k| f.abscissa.0 + k as f64 * f.abscissa.1)
+            .collect(),
+    };
+    if let Some(k) = (0..frequencies_hz.len())
+        .find(|&k| frequencies_hz[k] < 0.0 || (k > 0 && frequencies_hz[k] <= frequencies_hz[k - 1]))
+    {
+        return Err(e(
+            12,
+            "data",
+            format!(
+                "frequency {} Hz (point {}): frequencies must be >= 0 and increasing",
+                frequencies_hz[k],
+                k + 1
+            ),
+        ));
+    }
+    let values =
+        f.y.chunks_exact(2)
+            .map(|c| num_complex::Complex64::new(c[0], c[1]))
+            .collect();
+    Ok(FrequencyFunction {
+        file: file.to_owned(),
+        line: f.line,
+        label: f.id1.clone(),
+        function_type: f.func_type,
+        response: f.response,
+        reference: f.reference,
+        numerator_spec: f.ordinate_spec,
+        denominator_spec: f.denominator_spec,
+        frequencies_hz,
+        values,
     })
 }

@@ -5,11 +5,13 @@ use crate::{CliError, UserError, options};
 use clap::Args;
 use serde_json::{Value, json};
 use std::path::PathBuf;
+use uam_comfort::analyses::measured_frf::overlay;
 use uam_comfort::dynamics::assembly::Assembly;
 use uam_comfort::dynamics::frf::{frf_fast, linear_grid, log_grid};
 use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, ModeWarning, modal_analysis};
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
+use uam_comfort::import::uff::{FrequencyFunction, frequency_functions};
 use uam_comfort::model::VehicleSpec;
 
 #[derive(Args)]
@@ -158,6 +160,14 @@ pub struct FrfArgs {
     /// Logarithmic spacing (default linear).
     #[arg(long)]
     log: bool,
+    /// A universal file with a measured FRF or transmissibility (dataset 58, function type 4
+    /// or 5): the model is evaluated at its frequencies and compared (one `--output`).
+    #[arg(long, conflicts_with_all = ["freq_min", "freq_max", "points", "log"])]
+    measured: Option<PathBuf>,
+    /// Which of the file's FRFs and transmissibilities, from 1 in file order (needed when it
+    /// holds more than one).
+    #[arg(long, requires = "measured")]
+    function: Option<usize>,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -179,6 +189,9 @@ pub(crate) fn pick_output<'a>(
 /// `uam-comfort frf <SCENARIO> --input I --output O[,O...] --freq-min F --freq-max F --points N
 /// [--log] [--json]`
 pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
+    if let Some(path) = &args.measured {
+        return frf_measured(args, path);
+    }
     let (freq_min, freq_max) =
         options::freq_range("--freq-min", "--freq-max", args.freq_min, args.freq_max)?;
     if args.log && freq_min <= 0.0 {
@@ -189,31 +202,7 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     let points = options::points("--points", args.points)?;
     let loaded = Loaded::read(&args.scenario)?;
     let (spec, sys) = (&loaded.spec, loaded.system());
-    // Either name the tool prints is accepted: the scenario's (`shaker/uz`) or the state-space
-    // signal's (`shaker/uz/accel`, as `export-ss` and `frf` print it).
-    let all_inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
-    let Some(input) = spec
-        .inputs
-        .iter()
-        .zip(&all_inputs)
-        .find(|(name, inp)| **name == args.input || inp.signal.name == args.input)
-        .map(|(_, inp)| inp.clone())
-    else {
-        return Err(UserError(format!(
-            "--input: '{}' is not among the scenario's inputs ({})",
-            args.input,
-            spec.inputs
-                .iter()
-                .zip(&all_inputs)
-                .map(|(n, i)| if *n == i.signal.name {
-                    n.clone()
-                } else {
-                    format!("{n} = {}", i.signal.name)
-                })
-                .collect::<Vec<_>>()
-                .join(", ")
-        )));
-    };
+    let input = pick_input(spec, sys, &args.input)?;
     let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
     let mut outputs = Vec::new();
     for name in &args.output {
@@ -265,6 +254,146 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
         out.push('\n');
     }
     Ok(out.trim_end().to_owned())
+}
+
+/// One of the scenario's inputs, by either name the tool prints: the scenario's (`shaker/uz`)
+/// or the state-space signal's (`shaker/uz/accel`, as `export-ss` and `frf` print it).
+fn pick_input(
+    spec: &VehicleSpec,
+    sys: &uam_comfort::dynamics::SecondOrderSystem,
+    name: &str,
+) -> Result<Input, UserError> {
+    let all_inputs = resolve_all(sys, "inputs", &spec.inputs, resolve_input)?;
+    spec.inputs
+        .iter()
+        .zip(&all_inputs)
+        .find(|(n, inp)| *n == name || inp.signal.name == name)
+        .map(|(_, inp)| inp.clone())
+        .ok_or_else(|| {
+            UserError(format!(
+                "--input: '{name}' is not among the scenario's inputs ({})",
+                spec.inputs
+                    .iter()
+                    .zip(&all_inputs)
+                    .map(|(n, i)| if *n == i.signal.name {
+                        n.clone()
+                    } else {
+                        format!("{n} = {}", i.signal.name)
+                    })
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ))
+        })
+}
+
+/// `frf … --measured FILE [--function K]`: the model at a measured function's frequencies and
+/// the comparison (`analyses::measured_frf`).
+fn frf_measured(args: &FrfArgs, path: &std::path::Path) -> Result<String, UserError> {
+    let [output_name] = &args.output[..] else {
+        return Err(UserError(format!(
+            "--output: one output with --measured ({} given)",
+            args.output.len()
+        )));
+    };
+    let uff = crate::import::read_uff(path)?;
+    let functions = frequency_functions(&uff).map_err(|e| UserError(e.to_string()))?;
+    let measured = pick_function(&uff.file, &functions, args.function)?;
+    let loaded = Loaded::read(&args.scenario)?;
+    let (spec, sys) = (&loaded.spec, loaded.system());
+    let input = pick_input(spec, sys, &args.input)?;
+    let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
+    let output = match pick_output(spec, &all_outputs, output_name) {
+        Some(o) => o.clone(),
+        None => resolve_output(sys, "--output", output_name)?,
+    };
+    let o = overlay(sys, measured, &input, &output).map_err(|e| UserError(e.to_string()))?;
+    let c = &o.comparison;
+    if args.json {
+        let parts = |h: &[num_complex::Complex64]| {
+            (
+                h.iter().map(|v| v.re).collect::<Vec<_>>(),
+                h.iter().map(|v| v.im).collect::<Vec<_>>(),
+            )
+        };
+        let ((mre, mim), (are, aim)) = (parts(&o.measured), parts(&o.model));
+        let dof = |(node, direction): (i64, i64)| json!({"node": node, "direction": direction});
+        return Ok(json!({
+            "frequencies_hz": o.frequencies_hz,
+            "responses": [{
+                "input": input.signal.name,
+                "output": output.signal.name,
+                "unit": format!("({})/({})", output.signal.unit, input.signal.unit),
+                "re": are, "im": aim,
+            }],
+            "method": o.method.to_string(),
+            "measured": {
+                "file": measured.file,
+                "line": measured.line,
+                "label": measured.label,
+                "type": measured.kind(),
+                "response": dof(measured.response),
+                "reference": dof(measured.reference),
+                "re": mre, "im": mim,
+            },
+            "comparison": c,
+        })
+        .to_string());
+    }
+    Ok(format!(
+        "measured {} '{}' ({}:{}) against the model's {} / {}\n\
+         {} points ({} at 0 Hz left out); model: {}\n\
+         FRAC {:.6}; largest magnitude difference {:.3e} (relative)\n\
+         peak: measured {:.4} Hz, model {:.4} Hz; model/measured peak magnitude {:.4}",
+        measured.kind(),
+        measured.label,
+        measured.file,
+        measured.line,
+        output.signal.name,
+        input.signal.name,
+        c.points,
+        c.excluded_points,
+        o.method,
+        c.frac,
+        c.max_magnitude_rel_diff,
+        c.peak_measured_hz,
+        c.peak_model_hz,
+        c.peak_magnitude_ratio
+    ))
+}
+
+/// The `--function` chosen among a file's FRFs and transmissibilities.
+fn pick_function<'a>(
+    file: &str,
+    functions: &'a [FrequencyFunction],
+    chosen: Option<usize>,
+) -> Result<&'a FrequencyFunction, UserError> {
+    let listing = || {
+        functions
+            .iter()
+            .enumerate()
+            .map(|(k, f)| format!("{}: {} '{}' (line {})", k + 1, f.kind(), f.label, f.line))
+            .collect::<Vec<_>>()
+            .join("; ")
+    };
+    match (chosen, functions.len()) {
+        (_, 0) => Err(UserError(format!(
+            "{file}: no FRF or transmissibility (dataset 58, function type 4 or 5)"
+        ))),
+        (None, 1) => Ok(&functions[0]),
+        (None, n) => Err(UserError(format!(
+            "--function: {file} holds {n} FRFs or transmissibilities; choose one ({})",
+            listing()
+        ))),
+        (Some(k), n) => k
+            .checked_sub(1)
+            .and_then(|i| functions.get(i))
+            .ok_or_else(|| {
+                UserError(format!(
+                    "--function: {k}, but {file} holds {n} (from 1: {})",
+                    listing()
+                ))
+            }),
+    }
 }
 
 #[derive(Args)]

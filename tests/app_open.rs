@@ -169,3 +169,79 @@ fn a_dropped_universal_time_record_is_rated_on_the_measured_tab() {
         h.state().status
     );
 }
+
+/// A universal file with a time record and an FRF (pyuff's `record58.unv`) dropped on the
+/// paper vehicle: the record is rated and the FRF overlaid on the model's. The tab offers the
+/// first input/output pair the file's units allow (an acceleration numerator: the pad's x
+/// acceleration per the first engine force); the user picks `wing_left/engine_inner/fz` →
+/// `pilot/seat_pad/uz` in the combo boxes, and the comparison equals the one `frf --measured`
+/// prints for that pair (same core function; this checks the tab's wiring, 1e-12). A file of
+/// accelerations over a base acceleration (the seat rig's transmissibilities) has no matching
+/// pair on a vehicle loaded by forces: the tab says which record and why.
+#[test]
+fn a_dropped_frf_is_overlaid_on_the_models() {
+    let mut h = harness();
+    drop_path(&mut h, repo("tests/fixtures/uff/record58.unv"));
+    assert_eq!(h.state().tab.name(), "measured");
+    let status = h.state().status.clone();
+    assert!(
+        status.starts_with("rated record58.unv") && status.contains("1 measured FRF overlaid"),
+        "{status}"
+    );
+    let report = |h: &Harness<'static, UamComfortApp>| {
+        h.state().report(1.0).measured_frf.expect("an overlay")
+    };
+    let first = report(&h);
+    assert_eq!(
+        (first.input.as_str(), first.output.as_str()),
+        ("wing_left/engine_inner/fx", "pilot/seat_pad/ux")
+    );
+    assert!(first.comparison.is_some(), "{:?}", first.error);
+    let combo = egui::accesskit::Role::ComboBox;
+    h.get_by_role_and_label(combo, "output").click();
+    h.run_steps(2);
+    h.get_by_label("pilot/seat_pad/uz").click();
+    h.run_steps(2);
+    h.get_by_role_and_label(combo, "model input").click();
+    h.run_steps(2);
+    h.get_by_label("wing_left/engine_inner/fz").click();
+    h.run_steps(2);
+    let chosen = report(&h);
+    assert_eq!(
+        (chosen.input.as_str(), chosen.output.as_str()),
+        ("wing_left/engine_inner/fz", "pilot/seat_pad/uz")
+    );
+    let c = chosen.comparison.expect("compared");
+    let r = common::cli(&[
+        "frf",
+        &common::scenario("paper-uam.json"),
+        "--input",
+        "wing_left/engine_inner/fz",
+        "--output",
+        "pilot/seat_pad/uz",
+        "--measured",
+        repo("tests/fixtures/uff/record58.unv").to_str().unwrap(),
+        "--json",
+    ]);
+    assert_eq!(r.code, 0, "{}", r.stderr);
+    let cli: serde_json::Value = serde_json::from_str(&r.stdout).unwrap();
+    let cli = &cli["comparison"];
+    let close = |a: f64, key: &str| {
+        let b = cli[key].as_f64().unwrap();
+        assert!(
+            (a - b).abs() <= 1e-12 * b.abs().max(1e-300),
+            "{key}: app {a}, CLI {b}"
+        );
+    };
+    close(c.frac, "frac");
+    close(c.max_magnitude_rel_diff, "max_magnitude_rel_diff");
+    close(c.peak_model_hz, "peak_model_hz");
+    close(c.peak_magnitude_ratio, "peak_magnitude_ratio");
+    assert_eq!((c.points, c.excluded_points), (63, 1));
+
+    drop_path(&mut h, repo("tests/fixtures/uff/seat_rig_frf.unv"));
+    let rig = report(&h);
+    assert_eq!(rig.functions, 2);
+    let e = rig.error.expect("no matching pair");
+    assert!(e.contains("record 10") && e.contains("a force"), "{e}");
+}

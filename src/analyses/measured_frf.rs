@@ -179,7 +179,9 @@ fn input_specs(input: &Input) -> (&'static [i64], &'static str) {
     }
 }
 
-fn check_units(
+/// Whether the file's typed units (records 9 and 10) allow comparing it with the model's
+/// `output / input`; the error names the record, its line and what would match.
+pub fn check_units(
     measured: &FrequencyFunction,
     input: &Input,
     output: &Output,

@@ -127,7 +127,11 @@ impl Topic {
                 "Measured records",
                 "Drop a CSV of accelerometer data (time in s and ax, ay, az in m/s²) onto the page: \
                  it is rated like the model (ISO 2631-1 weighting, RMS, MTVV, VDV) so that a \
-                 flight test can be put next to the prediction.",
+                 flight test can be put next to the prediction. A universal file (.unv) may hold \
+                 such a record, or a measured FRF or transmissibility (dataset 58): that one is \
+                 drawn over the model's response from the input to the output you choose. FRAC \
+                 (frequency response assurance criterion) is 1 when the two curves have the same \
+                 shape, peaks and phase included, and falls towards 0 as a resonance moves.",
             ),
         }
     }

@@ -125,6 +125,9 @@ pub struct AppStateReport {
     pub selected_mode: usize,
     /// a_v of a rated measured record, m/s².
     pub measured_a_v_m_s2: Option<f64>,
+    /// The Measured tab's FRF overlay (`measured_frf::MeasuredFrfReport`), when a file with
+    /// FRFs or transmissibilities was opened.
+    pub measured_frf: Option<super::measured_frf::MeasuredFrfReport>,
     /// The 3-D mode viewer's state (selected mode, phase, MSAA, fallbacks).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mode_viewer: Option<crate::app::view::ModeViewReport>,

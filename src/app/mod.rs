@@ -13,6 +13,7 @@ pub mod help;
 pub mod hook;
 pub mod import;
 pub mod import_matrices;
+pub mod measured_frf;
 pub mod panels;
 pub mod platform;
 pub mod png;
@@ -168,6 +169,10 @@ pub struct UamComfortApp {
     new_seat_node: String,
     /// A rated measured record.
     pub measured: Option<Measured>,
+    /// Measured FRFs or transmissibilities overlaid on the model's.
+    pub measured_frf: Option<measured_frf::MeasuredFrfView>,
+    /// The Measured tab shows the overlay (when there is a record too).
+    measured_shows_frf: bool,
     /// Mode selected in the mode table.
     pub selected_mode: usize,
     /// The 3-D mode viewer.
@@ -233,6 +238,8 @@ impl UamComfortApp {
             texts: BTreeMap::new(),
             new_seat_node: String::new(),
             measured: None,
+            measured_frf: None,
+            measured_shows_frf: false,
             selected_mode: 0,
             mode_viewer: view::ModeViewer::new(),
             viewer_revision: u64::MAX,
@@ -321,9 +328,36 @@ impl UamComfortApp {
 
     /// A universal file of measured functions only (dataset 58, no dataset 55 modes): its time
     /// responses rated on the Measured tab as `rate-signal FILE.unv` rates them.
+    /// Its FRFs and transmissibilities (function types 4, 5) are overlaid on the model's.
     fn open_measured_uff(&mut self, name: &str, uff: &crate::import::uff::Uff) {
-        let record = crate::import::uff::accel_record(uff).map_err(|e| e.to_string());
-        self.rate_measured(name, record);
+        let mut said = Vec::new();
+        if uff.functions.iter().any(|f| f.func_type == 1) {
+            let record = crate::import::uff::accel_record(uff).map_err(|e| e.to_string());
+            self.rate_measured(name, record);
+            said.push(std::mem::take(&mut self.status));
+        }
+        match crate::import::uff::frequency_functions(uff) {
+            Ok(functions) if functions.is_empty() => {}
+            Ok(functions) => {
+                let n = functions.len();
+                self.measured_frf = Some(measured_frf::MeasuredFrfView::new(name, functions));
+                self.measured_shows_frf = true;
+                self.tab = Tab::Measured;
+                said.push(format!(
+                    "{name}: {n} measured FRF{} overlaid on the model's",
+                    if n == 1 { "" } else { "s" }
+                ));
+            }
+            Err(e) => said.push(format!(
+                "{name} not compared: {}",
+                crate::model::message::sanitize(&e.to_string())
+            )),
+        }
+        self.status = if said.is_empty() {
+            format!("{name}: no time response (function type 1) and no FRF (4, 5) to show")
+        } else {
+            said.join("; ")
+        };
     }
 
     fn rate_measured(
@@ -343,6 +377,7 @@ impl UamComfortApp {
                     rating.a_v_m_s2,
                     rating.iso_comfort.label()
                 );
+                self.measured_shows_frf = false;
                 self.measured = Some(Measured {
                     name: name.to_owned(),
                     sample_rate_hz: rec.sample_rate_hz,
@@ -490,6 +525,10 @@ impl UamComfortApp {
             modes: results.map_or(0, |r| r.modal.modes.len()),
             selected_mode: self.selected_mode,
             measured_a_v_m_s2: self.measured.as_ref().map(|m| m.rating.a_v_m_s2),
+            measured_frf: self
+                .measured_frf
+                .as_ref()
+                .map(|v| v.report(self.session.results.as_ref())),
             mode_viewer: Some(self.mode_viewer.report()),
             panels: BTreeMap::new(),
         }
@@ -948,8 +987,22 @@ impl UamComfortApp {
 
     fn measured_tab(&mut self, ui: &mut egui::Ui) {
         help::button(ui, help::Topic::Measured);
+        if self.measured.is_some() && self.measured_frf.is_some() {
+            ui.horizontal(|ui| {
+                ui.selectable_value(&mut self.measured_shows_frf, false, "record");
+                ui.selectable_value(&mut self.measured_shows_frf, true, "FRF against the model");
+            });
+        }
+        if let Some(view) = self.measured_frf.as_mut()
+            && (self.measured_shows_frf || self.measured.is_none())
+        {
+            self.plot_data = view.ui(ui, self.session.results.as_ref(), self.session.recomputes);
+            return;
+        }
         let Some(m) = &self.measured else {
-            ui.label("Drop an accelerometer CSV (columns t, ax, ay, az; m/s²) onto the page, or use Open….");
+            ui.label("Drop an accelerometer CSV (columns t, ax, ay, az; m/s²) or a universal file \
+                      (dataset 58: a time record, or an FRF or transmissibility to compare with the \
+                      model's) onto the page, or use Open….");
             return;
         };
         let r = &m.rating;

@@ -71,7 +71,7 @@ pub fn level_color(a_v_m_s2: f64) -> egui::Color32 {
     }
 }
 
-fn log_label(v: f64) -> String {
+pub(crate) fn log_label(v: f64) -> String {
     let x = 10f64.powf(v);
     let mantissa = x / 10f64.powf(v.floor());
     let near = |m: f64| (mantissa - m).abs() < 1e-6 * m || (mantissa - 10.0 * m).abs() < 1e-5;
@@ -88,7 +88,7 @@ fn log_label(v: f64) -> String {
 }
 
 /// A plot with log10 coordinates on both axes (values are passed as log10).
-fn log_log_plot(id: &str, y_label: &str, height: f32) -> Plot<'static> {
+pub(crate) fn log_log_plot(id: &str, y_label: &str, height: f32) -> Plot<'static> {
     let y_label = y_label.to_owned();
     Plot::new(id.to_owned())
         .height(height)
@@ -119,7 +119,7 @@ fn log_log_plot(id: &str, y_label: &str, height: f32) -> Plot<'static> {
 }
 
 /// Grid marks of a log10 axis: decades (strong), 2× and 5× (weak).
-fn log_grid_marks(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
+pub(crate) fn log_grid_marks(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     let (lo, hi) = input.bounds;
     let mut marks = Vec::new();
     if !(lo.is_finite() && hi.is_finite()) || hi - lo > 30.0 {
@@ -141,7 +141,7 @@ fn log_grid_marks(input: egui_plot::GridInput) -> Vec<egui_plot::GridMark> {
     marks
 }
 
-fn log_points(f: &[f64], y: &[f64]) -> PlotPoints<'static> {
+pub(crate) fn log_points(f: &[f64], y: &[f64]) -> PlotPoints<'static> {
     f.iter()
         .zip(y)
         .filter(|(f, y)| **f > 0.0 && **y > 0.0)

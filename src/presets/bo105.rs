@@ -230,14 +230,45 @@ pub fn main_mass() -> Result<(f64, Vec3, Mat3), PresetError> {
     Ok((mm, offset, j))
 }
 
-/// Free-free modes of a beam: frequencies (Hz, ascending) and mass-normalised shapes.
+/// Largest rigid-body content of an elastic free-free mode accepted by [`free_modes`]: the
+/// cosine, in the mass metric, between a mode above the sixth and a rigid-body vector. Exact
+/// modes have 0 (`K r = 0` and distinct eigenvalues are M-orthogonal); a well-conditioned
+/// dense solve leaves about 1e-12.
+pub const MAX_RIGID_CONTENT: f64 = 1e-6;
+
+/// Free-free modes of a beam: frequencies (Hz, ascending) and mass-normalised shapes. The six
+/// lowest are the rigid-body modes; every mode above them must be M-orthogonal to the
+/// geometric rigid-body vectors to [`MAX_RIGID_CONTENT`], or the eigensolution is refused (a
+/// stick cut into too many short elements spreads its stiffness so far that the solver mixes
+/// a rigid-body motion into a "mode" at a few Hz).
 pub fn free_modes(fe: &FeModel) -> Result<(Vec<f64>, Mat<f64>), PresetError> {
     let (lam, phi) = sym_generalized_eig(fe.stiffness.as_ref(), fe.mass.as_ref())
         .map_err(PresetError::linalg)?;
-    let f = lam
+    let f: Vec<f64> = lam
         .iter()
         .map(|&l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
         .collect();
+    let r = fe.rigid_body_modes(CG_M);
+    let mr = &fe.mass * &r;
+    let coupling = mr.transpose() * &phi;
+    let m_phi = &fe.mass * &phi;
+    for k in 6..phi.ncols() {
+        let phi_norm = (phi.col(k).transpose() * m_phi.col(k)).sqrt();
+        for i in 0..6 {
+            let norm = (r.col(i).transpose() * mr.col(i)).sqrt() * phi_norm;
+            let cosine = (coupling[(i, k)] / norm).abs();
+            if !(cosine <= MAX_RIGID_CONTENT) {
+                return Err(PresetError::Solver(format!(
+                    "free-free mode {} at {:.3} Hz of the {}-DOF stick has rigid-body content \
+                     {cosine:.1e} (cosine in the mass metric, at most {MAX_RIGID_CONTENT:.0e}): \
+                     the eigensolution is not accurate enough; use fewer elements",
+                    k + 1,
+                    f[k],
+                    phi.nrows()
+                )));
+            }
+        }
+    }
     Ok((f, phi))
 }
 
@@ -421,4 +452,27 @@ pub fn airframe_refined(first_bending_hz: f64, r: Refinement) -> Result<Airframe
         modes,
     };
     Ok(Airframe { stick, modal })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Exact free-free elastic modes carry no rigid-body motion (`K r = 0`, distinct
+    /// eigenvalues are M-orthogonal), so [`free_modes`] must accept the stick where the dense
+    /// solve is accurate (8 elements per segment: the benchmark vehicle's airframe) and refuse
+    /// it where it is not (10 per segment: the first elastic mode's rigid-body cosine is
+    /// 1.6e-5; at 24 per segment a rigid-body mode came out at 1.52 Hz and was exported as an
+    /// elastic one before this check).
+    #[test]
+    fn free_modes_refuse_a_stick_too_fine_for_the_dense_solve() {
+        let main = main_mass().unwrap();
+        let fe = |e: usize| build_beam(&stick_with(1.0, Some(main), e)).unwrap();
+        assert!(free_modes(&fe(8)).is_ok());
+        let e = free_modes(&fe(10)).unwrap_err().to_string();
+        assert!(
+            e.contains("mode 7") && e.contains("rigid-body content"),
+            "{e}"
+        );
+    }
 }

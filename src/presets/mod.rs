@@ -7,7 +7,9 @@
 //! Beyond the paper, three generated UAM vehicles ([`vehicle_presets`]): a multicopter
 //! ([`multicopter`]), a lift+cruise vehicle ([`lift_cruise`]) and a tilt-rotor ([`tiltrotor`]),
 //! built from [`parts`]; their invented numbers and the reasons for them: `docs/vehicles.md`.
+//! [`benchmark`]: the large vehicle of the speed budgets (generated, not shipped).
 
+pub mod benchmark;
 pub mod bo105;
 pub mod calibrated;
 pub mod lift_cruise;

@@ -15,6 +15,11 @@
 //    sine, |Wk(4 Hz)| · A/√2 with |Wk(4 Hz)| = 0.967 (Table 3), to 1 % (filter start-up over
 //    20 s, the table's 3 printed digits). A bad CSV dropped next is refused and the rated record
 //    stays.
+// 0. A universal file with a time record and an FRF (pyuff's tests/fixtures/uff/record58.unv)
+//    dropped on the paper's UAM: the record is rated and the FRF overlaid on the model's; the
+//    comparison (FRAC, magnitude difference, peaks) for the pair the tab offers equals the native
+//    CLI's `frf --measured … --json` to 1e-9 relative, and the overlay is drawn (screenshot
+//    e2e-<backend>-measured-frf.png).
 // 3. Export PNG: the download is a PNG of the plot area (its size within 2 px of the published
 //    plot rectangle in physical pixels, drawn curves in it).
 import fs from 'node:fs';
@@ -43,8 +48,32 @@ async function openFile(page, file) {
     buffer: fs.readFileSync(file) });
 }
 
+// Check 0 (above).
+async function checkMeasuredFrf(page, ctx) {
+  const { name, check, waitState, cliJson, decodePng, colouredPixels, artifacts } = ctx;
+  const file = path.join(here, '..', '..', 'tests', 'fixtures', 'uff', 'record58.unv');
+  await dropFiles(page, [{ name: 'record58.unv', text: fs.readFileSync(file, 'utf8') }]);
+  const st = await waitState(page, (x) => x.tab === 'measured' && x.measured_frf && x.measured_frf.comparison, 20_000);
+  const m = st.measured_frf, c = m.comparison;
+  const scenario = path.join(here, '..', '..', 'assets', 'scenarios', 'paper-uam.json');
+  const cli = cliJson(['frf', scenario, '--input', m.input, '--output', m.output, '--measured', file, '--json']).comparison;
+  const keys = ['frac', 'max_magnitude_rel_diff', 'peak_measured_hz', 'peak_model_hz', 'peak_magnitude_ratio'];
+  const worst = Math.max(...keys.map((k) => Math.abs(c[k] - cli[k]) / Math.abs(cli[k])));
+  await page.mouse.move(2, 2);
+  await page.waitForTimeout(300);
+  const shot = decodePng(await page.screenshot({ path: path.join(artifacts, `e2e-${name}-measured-frf.png`) }));
+  const box = await page.locator('#the_canvas_id').boundingBox();
+  const k = st.pixels_per_point / (await page.evaluate(() => window.devicePixelRatio));
+  const pr = st.widgets.plot;
+  const g = colouredPixels(shot, { x: box.x + pr.x * k, y: box.y + pr.y * k, w: pr.w * k, h: pr.h * k }, 1);
+  check(`[${name}] universal file dropped: record rated, FRF overlaid; comparison = CLI 'frf --measured' (1e-9), drawn`,
+    st.measured_a_v_m_s2 > 0 && worst <= 1e-9 && c.points === cli.points && g.n >= 0.0005 * g.total,
+    `${m.input} → ${m.output}: FRAC ${c.frac.toExponential(6)}, largest difference ${worst.toExponential(2)} from the CLI, ${g.n} coloured px`);
+}
+
 export async function checkFiles(page, ctx) {
   const { name, check, readState, waitState, clickWidget, cliJson, maxRelDiff, decodePng, colouredPixels, artifacts } = ctx;
+  await checkMeasuredFrf(page, ctx);
   // An edit the refusals must not lose.
   let st = await readState(page);
   const before = st.recomputes;
@@ -78,7 +107,8 @@ export async function checkFiles(page, ctx) {
   fs.writeFileSync(csvPath, csv);
   const cli = cliJson(['rate-signal', csvPath, '--json']);
   await dropFile(page, 'sine.csv', csv);
-  st = await waitState(page, (x) => x.tab === 'measured' && x.measured_a_v_m_s2 != null, 20_000);
+  // (The universal file of check 0 left a rated record: wait for this file's rating.)
+  st = await waitState(page, (x) => x.tab === 'measured' && (x.status || '').startsWith('rated sine.csv'), 20_000);
   const aV = st.measured_a_v_m_s2, iso = 0.967 * 0.5 / Math.SQRT2;
   const dCli = Math.abs(aV - cli.a_v) / cli.a_v;
   check(`[${name}] CSV dropped on the page: Measured tab, a_v = CLI 'rate-signal --json' (1e-9) = |Wk(4 Hz)|·A/√2 (1 %)`,

@@ -10,6 +10,9 @@
 //!   factorised and evaluated at every frequency, ISO weighting, `a_v` per frequency);
 //! - `full_rebuild_default_view`: the same with a fresh assembler (both wing reductions included).
 //!
+//! The group `large_uam` times the generated large benchmark vehicle
+//! ([`uam_comfort::presets::benchmark`]).
+//!
 //! Run: `cargo bench --no-default-features --bench paper_uam` (docs/performance.md).
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
@@ -162,12 +165,45 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
+/// The large benchmark vehicle (`presets::benchmark`: four occupants, 200 airframe modes, 30
+/// modes per wing; 576 states): the modal analysis, and the app's recompute after a seat edit
+/// (as `edit_seat_stiffness_app_recompute` above). Budget (issue "live at any size"): an edit of
+/// one seat < 30 ms native.
+fn bench_large(c: &mut Criterion) {
+    let spec = uam_comfort::presets::benchmark::large_vehicle().unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let mut group = c.benchmark_group("large_uam");
+    group.sample_size(10);
+    group.bench_function("modal_analysis", |b| {
+        b.iter(|| modal_analysis(black_box(&sys), &ModeOptions::default()).unwrap())
+    });
+    let mut assembler = Assembler::default();
+    assembler.assemble(&spec).unwrap();
+    let mut edited = spec.clone();
+    let k0 = *seat_stiffness(&mut edited);
+    let mut flip = false;
+    group.bench_function("edit_seat_stiffness_app_recompute", |b| {
+        b.iter(|| {
+            flip = !flip;
+            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
+            let a = assembler.assemble(black_box(&edited)).unwrap();
+            let (_, modal) = check_assembly_modal(&edited, &a).unwrap();
+            let modes = elastic_modes(&modal);
+            let op = edited.operation_or_default();
+            let seats = select_occupants(&edited, None).unwrap();
+            let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
+            black_box(evaluate_with(&edited, &response, &modes, &op, true).unwrap())
+        })
+    });
+    group.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default()
         .sample_size(20)
         .warm_up_time(std::time::Duration::from_millis(500))
         .measurement_time(std::time::Duration::from_secs(3));
-    targets = bench
+    targets = bench, bench_large
 }
 criterion_main!(benches);

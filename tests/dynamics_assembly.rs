@@ -922,3 +922,63 @@ fn elastic_modes_are_mass_orthogonal_to_the_rigid_body_motions() {
     assert!(e.reason.contains(&format!("mode {}", k + 1)), "{e}");
     assert!(e.reason.contains("not mass-orthogonal"), "{e}");
 }
+
+/// A free modal component seen at one node (6 rows) with 12 elastic modes (18 coordinates): the
+/// node recovery cannot determine the coordinates, so a rigid-body fit must pick the one
+/// strain-free solution, the six rigid coordinates with every modal amplitude 0 (the
+/// component's rigid motion, exactly). The minimum-norm fit this replaces moved the unit
+/// translations into the modal coordinates wherever the shapes at the node allowed it.
+#[test]
+fn rigid_body_coordinates_of_an_underdetermined_modal_component_are_strain_free() {
+    let modes: Vec<String> = (0..12)
+        .map(|k| {
+            let shape: Vec<String> = (0..6)
+                .map(|d| format!("{}", 0.3 * (((k * 7 + d * 3) % 11) as f64 - 5.0) / 5.0))
+                .collect();
+            format!(
+                r#"{{"freq_hz": {}, "modal_mass_kg": 1.0, "damping_ratio": 0.02, "shape": {{"a": [{}]}}}}"#,
+                5.0 * (k + 1) as f64,
+                shape.join(", ")
+            )
+        })
+        .collect();
+    let json = format!(
+        r#"{{"version": 2, "title": "modal", "components": [{{"name": "af", "kind": "modal",
+        "free": true, "mass_kg": 1000.0, "cg_m": [0.5, 0.0, 0.2],
+        "inertia_kg_m2": [[100.0, 0.0, 0.0], [0.0, 200.0, 0.0], [0.0, 0.0, 300.0]],
+        "nodes": [{{"name": "a", "position_m": [1.0, 0.5, 0.3]}}], "modes": [{}]}}],
+        "connections": []}}"#,
+        modes.join(", ")
+    );
+    let spec = uam_comfort::model::validate::parse_scenario(&json).unwrap();
+    let sys = assemble(&spec).unwrap().system;
+    let n = sys.mass.nrows();
+    assert_eq!(n, 18);
+    let r = rigid_body_coordinates(&sys, [0.0; 3]).unwrap();
+    let k_max = (0..n).map(|i| sys.stiffness[(i, i)]).fold(0.0f64, f64::max);
+    for c in 0..6 {
+        let col: Vec<f64> = (0..n).map(|i| r[(i, c)]).collect();
+        let strain: f64 = (0..n)
+            .map(|i| {
+                (0..n)
+                    .map(|j| col[i] * sys.stiffness[(i, j)] * col[j])
+                    .sum::<f64>()
+            })
+            .sum();
+        assert!(
+            strain.abs() <= 1e-12 * k_max,
+            "motion {c}: strain energy {strain:e}"
+        );
+        // the node moves by the rigid field
+        let nd = &sys.nodes[0];
+        let g = rigid_transform(nd.position_m, [0.0; 3]);
+        for k in 0..6 {
+            let got: f64 = (0..n).map(|j| nd.from_coords[(k, j)] * col[j]).sum();
+            assert!(
+                (got - g[k][c]).abs() < 1e-12,
+                "motion {c}, dof {k}: {got} vs {}",
+                g[k][c]
+            );
+        }
+    }
+}

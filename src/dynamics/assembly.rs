@@ -1290,9 +1290,24 @@ fn resolve_slaves(
     Ok(resolved)
 }
 
+/// Weight of the strain energy in [`rigid_body_coordinates`]'s fit, relative to the fit's own
+/// scale. Measured: at 1 the fit lost accuracy (the paper-like vehicle's rigid-body inertia
+/// moved by 7e-11 of itself, against 1e-10 asserted); at 1e-6 the strained directions of a
+/// 200-mode airframe fell below the pseudo-inverse's cutoff and were mixed in again.
+pub const STRAIN_PENALTY: f64 = 1e-3;
+
 /// `n × 6` generalized coordinates of the six unit rigid-body motions about `point` (translations
 /// then rotations), by least squares over the active rows of every node recovery (exact for a
 /// model whose nodes can move rigidly). For a free vehicle: `Φ_rᵀ M Φ_r` gives its mass properties.
+///
+/// The fit is penalised by the strain energy: `(AᵀA + μ K) x = Aᵀ g` with
+/// `μ = STRAIN_PENALTY · max diag(AᵀA) / max diag(K)`, then the pseudo-inverse. When a strain-free exact fit
+/// exists (`A x* = g`, `K x* = 0`) it solves these equations, and it is the only solution
+/// unless some direction is both invisible at the nodes and strain-free. Without the penalty
+/// the minimum-norm fit is not strain-free when the node recoveries do not determine the
+/// coordinates: a modal airframe with 200 modes seen at 11 nodes (66 rows) let the fit trade
+/// rigid-body coordinates for elastic ones, which strained the "rigid" motion by 1e-9 of
+/// `λ_max` and broke the rigid-body checks downstream.
 pub fn rigid_body_coordinates(
     sys: &SecondOrderSystem,
     point: [f64; 3],
@@ -1317,6 +1332,16 @@ pub fn rigid_body_coordinates(
                 for c in 0..6 {
                     atg[(i, c)] += a * gk[c];
                 }
+            }
+        }
+    }
+    let diag_max = |a: &Mat<f64>| (0..n).map(|i| a[(i, i)].abs()).fold(0.0f64, f64::max);
+    let k_max = diag_max(&sys.stiffness);
+    if k_max > 0.0 {
+        let mu = STRAIN_PENALTY * diag_max(&ata) / k_max;
+        for j in 0..n {
+            for i in 0..n {
+                ata[(i, j)] += mu * sys.stiffness[(i, j)];
             }
         }
     }

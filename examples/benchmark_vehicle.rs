@@ -3,9 +3,7 @@
 //!
 //! `cargo run --release --no-default-features --example benchmark_vehicle -- FILE`
 //! (default `target/benchmark-large-uam.json`); then, for the whole-process timing of
-//! `docs/performance.md`, `uam-comfort report FILE --json`. Today that run refuses the vehicle:
-//! its coupled undamped modes fail the free-vehicle orthogonality check (mode 11 at 5.39 Hz,
-//! `|Φ_rᵀ M φ|` 2.9e-5 against a round-off bound of 2.4e-5), see `docs/performance.md`.
+//! `docs/performance.md`, `uam-comfort report FILE --json`.
 
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::state_space::partition;

@@ -1,5 +1,6 @@
 //! The dynamics CLI on the shipped seat-rig scenario, checked against independent computations.
 #![allow(clippy::needless_range_loop)] // Gaussian elimination reads best with indices.
+#![allow(clippy::unwrap_used)]
 
 use num_complex::Complex64;
 use serde_json::Value;

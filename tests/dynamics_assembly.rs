@@ -972,12 +972,12 @@ fn rigid_body_coordinates_of_an_underdetermined_modal_component_are_strain_free(
         // the node moves by the rigid field
         let nd = &sys.nodes[0];
         let g = rigid_transform(nd.position_m, [0.0; 3]);
-        for k in 0..6 {
+        for (k, gk) in g.iter().enumerate() {
             let got: f64 = (0..n).map(|j| nd.from_coords[(k, j)] * col[j]).sum();
             assert!(
-                (got - g[k][c]).abs() < 1e-12,
+                (got - gk[c]).abs() < 1e-12,
                 "motion {c}, dof {k}: {got} vs {}",
-                g[k][c]
+                gk[c]
             );
         }
     }

@@ -58,9 +58,12 @@ pub struct MeasuredFrfReport {
     pub error: Option<String>,
 }
 
+/// Signals with their index in the scenario's list.
+type Indexed<T> = Vec<(usize, T)>;
+
 /// The scenario's inputs and outputs resolved on the assembled model (names that do not resolve
 /// are left out of the choice).
-fn signals(results: &Results) -> (Vec<(usize, Input)>, Vec<(usize, Output)>) {
+fn signals(results: &Results) -> (Indexed<Input>, Indexed<Output>) {
     let (sys, spec) = (&results.system, &results.spec);
     let inputs = spec
         .inputs

@@ -7,10 +7,9 @@
 //!
 //! It is a size benchmark, not a physical model: the higher airframe modes of a 246-DOF stick
 //! (up to 57 kHz) are discretisation artefacts, and a real airframe would be cut off at its
-//! analysis band. The dense undamped eigensolution of the assembled vehicle is not accurate
-//! enough for this spread of stiffness: `uam-comfort modes` refuses it (a coupled mode with
-//! rigid-body content above the round-off bound), as it should; a solve that deflates the exact
-//! rigid-body vectors first is the remedy (`docs/performance.md`).
+//! analysis band. More stick elements are refused by [`bo105::free_modes`] (the dense free-free
+//! solve mixes rigid-body motion into the first elastic mode from 10 elements per segment on).
+//! Measured: `docs/performance.md`, "The large benchmark vehicle".
 
 use super::bo105::{self, Refinement};
 use super::{PaperOptions, PresetError, paper_vehicle};

@@ -257,7 +257,7 @@ pub fn free_modes(fe: &FeModel) -> Result<(Vec<f64>, Mat<f64>), PresetError> {
         for i in 0..6 {
             let norm = (r.col(i).transpose() * mr.col(i)).sqrt() * phi_norm;
             let cosine = (coupling[(i, k)] / norm).abs();
-            if !(cosine <= MAX_RIGID_CONTENT) {
+            if cosine.is_nan() || cosine > MAX_RIGID_CONTENT {
                 return Err(PresetError::Solver(format!(
                     "free-free mode {} at {:.3} Hz of the {}-DOF stick has rigid-body content \
                      {cosine:.1e} (cosine in the mass metric, at most {MAX_RIGID_CONTENT:.0e}): \
@@ -455,6 +455,7 @@ pub fn airframe_refined(first_bending_hz: f64, r: Refinement) -> Result<Airframe
 }
 
 #[cfg(test)]
+#[allow(clippy::unwrap_used)]
 mod tests {
     use super::*;
 

@@ -61,6 +61,20 @@ fn seat_stiffness(spec: &mut VehicleSpec) -> &mut f64 {
     }
 }
 
+/// The app's recompute after an edit (`app::session::Session::compute` without the scenario
+/// validation): changed components re-assembled, checks and coupled modes from one undamped
+/// eigensolution, the response model factorised, the report and the spectra of every flight
+/// condition on the 400-point view grid.
+fn app_recompute(assembler: &mut Assembler, edited: &VehicleSpec) {
+    let a = assembler.assemble(black_box(edited)).unwrap();
+    let (_, modal) = check_assembly_modal(edited, &a).unwrap();
+    let modes = elastic_modes(&modal);
+    let op = edited.operation_or_default();
+    let seats = select_occupants(edited, None).unwrap();
+    let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
+    black_box(evaluate_with(edited, &response, &modes, &op, true).unwrap());
+}
+
 fn bench(c: &mut Criterion) {
     let spec = paper_uam();
     assert_eq!(spec.operation_or_default().rotors.len(), 4);
@@ -115,10 +129,7 @@ fn bench(c: &mut Criterion) {
             default_view(&edited, &a.system, &modes, &grid)
         })
     });
-    // The app's recompute after a seat edit (`app::session::Session::compute` without the
-    // scenario validation): seat re-assembled, checks and coupled modes from one undamped
-    // eigensolution, the response model factorised, the report and the spectra of every flight
-    // condition on the 400-point view grid.
+    // The app's recompute after a seat edit ([`app_recompute`]: the seat re-assembled).
     let mut assembler = Assembler::default();
     assembler.assemble(&spec).unwrap();
     let mut edited = spec.clone();
@@ -127,13 +138,7 @@ fn bench(c: &mut Criterion) {
         b.iter(|| {
             flip = !flip;
             *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
-            let a = assembler.assemble(black_box(&edited)).unwrap();
-            let (_, modal) = check_assembly_modal(&edited, &a).unwrap();
-            let modes = elastic_modes(&modal);
-            let op = edited.operation_or_default();
-            let seats = select_occupants(&edited, None).unwrap();
-            let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
-            black_box(evaluate_with(&edited, &response, &modes, &op, true).unwrap())
+            app_recompute(&mut assembler, &edited);
         })
     });
     // A rotor-speed edit: the structure, modes and the factorised response are reused
@@ -186,13 +191,7 @@ fn bench_large(c: &mut Criterion) {
         b.iter(|| {
             flip = !flip;
             *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
-            let a = assembler.assemble(black_box(&edited)).unwrap();
-            let (_, modal) = check_assembly_modal(&edited, &a).unwrap();
-            let modes = elastic_modes(&modal);
-            let op = edited.operation_or_default();
-            let seats = select_occupants(&edited, None).unwrap();
-            let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
-            black_box(evaluate_with(&edited, &response, &modes, &op, true).unwrap())
+            app_recompute(&mut assembler, &edited);
         })
     });
     group.finish();

@@ -132,6 +132,14 @@ fn frf_json_has_the_schema_and_the_quasi_static_limit() {
     let f = v["frequencies_hz"].as_array().map_or(0, Vec::len);
     assert_eq!(f, 64);
     let r = &v["responses"][0];
+    // The seat rig's base integrators form the closed-form block: the modal path (docs/dynamics.md).
+    assert!(
+        v["method"]
+            .as_str()
+            .is_some_and(|m| m.starts_with("modal residues")),
+        "{}",
+        v["method"]
+    );
     assert_eq!(r["output"], "pilot/seat_pad/az");
     assert_eq!(r["input"], "shaker/uz/accel");
     let (re, im) = (

@@ -115,13 +115,16 @@ impl MeasuredFrfView {
         }
         let key = (recompute, self.function, self.input, self.output);
         if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
+            self.cache = None;
+        }
+        if self.cache.is_none() {
             let value = self.compute(results);
             self.cache = Some((key, value));
         }
-        match &self.cache {
-            Some((_, v)) => v,
-            None => unreachable!("the cache was just filled"),
-        }
+        &self
+            .cache
+            .get_or_insert_with(|| (key, Err(String::new())))
+            .1
     }
 
     fn compute(&self, results: &Results) -> Result<FrfOverlay, String> {

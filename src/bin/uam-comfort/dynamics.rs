@@ -223,7 +223,7 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
         std::slice::from_ref(&input),
         &outputs,
     ))?;
-    let (h, _method) = loaded.at(frf_fast(&ss, &grid))?;
+    let (h, method) = loaded.at(frf_fast(&ss, &grid))?;
     let responses: Vec<Value> = outputs
         .iter()
         .enumerate()
@@ -239,7 +239,12 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
         })
         .collect();
     if args.json {
-        return Ok(json!({"frequencies_hz": grid, "responses": responses}).to_string());
+        return Ok(json!({
+            "frequencies_hz": grid,
+            "responses": responses,
+            "method": method.to_string(),
+        })
+        .to_string());
     }
     let mut out = format!("{:>10}", "freq_hz");
     for o in &outputs {

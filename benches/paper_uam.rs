@@ -19,7 +19,8 @@
 
 use std::hint::black_box;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::measurement::WallTime;
+use criterion::{BenchmarkGroup, Criterion, criterion_group, criterion_main};
 use uam_comfort::analyses::Study;
 use uam_comfort::analyses::desync::desync;
 use uam_comfort::analyses::report::evaluate_with;
@@ -73,6 +74,23 @@ fn app_recompute(assembler: &mut Assembler, edited: &VehicleSpec) {
     let seats = select_occupants(edited, None).unwrap();
     let response = RotorResponse::new(&a.system, &op, &seats).unwrap();
     black_box(evaluate_with(edited, &response, &modes, &op, true).unwrap());
+}
+
+/// `edit_seat_stiffness_app_recompute`: the pilot's seat stiffness toggled by 10 % on a warm
+/// [`Assembler`], then [`app_recompute`].
+fn bench_seat_edit_app_recompute(group: &mut BenchmarkGroup<'_, WallTime>, spec: &VehicleSpec) {
+    let mut assembler = Assembler::default();
+    assembler.assemble(spec).unwrap();
+    let mut edited = spec.clone();
+    let k0 = *seat_stiffness(&mut edited);
+    let mut flip = false;
+    group.bench_function("edit_seat_stiffness_app_recompute", |b| {
+        b.iter(|| {
+            flip = !flip;
+            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
+            app_recompute(&mut assembler, &edited);
+        })
+    });
 }
 
 fn bench(c: &mut Criterion) {
@@ -130,17 +148,8 @@ fn bench(c: &mut Criterion) {
         })
     });
     // The app's recompute after a seat edit ([`app_recompute`]: the seat re-assembled).
-    let mut assembler = Assembler::default();
-    assembler.assemble(&spec).unwrap();
-    let mut edited = spec.clone();
+    bench_seat_edit_app_recompute(&mut group, &spec);
     let mut flip = false;
-    group.bench_function("edit_seat_stiffness_app_recompute", |b| {
-        b.iter(|| {
-            flip = !flip;
-            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
-            app_recompute(&mut assembler, &edited);
-        })
-    });
     // A rotor-speed edit: the structure, modes and the factorised response are reused
     // (`RotorResponse::reuse_or_new`); only the report and spectra are evaluated.
     let op0 = spec.operation_or_default();
@@ -182,18 +191,7 @@ fn bench_large(c: &mut Criterion) {
     group.bench_function("modal_analysis", |b| {
         b.iter(|| modal_analysis(black_box(&sys), &ModeOptions::default()).unwrap())
     });
-    let mut assembler = Assembler::default();
-    assembler.assemble(&spec).unwrap();
-    let mut edited = spec.clone();
-    let k0 = *seat_stiffness(&mut edited);
-    let mut flip = false;
-    group.bench_function("edit_seat_stiffness_app_recompute", |b| {
-        b.iter(|| {
-            flip = !flip;
-            *seat_stiffness(&mut edited) = if flip { 1.1 * k0 } else { k0 };
-            app_recompute(&mut assembler, &edited);
-        })
-    });
+    bench_seat_edit_app_recompute(&mut group, &spec);
     group.finish();
 }
 

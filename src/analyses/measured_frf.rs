@@ -206,7 +206,7 @@ pub fn check_units(
         if !matches!(spec, 0 | 1) && !allowed.contains(&spec) {
             return Err(OverlayError::Units {
                 file: measured.file.clone(),
-                line: measured.line + record - 1,
+                line: measured.record_line(record),
                 field: format!("dataset 58 record {record} ({what} specific data type)"),
                 reason: format!(
                     "{spec}, but the model's {name} is {expected}: choose a matching {}",

@@ -30,7 +30,8 @@ pub struct MeasuredFrfView {
     pub input: usize,
     /// Model output (index into the scenario's `outputs`).
     pub output: usize,
-    /// Whether `input` and `output` were chosen for the current model (or by the user).
+    /// Whether `input` and `output` were chosen (once, on the first frame shown, or by the user;
+    /// a new function chooses again).
     chosen: bool,
     cache: Option<(Key, Result<FrfOverlay, String>)>,
 }
@@ -109,22 +110,13 @@ impl MeasuredFrfView {
     }
 
     /// The overlay for the current model and choice (cached).
-    pub fn overlay(&mut self, results: &Results, recompute: u64) -> &Result<FrfOverlay, String> {
-        if !self.chosen {
-            self.choose_pair(results);
-        }
+    fn overlay(&mut self, results: &Results, recompute: u64) -> &Result<FrfOverlay, String> {
         let key = (recompute, self.function, self.input, self.output);
-        if self.cache.as_ref().is_none_or(|(k, _)| *k != key) {
-            self.cache = None;
-        }
-        if self.cache.is_none() {
-            let value = self.compute(results);
-            self.cache = Some((key, value));
-        }
-        &self
-            .cache
-            .get_or_insert_with(|| (key, Err(String::new())))
-            .1
+        let value = match self.cache.take() {
+            Some((k, v)) if k == key => v,
+            _ => self.compute(results),
+        };
+        &self.cache.insert((key, value)).1
     }
 
     fn compute(&self, results: &Results) -> Result<FrfOverlay, String> {

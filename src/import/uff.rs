@@ -116,6 +116,11 @@ pub struct Function {
 }
 
 impl Function {
+    /// The line of record `r` (from 1).
+    pub fn record_line(&self, r: usize) -> usize {
+        self.line + r - 1
+    }
+
     /// Whether the ordinate is complex.
     pub fn is_complex(&self) -> bool {
         matches!(self.ordinate_type, 5 | 6)
@@ -815,14 +820,14 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         }
         if !matches!(f.ordinate_spec, 0 | 12) {
             return Err(e(
-                f.line + 8,
+                f.record_line(9),
                 "dataset 58 record 9 (ordinate specific data type)",
                 format!("{}: not an acceleration (12)", f.ordinate_spec),
             ));
         }
         if f.response.0 != first.response.0 {
             return Err(e(
-                f.line + 5,
+                f.record_line(6),
                 "dataset 58 record 6 (response node)",
                 format!(
                     "node {}, the first record is at node {}: one measurement point per file",
@@ -832,7 +837,7 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         }
         if f.abscissa != first.abscissa || f.y.len() != first.y.len() {
             return Err(e(
-                f.line + 6,
+                f.record_line(7),
                 "dataset 58 record 7",
                 "the records' sampling differs".to_owned(),
             ));
@@ -841,14 +846,14 @@ pub fn accel_record(uff: &Uff) -> Result<crate::iso2631::signal_csv::AccelRecord
         let k = usize::try_from(dir.unsigned_abs()).unwrap_or(0);
         if !(1..=3).contains(&k) {
             return Err(e(
-                f.line + 5,
+                f.record_line(6),
                 "dataset 58 record 6 (response direction)",
                 format!("{dir}: expected ±1, ±2, ±3 (X, Y, Z translation)"),
             ));
         }
         if axes[k - 1].is_some() {
             return Err(e(
-                f.line + 5,
+                f.record_line(6),
                 "dataset 58 record 6 (response direction)",
                 format!("direction {dir} given twice"),
             ));
@@ -908,6 +913,11 @@ pub struct FrequencyFunction {
 }
 
 impl FrequencyFunction {
+    /// The line of record `r` (from 1) of its dataset.
+    pub fn record_line(&self, r: usize) -> usize {
+        self.line + r - 1
+    }
+
     /// "FRF" or "transmissibility".
     pub fn kind(&self) -> &'static str {
         if self.function_type == 5 {
@@ -940,7 +950,7 @@ fn frequency_function(file: &str, f: &Function) -> Result<FrequencyFunction, Imp
     let e = |record: usize, what: &str, reason: String| {
         ImportError::new(
             file,
-            f.line + record - 1,
+            f.record_line(record),
             format!("dataset 58 record {record} ({what})"),
             reason,
         )

@@ -203,15 +203,7 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     let loaded = Loaded::read(&args.scenario)?;
     let (spec, sys) = (&loaded.spec, loaded.system());
     let input = pick_input(spec, sys, &args.input)?;
-    let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
-    let mut outputs = Vec::new();
-    for name in &args.output {
-        let o = match pick_output(spec, &all_outputs, name) {
-            Some(o) => o.clone(),
-            None => resolve_output(sys, "--output", name)?,
-        };
-        outputs.push(o);
-    }
+    let outputs = pick_outputs(spec, sys, &args.output)?;
     options::response_size("--points", 2 * sys.mass.nrows(), 1, outputs.len(), points)?;
     let grid = if args.log {
         log_grid(freq_min, freq_max, points)?
@@ -227,16 +219,7 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     let responses: Vec<Value> = outputs
         .iter()
         .enumerate()
-        .map(|(o, out)| {
-            let values = h.response(o, 0);
-            json!({
-                "input": input.signal.name,
-                "output": out.signal.name,
-                "unit": format!("({})/({})", out.signal.unit, input.signal.unit),
-                "re": values.iter().map(|v| v.re).collect::<Vec<_>>(),
-                "im": values.iter().map(|v| v.im).collect::<Vec<_>>(),
-            })
-        })
+        .map(|(o, out)| response_json(&input, out, &h.response(o, 0)))
         .collect();
     if args.json {
         return Ok(json!({
@@ -259,6 +242,34 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
         out.push('\n');
     }
     Ok(out.trim_end().to_owned())
+}
+
+/// One response of `frf --json`: the signals, the unit of their ratio and `H` as `re`, `im`.
+fn response_json(input: &Input, output: &Output, values: &[num_complex::Complex64]) -> Value {
+    json!({
+        "input": input.signal.name,
+        "output": output.signal.name,
+        "unit": format!("({})/({})", output.signal.unit, input.signal.unit),
+        "re": values.iter().map(|v| v.re).collect::<Vec<_>>(),
+        "im": values.iter().map(|v| v.im).collect::<Vec<_>>(),
+    })
+}
+
+/// The outputs named, each in the scenario form or the signal form ([`pick_output`]), or any
+/// other output of the model (`--output` names it in errors).
+fn pick_outputs(
+    spec: &VehicleSpec,
+    sys: &uam_comfort::dynamics::SecondOrderSystem,
+    names: &[String],
+) -> Result<Vec<Output>, UserError> {
+    let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
+    names
+        .iter()
+        .map(|name| match pick_output(spec, &all_outputs, name) {
+            Some(o) => Ok(o.clone()),
+            None => Ok(resolve_output(sys, "--output", name)?),
+        })
+        .collect()
 }
 
 /// One of the scenario's inputs, by either name the tool prints: the scenario's (`shaker/uz`)
@@ -306,30 +317,14 @@ fn frf_measured(args: &FrfArgs, path: &std::path::Path) -> Result<String, UserEr
     let loaded = Loaded::read(&args.scenario)?;
     let (spec, sys) = (&loaded.spec, loaded.system());
     let input = pick_input(spec, sys, &args.input)?;
-    let all_outputs = resolve_all(sys, "outputs", &spec.outputs, resolve_output)?;
-    let output = match pick_output(spec, &all_outputs, output_name) {
-        Some(o) => o.clone(),
-        None => resolve_output(sys, "--output", output_name)?,
-    };
+    let output = pick_outputs(spec, sys, std::slice::from_ref(output_name))?.remove(0);
     let o = overlay(sys, measured, &input, &output).map_err(|e| UserError(e.to_string()))?;
     let c = &o.comparison;
     if args.json {
-        let parts = |h: &[num_complex::Complex64]| {
-            (
-                h.iter().map(|v| v.re).collect::<Vec<_>>(),
-                h.iter().map(|v| v.im).collect::<Vec<_>>(),
-            )
-        };
-        let ((mre, mim), (are, aim)) = (parts(&o.measured), parts(&o.model));
         let dof = |(node, direction): (i64, i64)| json!({"node": node, "direction": direction});
         return Ok(json!({
             "frequencies_hz": o.frequencies_hz,
-            "responses": [{
-                "input": input.signal.name,
-                "output": output.signal.name,
-                "unit": format!("({})/({})", output.signal.unit, input.signal.unit),
-                "re": are, "im": aim,
-            }],
+            "responses": [response_json(&input, &output, &o.model)],
             "method": o.method.to_string(),
             "measured": {
                 "file": measured.file,
@@ -338,7 +333,8 @@ fn frf_measured(args: &FrfArgs, path: &std::path::Path) -> Result<String, UserEr
                 "type": measured.kind(),
                 "response": dof(measured.response),
                 "reference": dof(measured.reference),
-                "re": mre, "im": mim,
+                "re": o.measured.iter().map(|v| v.re).collect::<Vec<_>>(),
+                "im": o.measured.iter().map(|v| v.im).collect::<Vec<_>>(),
             },
             "comparison": c,
         })

@@ -2,8 +2,10 @@
 //! residues, `dynamics::frf::ModalFrf`) against the direct solve on every shipped preset.
 //!
 //! Fact: the direct solve (complex LU of `K − ω²M + jωC` per frequency in the assembled
-//! coordinates; `frf::frf_direct`) is an independent route to `H`: no state space, no similarity
-//! transform, no eigenvectors. The bound is the 1e-9 per input/output pair
+//! coordinates) with three steps of mixed-precision iterative refinement (residuals in
+//! double-double; `frf::frf_direct_refined`) is an independent route to `H`: no state space, no
+//! similarity transform, no eigenvectors, and the exact solution of the stored matrices rounded
+//! once (Higham, *Accuracy and Stability of Numerical Algorithms*, §12.1). The bound is the 1e-9 per input/output pair
 //! (`max_k |H − H_ref| / max_k |H_ref|` per pair); the residue sum loses about `ε κ` with `κ` the
 //! modal basis' condition, which the constructor bounds at 1e6, so 1e-9 has a margin of ~4.
 //! Where the modal basis is worse conditioned than that (the generated presets: κ ≈ 1e10), the
@@ -14,7 +16,8 @@
 
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::{
-    DEFAULT_MAX_EIGENVECTOR_CONDITION, FastMethod, Frf, ModalFrf, frf_direct, frf_fast, log_grid,
+    DEFAULT_MAX_EIGENVECTOR_CONDITION, FastMethod, Frf, ModalFrf, frf_direct, frf_direct_refined,
+    frf_fast, log_grid,
 };
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{AnalysisError, build_state_space};
@@ -79,7 +82,7 @@ fn modal_frf_matches_the_direct_solve_on_the_paper_presets_and_the_rig() {
     let grid = log_grid(0.5, 80.0, 60).unwrap();
     for name in names {
         let p = preset(name);
-        let direct = frf_direct(&p.sys, &p.inputs, &p.outputs, &grid).unwrap();
+        let direct = frf_direct_refined(&p.sys, &p.inputs, &p.outputs, &grid, 3).unwrap();
         let m = ModalFrf::new(&p.ss, DEFAULT_MAX_EIGENVECTOR_CONDITION)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
         let err = worst_pair(&m.evaluate(&grid).unwrap(), &direct);
@@ -137,5 +140,62 @@ fn a_generated_preset_takes_the_reported_hessenberg_fallback() {
             assert!(err <= 1e-9, "modal vs direct {err:.2e}");
         }
         Err(e) => panic!("{e}"),
+    }
+}
+
+/// Per pair, `max_k |H − H_ref| / max_k |H_ref|`, the denominator at least `1e-6` of the
+/// output's largest response over all inputs: a pair that vanishes by symmetry (a lateral force
+/// on a symmetric vehicle seen in a vertical output) is round-off of the other pairs in every
+/// method, and its relative error says nothing.
+fn worst_pair_floored(h: &Frf, reference: &Frf) -> f64 {
+    let nk = reference.frequencies_hz.len();
+    let mut worst = 0.0_f64;
+    for o in 0..reference.outputs.len() {
+        let row_max = (0..reference.inputs.len())
+            .flat_map(|i| (0..nk).map(move |k| (i, k)))
+            .map(|(i, k)| reference.get(k, o, i).norm())
+            .fold(0.0, f64::max);
+        for i in 0..reference.inputs.len() {
+            let den = (0..nk)
+                .map(|k| reference.get(k, o, i).norm())
+                .fold(1e-6 * row_max, f64::max);
+            let num = (0..nk)
+                .map(|k| (h.get(k, o, i) - reference.get(k, o, i)).norm())
+                .fold(0.0, f64::max);
+            if den > 0.0 {
+                worst = worst.max(num / den);
+            }
+        }
+    }
+    worst
+}
+
+/// The reference itself. Refinement has converged after three steps (a fourth changes nothing:
+/// measured 0 on both vehicles, asserted 1e-15), the paper UAM's plain solve is already exact to
+/// 1e-13 (measured 1.4e-14), and on the generated multicopter (stiffness up to 3.7e11 N/m, free)
+/// the plain solve loses `ε cond` at low frequency, which refinement recovers: measured 1.0e-8
+/// between them, asserted above 1e-10 (this fails if refinement did nothing).
+#[test]
+fn the_refined_direct_solve_has_converged_and_corrects_the_plain_one() {
+    let grid = log_grid(0.5, 80.0, 24).unwrap();
+    for (name, plain_bound) in [("paper-uam.json", Some(1e-13)), ("multicopter.json", None)] {
+        let p = preset(name);
+        let plain = frf_direct(&p.sys, &p.inputs, &p.outputs, &grid).unwrap();
+        let r3 = frf_direct_refined(&p.sys, &p.inputs, &p.outputs, &grid, 3).unwrap();
+        let r4 = frf_direct_refined(&p.sys, &p.inputs, &p.outputs, &grid, 4).unwrap();
+        let step = worst_pair_floored(&r4, &r3);
+        let plain_err = worst_pair_floored(&plain, &r3);
+        eprintln!("{name}: 3 vs 4 steps {step:.1e}, plain vs refined {plain_err:.1e}");
+        assert!(
+            step <= 1e-15,
+            "{name}: refinement not converged, {step:.2e}"
+        );
+        match plain_bound {
+            Some(b) => assert!(plain_err <= b, "{name}: plain vs refined {plain_err:.2e}"),
+            None => assert!(
+                plain_err > 1e-10,
+                "{name}: refinement changed only {plain_err:.2e}"
+            ),
+        }
     }
 }

@@ -128,6 +128,20 @@ pub fn frf_direct(
     outputs: &[Output],
     freqs_hz: &[f64],
 ) -> Result<Frf, AnalysisError> {
+    frf_direct_refined(sys, inputs, outputs, freqs_hz, 0)
+}
+
+/// [`frf_direct`] with `steps` steps of mixed-precision iterative refinement
+/// ([`super::refinement`]): the exact solution of the stored matrices, rounded once, where the
+/// plain solve loses `ε cond(K − ω²M + jωC)` (a free vehicle at low frequency). The reference of
+/// the accuracy tests; O(n²) per step and input beyond the plain solve.
+pub fn frf_direct_refined(
+    sys: &SecondOrderSystem,
+    inputs: &[Input],
+    outputs: &[Output],
+    freqs_hz: &[f64],
+    steps: usize,
+) -> Result<Frf, AnalysisError> {
     validate(sys)?;
     let n = sys.mass.nrows();
     let nu = inputs.len();
@@ -202,7 +216,10 @@ pub fn frf_direct(
         if (0..n).any(|i| u[(i, i)].norm().is_nan() || u[(i, i)].norm() <= tol) {
             return Err(AnalysisError::SingularAtFrequency { freq_hz: f });
         }
-        let x = lu.solve(&rhs);
+        let mut x = lu.solve(&rhs);
+        for _ in 0..steps {
+            x += lu.solve(&refinement_residual(sys, w, &x, &rhs));
+        }
         for (o, (out, r)) in outputs.iter().zip(rows.iter()).enumerate() {
             let factor = match out.quantity {
                 Quantity::Displacement => Complex64::new(1.0, 0.0),
@@ -225,6 +242,29 @@ pub fn frf_direct(
         }
     }
     Ok(frf)
+}
+
+/// `F − (K − ω²M + jωC) X` column by column in double-double ([`super::refinement::residual`]).
+fn refinement_residual(
+    sys: &SecondOrderSystem,
+    w: f64,
+    x: &Mat<Complex64>,
+    rhs: &Mat<Complex64>,
+) -> Mat<Complex64> {
+    let n = x.nrows();
+    let mut r = Mat::<Complex64>::zeros(n, x.ncols());
+    for k in 0..x.ncols() {
+        let xk: Vec<Complex64> = (0..n).map(|i| x[(i, k)]).collect();
+        let fk: Vec<Complex64> = (0..n).map(|i| rhs[(i, k)]).collect();
+        let matrices = [&sys.stiffness, &sys.mass, &sys.damping];
+        for (i, v) in super::refinement::residual(matrices, w, w * w, &xk, &fk)
+            .into_iter()
+            .enumerate()
+        {
+            r[(i, k)] = v;
+        }
+    }
+    r
 }
 
 /// State-space FRF by Hessenberg reduction: factor once, O(n²) per frequency.

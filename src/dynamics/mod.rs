@@ -35,6 +35,7 @@ pub mod frf;
 pub mod linalg_complex;
 pub mod modes;
 pub mod node_motion;
+pub(crate) mod refinement;
 pub mod signals;
 pub mod sparse;
 pub mod sparse_cb;

@@ -7,10 +7,13 @@
 //! ```
 //!
 //! Per preset and band (below 2 Hz, 2–20 Hz, 20–80 Hz; 60 log-spaced frequencies 0.5–80 Hz) the
-//! largest per-pair error, `max_k |H − H_ref| / max_k |H_ref|`, the denominator at least 1e-6 of
-//! the output's largest response (a pair that vanishes by symmetry is round-off in every
-//! method). Rows: the fast path the analyses use (`frf_fast`: modal residues or Hessenberg), a
-//! direct solve of `(jωI − A) X = B` on the same state space, and the plain direct solve.
+//! largest error per pair, `max_k |H − H_ref| / max_k |H_ref|` with the denominator at least 1e-6
+//! of the output's largest response (a pair that vanishes by symmetry is round-off in every
+//! method), and per output (the denominator the output's largest response over all inputs). Rows: the fast path the analyses use (`frf_fast`: modal residues or Hessenberg), a
+//! direct solve of `(jωI − A) X = B` on the same state space, the plain direct solve, and the
+//! refined solve of the stored `K` and `M` with every entry moved by one rounding (a relative
+//! ±2⁻⁵³, symmetric, fixed pseudo-random signs): how well the double-precision data determine
+//! the response at all, the floor no route can beat.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -34,7 +37,7 @@ const PRESETS: [&str; 9] = [
     "tiltrotor.json",
 ];
 
-fn banded(h: &Frf, r: &Frf) -> [f64; 3] {
+fn banded(h: &Frf, r: &Frf, floor: f64) -> [f64; 3] {
     let grid = &r.frequencies_hz;
     let mut out = [0.0_f64; 3];
     for o in 0..r.outputs.len() {
@@ -45,7 +48,7 @@ fn banded(h: &Frf, r: &Frf) -> [f64; 3] {
         for i in 0..r.inputs.len() {
             let den = (0..grid.len())
                 .map(|k| r.get(k, o, i).norm())
-                .fold(1e-6 * row_max, f64::max);
+                .fold(floor * row_max, f64::max);
             if den == 0.0 {
                 continue;
             }
@@ -58,11 +61,29 @@ fn banded(h: &Frf, r: &Frf) -> [f64; 3] {
     out
 }
 
-fn row(name: &str, what: &str, e: [f64; 3]) {
+fn row(name: &str, what: &str, h: &Frf, r: &Frf) {
+    let (p, o) = (banded(h, r, 1e-6), banded(h, r, 1.0));
     println!(
-        "| {name} | {what} | {:.1e} | {:.1e} | {:.1e} |",
-        e[0], e[1], e[2]
+        "| {name} | {what} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} | {:.1e} |",
+        p[0], p[1], p[2], o[0], o[1], o[2]
     );
+}
+
+/// `m` with every entry scaled by `1 ± 2⁻⁵³`, the same for `(i, j)` and `(j, i)` (a symmetric
+/// rounding of the stored data); the signs come from a fixed xorshift sequence.
+fn one_rounding(m: &mut faer::Mat<f64>, seed: &mut u64) {
+    let n = m.nrows();
+    for i in 0..n {
+        for j in i..n {
+            *seed ^= *seed << 13;
+            *seed ^= *seed >> 7;
+            *seed ^= *seed << 17;
+            let s = if *seed & 1 == 0 { 1.0 } else { -1.0 };
+            let v = m[(i, j)] * (1.0 + s * f64::EPSILON / 2.0);
+            m[(i, j)] = v;
+            m[(j, i)] = v;
+        }
+    }
 }
 
 fn main() {
@@ -79,8 +100,10 @@ fn main() {
         specs.push(("benchmark (576 states)".into(), spec));
     }
     let grid = log_grid(0.5, 80.0, 60).unwrap();
-    println!("| preset | route | < 2 Hz | 2–20 Hz | 20–80 Hz |");
-    println!("|---|---|---|---|---|");
+    println!(
+        "| preset | route | per pair < 2 Hz | 2–20 Hz | 20–80 Hz | per output < 2 Hz | 2–20 Hz | 20–80 Hz |"
+    );
+    println!("|---|---|---|---|---|---|---|---|");
     for (name, spec) in &specs {
         let sys = assemble(spec).unwrap().system;
         let inputs = resolve_all(&sys, "inputs", &spec.inputs, resolve_input).unwrap();
@@ -93,19 +116,16 @@ fn main() {
         } else {
             "fast path (Hessenberg)"
         };
-        row(name, label, banded(&fast, &reference));
-        row(
-            name,
-            "state space, direct",
-            banded(&frf_state_space(&ss, &grid).unwrap(), &reference),
-        );
-        row(
-            name,
-            "plain direct solve",
-            banded(
-                &frf_direct(&sys, &inputs, &outputs, &grid).unwrap(),
-                &reference,
-            ),
-        );
+        row(name, label, &fast, &reference);
+        let ss_direct = frf_state_space(&ss, &grid).unwrap();
+        row(name, "state space, direct", &ss_direct, &reference);
+        let plain = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
+        row(name, "plain direct solve", &plain, &reference);
+        let mut rounded = sys.clone();
+        let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+        one_rounding(&mut rounded.stiffness, &mut seed);
+        one_rounding(&mut rounded.mass, &mut seed);
+        let data = frf_direct_refined(&rounded, &inputs, &outputs, &grid, 3).unwrap();
+        row(name, "K, M one rounding off (refined)", &data, &reference);
     }
 }

@@ -10,7 +10,8 @@
 //! modal basis' condition, which the constructor bounds at 1e6, so 1e-9 has a margin of ~4.
 //! Where the modal basis is worse conditioned than that (the generated presets: κ ≈ 1e10), the
 //! constructor must refuse with `IllConditionedEigenvectors`, and `frf_fast` must say it took
-//! the Hessenberg path and still meet the bound.
+//! the Hessenberg path. What that path loses there, and what the data themselves determine, is
+//! measured by the last test (a known defect, pinned).
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
@@ -148,6 +149,17 @@ fn a_generated_preset_takes_the_reported_hessenberg_fallback() {
 /// on a symmetric vehicle seen in a vertical output) is round-off of the other pairs in every
 /// method, and its relative error says nothing.
 fn worst_pair_floored(h: &Frf, reference: &Frf) -> f64 {
+    worst_floored(h, reference, 1e-6)
+}
+
+/// Per output, `max_{k,i} |H − H_ref| / max_{k,i} |H_ref|` (normwise over the inputs).
+fn worst_output(h: &Frf, reference: &Frf) -> f64 {
+    worst_floored(h, reference, 1.0)
+}
+
+/// The largest `max_k |H − H_ref|` of a pair over the larger of the pair's own `max_k |H_ref|`
+/// and `floor` times its output's largest response.
+fn worst_floored(h: &Frf, reference: &Frf, floor: f64) -> f64 {
     let nk = reference.frequencies_hz.len();
     let mut worst = 0.0_f64;
     for o in 0..reference.outputs.len() {
@@ -158,7 +170,7 @@ fn worst_pair_floored(h: &Frf, reference: &Frf) -> f64 {
         for i in 0..reference.inputs.len() {
             let den = (0..nk)
                 .map(|k| reference.get(k, o, i).norm())
-                .fold(1e-6 * row_max, f64::max);
+                .fold(floor * row_max, f64::max);
             let num = (0..nk)
                 .map(|k| (h.get(k, o, i) - reference.get(k, o, i)).norm())
                 .fold(0.0, f64::max);
@@ -168,6 +180,62 @@ fn worst_pair_floored(h: &Frf, reference: &Frf) -> f64 {
         }
     }
     worst
+}
+
+/// `m` with every entry scaled by `1 ± 2⁻⁵³` (one rounding), the same for `(i, j)` and
+/// `(j, i)`; the signs from a fixed xorshift sequence.
+fn one_rounding(m: &mut faer::Mat<f64>, seed: &mut u64) {
+    let n = m.nrows();
+    for i in 0..n {
+        for j in i..n {
+            *seed ^= *seed << 13;
+            *seed ^= *seed >> 7;
+            *seed ^= *seed << 17;
+            let s = if *seed & 1 == 0 { 1.0 } else { -1.0 };
+            let v = m[(i, j)] * (1.0 + s * f64::EPSILON / 2.0);
+            m[(i, j)] = v;
+            m[(j, i)] = v;
+        }
+    }
+}
+
+/// How well the double-precision data determine the multicopter's response, and what its state
+/// space loses beyond that (a **known defect**, pinned here, not validated).
+///
+/// Fact: the refined solve of `K` and `M` with every entry moved by one rounding differs from
+/// the refined solve of the stored ones only by the data's own conditioning — a free vehicle of
+/// beam elements whose stiffness-to-mass ratio reaches 4.5e11 s⁻², driven at ω² ≈ 10 s⁻², with
+/// pairs that vanish by symmetry. Measured on this grid (0.5–80 Hz, 24 points): 2.0e-8 per pair
+/// (floored at 1e-6 of the output's largest response), 3.8e-9 per output; asserted above 1e-9
+/// per pair (no route can meet 1e-9 per pair on this preset: the data do not determine it) and
+/// below 1e-8 per output. The state space (`frf_fast`, Hessenberg) is off by 5.3e-7 per output,
+/// some 140 times the data floor: a regression pin at 2e-6, not a validation.
+#[test]
+fn the_multicopter_data_floor_and_the_state_space_defect() {
+    let grid = log_grid(0.5, 80.0, 24).unwrap();
+    let p = preset("multicopter.json");
+    let reference = frf_direct_refined(&p.sys, &p.inputs, &p.outputs, &grid, 3).unwrap();
+    let mut rounded = p.sys.clone();
+    let mut seed = 0x9E37_79B9_7F4A_7C15_u64;
+    one_rounding(&mut rounded.stiffness, &mut seed);
+    one_rounding(&mut rounded.mass, &mut seed);
+    let data = frf_direct_refined(&rounded, &p.inputs, &p.outputs, &grid, 3).unwrap();
+    let (fast, _) = frf_fast(&p.ss, &grid).unwrap();
+    let (floor_pair, floor_output) = (
+        worst_pair_floored(&data, &reference),
+        worst_output(&data, &reference),
+    );
+    let ss_output = worst_output(&fast, &reference);
+    eprintln!(
+        "multicopter: data floor {floor_pair:.1e} per pair, {floor_output:.1e} per output; \
+         state space {ss_output:.1e} per output"
+    );
+    assert!(floor_pair > 1e-9, "data floor per pair {floor_pair:.2e}");
+    assert!(
+        floor_output < 1e-8,
+        "data floor per output {floor_output:.2e}"
+    );
+    assert!(ss_output < 2e-6, "state space per output {ss_output:.2e}");
 }
 
 /// The reference itself. Refinement has converged after three steps (a fourth changes nothing:

@@ -9,20 +9,26 @@
 //! Per preset and band (below 2 Hz, 2–20 Hz, 20–80 Hz; 60 log-spaced frequencies 0.5–80 Hz) the
 //! largest error per pair, `max_k |H − H_ref| / max_k |H_ref|` with the denominator at least 1e-6
 //! of the output's largest response (a pair that vanishes by symmetry is round-off in every
-//! method), and per output (the denominator the output's largest response over all inputs). Rows: the fast path the analyses use (`frf_fast`: modal residues or Hessenberg), a
-//! direct solve of `(jωI − A) X = B` on the same state space, the plain direct solve, and the
+//! method), and per output (the denominator the output's largest response over all inputs).
+//! Rows: the fast path the analyses use (`frf_fast`: modal residues or Hessenberg), the
+//! Hessenberg path where the fast path is modal, a dense LU of `jωI − A` on the same state
+//! space, the same LU with every entry of `A` moved by one rounding (how sensitive the state
+//! space's own coordinates are), the plain direct solve, and the
 //! refined solve of the stored `K` and `M` with every entry moved by one rounding (a relative
 //! ±2⁻⁵³, symmetric, fixed pseudo-random signs): how well the double-precision data determine
 //! the response at all, the floor no route can beat.
 
 #![allow(clippy::unwrap_used, clippy::expect_used)]
 
+use faer::Mat;
+use faer::linalg::solvers::Solve;
+use num_complex::Complex64;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::{
     Frf, frf_direct, frf_direct_refined, frf_fast, frf_state_space, log_grid,
 };
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
-use uam_comfort::dynamics::state_space::build_state_space;
+use uam_comfort::dynamics::state_space::{StateSpace, build_state_space};
 use uam_comfort::model::VehicleSpec;
 
 const PRESETS: [&str; 9] = [
@@ -86,6 +92,41 @@ fn one_rounding(m: &mut faer::Mat<f64>, seed: &mut u64) {
     }
 }
 
+/// `m` with every entry scaled by `1 ± 2⁻⁵³` independently (`A` is not symmetric).
+fn one_rounding_entries(m: &mut faer::Mat<f64>, seed: &mut u64) {
+    for j in 0..m.ncols() {
+        for i in 0..m.nrows() {
+            *seed ^= *seed << 13;
+            *seed ^= *seed >> 7;
+            *seed ^= *seed << 17;
+            let s = if *seed & 1 == 0 { 1.0 } else { -1.0 };
+            m[(i, j)] *= 1.0 + s * f64::EPSILON / 2.0;
+        }
+    }
+}
+
+/// `C (jωI − A)⁻¹ B + D` by a dense complex LU with partial pivoting per frequency: no
+/// balancing, no Hessenberg reduction (a second evaluation of the same state space).
+fn state_space_lu(ss: &StateSpace, grid: &[f64], like: &Frf) -> Frf {
+    let (n, nu, ny) = (ss.a.nrows(), ss.b.ncols(), ss.c.nrows());
+    let zero = Complex64::new(0.0, 0.0);
+    let b = Mat::<Complex64>::from_fn(n, nu, |i, j| Complex64::new(ss.b[(i, j)], 0.0));
+    let mut out = like.clone();
+    for (kf, &f) in grid.iter().enumerate() {
+        let s = Complex64::new(0.0, std::f64::consts::TAU * f);
+        let z =
+            Mat::<Complex64>::from_fn(n, n, |i, j| (if i == j { s } else { zero }) - ss.a[(i, j)]);
+        let x = z.partial_piv_lu().solve(&b);
+        for o in 0..ny {
+            for k in 0..nu {
+                let y: Complex64 = (0..n).map(|i| x[(i, k)] * ss.c[(o, i)]).sum();
+                out.values[(kf * ny + o) * nu + k] = y + ss.d[(o, k)];
+            }
+        }
+    }
+    out
+}
+
 fn main() {
     let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/scenarios");
     let mut specs: Vec<(String, VehicleSpec)> = PRESETS
@@ -117,8 +158,17 @@ fn main() {
             "fast path (Hessenberg)"
         };
         row(name, label, &fast, &reference);
-        let ss_direct = frf_state_space(&ss, &grid).unwrap();
-        row(name, "state space, direct", &ss_direct, &reference);
+        if !label.contains("Hessenberg") {
+            let hessenberg = frf_state_space(&ss, &grid).unwrap();
+            row(name, "state space, Hessenberg", &hessenberg, &reference);
+        }
+        let lu = state_space_lu(&ss, &grid, &reference);
+        row(name, "state space, LU of jωI − A", &lu, &reference);
+        let mut rounded_a = ss.clone();
+        let mut seed = 0x2545_F491_4F6C_DD1D_u64;
+        one_rounding_entries(&mut rounded_a.a, &mut seed);
+        let lu_rounded = state_space_lu(&rounded_a, &grid, &reference);
+        row(name, "A one rounding off, LU", &lu_rounded, &reference);
         let plain = frf_direct(&sys, &inputs, &outputs, &grid).unwrap();
         row(name, "plain direct solve", &plain, &reference);
         let mut rounded = sys.clone();

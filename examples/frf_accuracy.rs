@@ -10,7 +10,9 @@
 //! largest error per pair, `max_k |H − H_ref| / max_k |H_ref|` with the denominator at least 1e-6
 //! of the output's largest response (a pair that vanishes by symmetry is round-off in every
 //! method), and per output (the denominator the output's largest response over all inputs).
-//! Rows: the fast path the analyses use (`frf_fast`: modal residues or Hessenberg), the
+//! Rows: the fast path on the physical-coordinate state space (`frf_fast`: modal residues or
+//! Hessenberg); where that is Hessenberg, what the analyses use instead (`FastFrf::for_system`:
+//! Hessenberg on the state space in undamped-modal coordinates); the
 //! Hessenberg path where the fast path is modal, a dense LU of `jωI − A` on the same state
 //! space, the same LU with every entry of `A` moved by one rounding (how sensitive the state
 //! space's own coordinates are), the plain direct solve, and the
@@ -25,7 +27,7 @@ use faer::linalg::solvers::Solve;
 use num_complex::Complex64;
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::{
-    Frf, frf_direct, frf_direct_refined, frf_fast, frf_state_space, log_grid,
+    FastFrf, Frf, frf_direct, frf_direct_refined, frf_fast, frf_state_space, log_grid,
 };
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{StateSpace, build_state_space};
@@ -158,6 +160,20 @@ fn main() {
             "fast path (Hessenberg)"
         };
         row(name, label, &fast, &reference);
+        let solver = FastFrf::for_system(&sys, &inputs, &outputs).unwrap();
+        if solver
+            .method()
+            .to_string()
+            .contains("undamped-modal coordinates")
+        {
+            let in_modes = solver.evaluate(&grid).unwrap();
+            row(
+                name,
+                "FastFrf::for_system (modal coordinates, Hessenberg)",
+                &in_modes,
+                &reference,
+            );
+        }
         if !label.contains("Hessenberg") {
             let hessenberg = frf_state_space(&ss, &grid).unwrap();
             row(name, "state space, Hessenberg", &hessenberg, &reference);

@@ -17,8 +17,8 @@
 
 use uam_comfort::dynamics::assembly::assemble;
 use uam_comfort::dynamics::frf::{
-    DEFAULT_MAX_EIGENVECTOR_CONDITION, FastMethod, Frf, ModalFrf, frf_direct, frf_direct_refined,
-    frf_fast, log_grid,
+    DEFAULT_MAX_EIGENVECTOR_CONDITION, FastFrf, FastMethod, Frf, ModalFrf, frf_direct,
+    frf_direct_refined, frf_fast, log_grid,
 };
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{AnalysisError, build_state_space};
@@ -130,7 +130,10 @@ fn a_generated_preset_takes_the_reported_hessenberg_fallback() {
                 condition.is_nan() || condition > limit,
                 "{condition} vs {limit}"
             );
-            let method = FastMethod::Hessenberg { condition };
+            let method = FastMethod::Hessenberg {
+                condition,
+                modal_coordinates: false,
+            };
             assert!(method.to_string().contains("Hessenberg"), "{method}");
         }
         Ok(m) => {
@@ -236,6 +239,37 @@ fn the_multicopter_data_floor_and_the_state_space_defect() {
         "data floor per output {floor_output:.2e}"
     );
     assert!(ss_output < 2e-6, "state space per output {ss_output:.2e}");
+}
+
+/// The realisation the analyses use (`FastFrf::for_system`): the same multicopter in
+/// undamped-modal coordinates, evaluated by the Hessenberg path.
+///
+/// Fact: a change of coordinates `x = T ξ` leaves the response unchanged in exact arithmetic, so
+/// the refined solve of the physical `K`, `M`, `C` is its reference. The bound is 1e-9;
+/// per output it is met (measured 2.9e-10 on this grid, where the physical coordinates give
+/// 5.3e-7); per pair the data floor above (2.0e-8) is the limit, and the measured 9.3e-10 is
+/// below it (asserted at the data floor's 2e-8).
+#[test]
+fn the_multicopter_in_modal_coordinates_meets_1e_9_per_output() {
+    let grid = log_grid(0.5, 80.0, 24).unwrap();
+    let p = preset("multicopter.json");
+    let reference = frf_direct_refined(&p.sys, &p.inputs, &p.outputs, &grid, 3).unwrap();
+    let solver = FastFrf::for_system(&p.sys, &p.inputs, &p.outputs).unwrap();
+    let method = solver.method();
+    assert!(
+        method.to_string().contains("undamped-modal coordinates"),
+        "modal coordinates not taken: {method}"
+    );
+    let fast = solver.evaluate(&grid).unwrap();
+    let (pair, output) = (
+        worst_pair_floored(&fast, &reference),
+        worst_output(&fast, &reference),
+    );
+    eprintln!(
+        "multicopter, modal coordinates, {method}: {pair:.1e} per pair, {output:.1e} per output"
+    );
+    assert!(output <= 1e-9, "per output {output:.2e}");
+    assert!(pair <= 2e-8, "per pair {pair:.2e}");
 }
 
 /// The reference itself. Refinement has converged after three steps (a fourth changes nothing:

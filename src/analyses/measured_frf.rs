@@ -23,10 +23,8 @@
 use num_complex::Complex64;
 
 use crate::dynamics::SecondOrderSystem;
-use crate::dynamics::frf::{FastMethod, frf_fast};
-use crate::dynamics::state_space::{
-    AnalysisError, Input, InputKind, Output, Quantity, build_state_space,
-};
+use crate::dynamics::frf::{FastFrf, FastMethod};
+use crate::dynamics::state_space::{AnalysisError, Input, InputKind, Output, Quantity};
 use crate::import::uff::FrequencyFunction;
 
 /// Errors of an overlay.
@@ -103,12 +101,12 @@ pub fn overlay(
     }
     let frequencies_hz: Vec<f64> = keep.iter().map(|&k| measured.frequencies_hz[k]).collect();
     let values: Vec<Complex64> = keep.iter().map(|&k| measured.values[k]).collect();
-    let ss = build_state_space(
+    let solver = FastFrf::for_system(
         sys,
         std::slice::from_ref(input),
         std::slice::from_ref(output),
     )?;
-    let (h, method) = frf_fast(&ss, &frequencies_hz)?;
+    let (h, method) = (solver.evaluate(&frequencies_hz)?, solver.method());
     let model = h.response(0, 0);
     let mut comparison = compare(&frequencies_hz, &values, &model);
     comparison.excluded_points = measured.frequencies_hz.len() - keep.len();

@@ -7,14 +7,16 @@
 //! response of output `o` to a load line `L` (complex 6-component load at hub `h`, frequency `f`) is
 //! `Σ_d H_{o,(h,d)}(f) L_d`, and the response to several lines at one frequency is the sum of
 //! theirs (superposition). The factorisation ([`FastFrf`]: modal residues with the rigid-body
-//! block in closed form, or the balanced Hessenberg form when the modal basis is ill-conditioned,
+//! block in closed form, or the balanced Hessenberg form when the modal basis is ill-conditioned
+//! (in physical or undamped-modal coordinates, whichever is closer to the direct solve:
+//! `FastFrf::for_system`),
 //! see [`RotorResponse::method`]) is computed once, and any set of frequencies is evaluated from
 //! it.
 
 use super::AnalysesError;
 use crate::dynamics::SecondOrderSystem;
 use crate::dynamics::frf::{FastFrf, FastMethod, Frf};
-use crate::dynamics::state_space::{Axis, Input, NodeRef, Output, build_state_space};
+use crate::dynamics::state_space::{Axis, Input, NodeRef, Output};
 use crate::model::operation::{LoadLine, OperationSpec};
 use crate::model::{ComponentSpec, ConnectionSpec, VehicleSpec};
 use num_complex::Complex64;
@@ -194,8 +196,7 @@ impl RotorResponse {
                 }
             }
         }
-        let ss = build_state_space(system, &plan.inputs, &outputs)?;
-        let solver = FastFrf::new(&ss)?;
+        let solver = FastFrf::for_system(system, &plan.inputs, &outputs)?;
         Ok(Self {
             occupants: occupants.to_vec(),
             rotor_hub: plan.rotor_hub,

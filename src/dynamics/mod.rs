@@ -33,6 +33,7 @@ pub mod complex_modes;
 pub mod expm;
 pub mod frf;
 pub mod linalg_complex;
+pub mod modal_coordinates;
 pub mod modes;
 pub mod node_motion;
 pub(crate) mod refinement;

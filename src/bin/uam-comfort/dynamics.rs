@@ -7,7 +7,7 @@ use serde_json::{Value, json};
 use std::path::PathBuf;
 use uam_comfort::analyses::measured_frf::overlay;
 use uam_comfort::dynamics::assembly::Assembly;
-use uam_comfort::dynamics::frf::{frf_fast, linear_grid, log_grid};
+use uam_comfort::dynamics::frf::{FastFrf, linear_grid, log_grid};
 use uam_comfort::dynamics::modes::{ModeKind, ModeOptions, ModeWarning, modal_analysis};
 use uam_comfort::dynamics::signals::{resolve_all, resolve_input, resolve_output};
 use uam_comfort::dynamics::state_space::{Input, Output, StateSpace, build_state_space};
@@ -210,12 +210,12 @@ pub fn frf(args: &FrfArgs) -> Result<String, UserError> {
     } else {
         linear_grid(freq_min, freq_max, points)?
     };
-    let ss = loaded.at(build_state_space(
+    let solver = loaded.at(FastFrf::for_system(
         sys,
         std::slice::from_ref(&input),
         &outputs,
     ))?;
-    let (h, method) = loaded.at(frf_fast(&ss, &grid))?;
+    let (h, method) = (loaded.at(solver.evaluate(&grid))?, solver.method());
     let responses: Vec<Value> = outputs
         .iter()
         .enumerate()
